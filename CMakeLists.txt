@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(igacast VERSION 0.1.0 LANGUAGES CXX)
+
+# Everything comes from Debian's packages (scripts/setup.sh installs them); see
+# ../shared/TOOLCHAIN.md for the package names and the pitfalls found so far.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(IGACAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IGACAST_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# Eigen before CGAL: CGAL ships a FindEigen3.cmake that defines no target.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(TBB REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(igacast_warnings INTERFACE)
+target_compile_options(igacast_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                   -Wno-missing-field-initializers)
+if(IGACAST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Invariants are asserted in debug and sanitizer builds; release builds define NDEBUG.
+
+add_subdirectory(src)
+add_subdirectory(scenes)
+add_subdirectory(src/cli)
+
+if(IGACAST_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages igacast needs (../shared/TOOLCHAIN.md) when any is
+# missing. Idempotent: with everything installed it returns in about a second.
+set -euo pipefail
+
+packages=(
+  libembree-dev libcgal-dev libtbb-dev libglm-dev libopenexr-dev libbenchmark-dev
+  libgtest-dev cmake ninja-build pkg-config glslc glslang-tools spirv-tools
+  mesa-vulkan-drivers libvulkan-dev vulkan-tools libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libfmt-dev clang-format clang-tidy g++
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null | grep -q '^installed$' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+echo "setup: installing ${#missing[@]} missing packages: ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "setup: not root and no sudo; install: ${missing[*]}" >&2; exit 1; }
+  SUDO="sudo"
+fi
+$SUDO apt-get update
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y "${missing[@]}"
