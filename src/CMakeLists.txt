@@ -1,0 +1,31 @@
+# The kernel: header-only, templated on the scalar, no allocation (DESIGN.md).
+add_library(igacast_kernel INTERFACE)
+target_include_directories(igacast_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(igacast_kernel INTERFACE glm::glm)
+
+# CGAL lives in this one small library, linked PRIVATE (TOOLCHAIN.md: -frounding-math
+# and GMP/MPFR must not spread to everything else).
+add_library(igacast_hull STATIC model/hull_cgal.cpp)
+target_link_libraries(igacast_hull PRIVATE CGAL::CGAL igacast_kernel)
+
+add_library(igacast_model STATIC
+  model/nurbs.cpp
+  model/deboor.cpp
+  model/knot_insertion.cpp
+  model/cells.cpp
+  model/faces.cpp
+  model/proxies.cpp
+  model/bins.cpp
+  model/model.cpp
+  model/io/xml.cpp
+  model/io/model_io.cpp
+  model/io/json_model.cpp
+  model/io/gismo.cpp
+  model/io/mfem.cpp
+  model/io/mfem_dofs.cpp
+)
+target_link_libraries(igacast_model
+  PUBLIC igacast_kernel TBB::tbb fmt::fmt
+  PRIVATE igacast_hull nlohmann_json::nlohmann_json igacast_warnings)
+
+add_subdirectory(render)

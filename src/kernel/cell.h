@@ -1,0 +1,29 @@
+// A rational Bezier cell as the kernel sees it: a view into flat arrays.
+#pragma once
+
+#include "kernel/types.h"
+
+namespace igacast {
+
+// Neighbouring cells of a patch share their boundary control points, so the points
+// live in the patch's Bezier net (the net after knot insertion) and a cell addresses
+// its (p0+1)(p1+1)(p2+1) points by strides: point (i, j, k), i along the cell's local
+// u, is at index i + j stride[0] + k stride[1] from its first point.
+// Control points are homogeneous (w x, w y, w z, w), 4 values per index. Attribute
+// control values are plain (not times w), one per index:
+// a(u) = sum B_I w_I a_I / sum B_I w_I (rational with the geometry's weights).
+// Local parameters are in [0,1]^3; the cell's box in its patch maps them to knots.
+template <class T>
+struct CellView {
+  int degree[3];
+  int stride[2];
+  const T* ctrl;  // the cell's first control point (4 values per index)
+  const T* attr;  // the cell's first value of one attribute, or nullptr
+};
+
+template <class T>
+inline int controlIndex(const CellView<T>& c, int i, int j, int k) {
+  return i + j * c.stride[0] + k * c.stride[1];
+}
+
+}  // namespace igacast

@@ -1,0 +1,30 @@
+// Direct evaluation of a NURBS patch from its knot vectors (de Boor / Cox recursion),
+// independent of the Bezier extraction: the reference that cells are tested against.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "model/nurbs.h"
+
+namespace igacast {
+
+// Knot span s with U[s] <= u < U[s+1] (the right-hand span at an interior knot);
+// u at the end of the range gives the last non-empty span. u outside is clamped.
+int findSpan(const std::vector<double>& U, int degree, int size, double u);
+
+// Non-zero basis functions N_{s-p..s}(u) and their first derivatives (NURBS Book A2.3).
+void basisFunctionsWithDerivative(const std::vector<double>& U, int degree, int span, double u,
+                                  double* N, double* dN);
+
+struct PatchSample {
+  glm::dvec3 x{0.0};
+  glm::dmat3 J{0.0};  // J[c] = d x / d u_c (column c)
+  std::vector<double> a;
+  std::vector<glm::dvec3> da;  // d a / d u_c
+};
+
+PatchSample evaluatePatch(const NurbsPatch& patch, const glm::dvec3& uvw);
+
+}  // namespace igacast
