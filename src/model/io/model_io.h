@@ -1,0 +1,47 @@
+// Model files, recognised by content: the project's JSON (nurbs-volume-model v1),
+// G+Smo XML (TensorBSpline3, TensorNurbs3, MultiPatch) and MFEM NURBS meshes with
+// GridFunction attributes. Every reader throws ModelError naming file, patch, field.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/nurbs.h"
+
+namespace igacast {
+
+enum class ModelFormat { Json, Gismo, Mfem, Unknown };
+
+ModelFormat detectFormat(const std::string& content);
+const char* formatName(ModelFormat f);
+
+// An attribute given in a separate file (an MFEM GridFunction on the model's space).
+struct AttributeFile {
+  std::string name;
+  std::string path;
+};
+
+// Reads, adds the attribute files, validates and appends the coordinate attributes
+// x, y, z. Throws ModelError.
+NurbsModel loadModel(const std::string& path, const std::vector<AttributeFile>& attributes = {});
+
+std::string readTextFile(const std::string& path);  // ModelError if unreadable
+
+NurbsModel readJsonModel(const std::string& content, const std::string& path);
+// Writes the model in the project's format; the coordinate attributes x, y, z are
+// left out (every reader adds them).
+std::string writeJsonModel(const NurbsModel& model);
+
+NurbsModel readGismoModel(const std::string& content, const std::string& path);
+
+// MFEM: the reader keeps, per patch, the global dof of each control point, so that
+// GridFunctions on the same space can be attached as attributes.
+struct MfemDofMap {
+  std::vector<std::vector<int>> dofOf;  // [patch][control index] -> dof
+  int dofCount = 0;
+};
+NurbsModel readMfemModel(const std::string& content, const std::string& path, MfemDofMap* dofs);
+void addMfemGridFunction(NurbsModel& model, const MfemDofMap& dofs, const std::string& name,
+                         const std::string& path);
+
+}  // namespace igacast
