@@ -1,0 +1,86 @@
+// igacast eval MODEL --points pts.json -o out.json: evaluates the model at patch
+// parameters through its Bezier cells (the kernel's evaluation), reporting the point,
+// the Jacobian d x_r / d u_c, every attribute and its parameter gradient.
+#include <cstdio>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "kernel/evaluate.h"
+#include "model/error.h"
+
+namespace igacast::cli {
+
+int runEval(const EvalOptions& o) {
+  Input in = readInput(o.input);
+  Model m = preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
+  printWarnings(m.warnings);
+  nlohmann::json pts;
+  try {
+    pts = nlohmann::json::parse(readTextFile(o.points));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ModelError(o.points, -1, "json", e.what());
+  }
+  if (!pts.is_array()) throw ModelError(o.points, -1, "points", "expected a list of {patch, uvw}");
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const nlohmann::json& e = pts[i];
+    const std::string f = fmt::format("[{}]", i);
+    if (!e.is_object() || !e.contains("patch") || !e["patch"].is_number_integer())
+      throw ModelError(o.points, -1, f + ".patch", "expected an integer patch index");
+    const int patch = e["patch"].get<int>();
+    if (patch < 0 || patch >= static_cast<int>(m.nurbs.patches.size()))
+      throw ModelError(
+          o.points, -1, f + ".patch",
+          fmt::format("patch {} does not exist (the model has {})", patch, m.nurbs.patches.size()));
+    if (!e.contains("uvw") || !e["uvw"].is_array() || e["uvw"].size() != 3)
+      throw ModelError(o.points, patch, f + ".uvw", "expected [u, v, w]");
+    glm::dvec3 uvw;
+    for (int d = 0; d < 3; ++d) {
+      if (!e["uvw"][d].is_number()) throw ModelError(o.points, patch, f + ".uvw", "not a number");
+      uvw[d] = e["uvw"][d].get<double>();
+      const auto r = knotRange(m.nurbs.patches[patch], d);
+      if (!(uvw[d] >= r[0] && uvw[d] <= r[1]))
+        throw ModelError(o.points, patch, fmt::format("{}.uvw[{}]", f, d),
+                         fmt::format("{} is outside the knot range [{}, {}]", uvw[d], r[0], r[1]));
+    }
+    const CellLocation loc = locateCell(m.patches[patch], uvw);
+    const auto& box = m.cells.box[loc.cell];
+    nlohmann::json r;
+    r["patch"] = patch;
+    r["uvw"] = {uvw.x, uvw.y, uvw.z};
+    nlohmann::json attrs = nlohmann::json::object(), grads = nlohmann::json::object();
+    CellPoint<double> g = evaluateCell(m.cells.view(loc.cell), loc.local);
+    for (size_t a = 0; a < m.nurbs.attributeNames.size(); ++a) {
+      const CellSample<double> s =
+          evaluateCellWithAttribute(m.cells.view(loc.cell, static_cast<int>(a)), loc.local);
+      attrs[m.nurbs.attributeNames[a]] = s.a;
+      // Local parameters span [0,1] over the cell's knot span: scale to patch units.
+      grads[m.nurbs.attributeNames[a]] = {s.da[0] / (box[0].y - box[0].x),
+                                          s.da[1] / (box[1].y - box[1].x),
+                                          s.da[2] / (box[2].y - box[2].x)};
+    }
+    r["xyz"] = {g.x.x, g.x.y, g.x.z};
+    nlohmann::json J = nlohmann::json::array();
+    for (int row = 0; row < 3; ++row) {
+      nlohmann::json line = nlohmann::json::array();
+      for (int c = 0; c < 3; ++c) line.push_back(g.J[c][row] / (box[c].y - box[c].x));
+      J.push_back(line);
+    }
+    r["jacobian"] = J;
+    r["attributes"] = attrs;
+    r["attribute_gradient_uvw"] = grads;
+    out.push_back(r);
+  }
+  std::ofstream f(o.output);
+  if (!f) throw ModelError(o.output, -1, "-o", "cannot be opened for writing");
+  f << out.dump(1) << "\n";
+  if (!f) throw ModelError(o.output, -1, "-o", "write failed");
+  if (!o.input.quiet)
+    std::fprintf(stderr, "wrote %zu points to %s\n", out.size(), o.output.c_str());
+  return 0;
+}
+
+}  // namespace igacast::cli
