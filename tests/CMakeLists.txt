@@ -1,0 +1,22 @@
+include(GoogleTest)
+
+add_executable(igacast_tests
+  oracle_test.cpp
+  io_mfem_test.cpp
+  test_util.cpp
+  extraction_test.cpp
+  faces_test.cpp
+  proxies_test.cpp
+  validation_test.cpp
+  io_test.cpp
+  scenes_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(igacast_tests PRIVATE igacast_model igacast_scenes GTest::gtest_main
+                      nlohmann_json::nlohmann_json igacast_warnings)
+target_compile_definitions(igacast_tests PRIVATE
+  IGACAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IGACAST_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  IGACAST_BINARY="$<TARGET_FILE:igacast>")
+add_dependencies(igacast_tests igacast)
+gtest_discover_tests(igacast_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120)

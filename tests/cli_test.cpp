@@ -1,0 +1,113 @@
+// The igacast executable end to end: info on every scene and every shared data file,
+// eval against the oracle, and the error convention (one message, exit code 2).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "model/io/model_io.h"
+#include "test_util.h"
+
+namespace igacast {
+namespace {
+
+struct CliResult {
+  int code;
+  std::string out;
+};
+
+CliResult run(const std::string& args) {
+  const std::string outFile = testing::TempDir() + "/cli_out.txt";
+  const std::string cmd = std::string(IGACAST_BINARY) + " " + args + " > " + outFile + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(outFile);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s};
+}
+
+TEST(Cli, InfoRunsOnEverySceneAndDataFile) {
+  std::vector<std::string> inputs;
+  for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes")))
+    if (e.path().extension() == ".json" &&
+        e.path().string().find("turbine_full") == std::string::npos)
+      inputs.push_back(e.path().string());
+  for (const char* f :
+       {"examples/quarter_ring.json", "examples/quarter_ring_mfem.mesh", "gismo/GshapedVolume.xml",
+        "gismo/cube.xml", "gismo/cylinder.xml", "gismo/fichera.xml",
+        "gismo/linear_elasticity_example.xml", "gismo/twisted_fichera.xml", "mfem/ball-nurbs.mesh",
+        "mfem/beam-hex-nurbs.mesh", "mfem/cube-nurbs.mesh", "mfem/nc-nurbs3d.mesh",
+        "mfem/pipe-nurbs.mesh"})
+    inputs.push_back(test::dataPath(f));
+  ASSERT_GE(inputs.size(), 20u);
+  for (const std::string& in : inputs) {
+    const CliResult r = run("info --json -q " + in);
+    ASSERT_EQ(r.code, 0) << in << "\n" << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+    EXPECT_GT(j["cells"].get<int>(), 0) << in;
+    EXPECT_TRUE(j["timings_ms"].contains("extract")) << in;
+    EXPECT_TRUE(j["attributes"].contains("x")) << in;
+    const CliResult text = run("info -q " + in);
+    EXPECT_EQ(text.code, 0);
+    EXPECT_NE(text.out.find("faces       outer"), std::string::npos) << text.out;
+  }
+}
+
+TEST(Cli, EvalReproducesTheOracle) {
+  const nlohmann::json oracle =
+      nlohmann::json::parse(readTextFile(test::dataPath("examples/quarter_ring_oracle.json")));
+  nlohmann::json pts = nlohmann::json::array();
+  const auto& P = oracle["points"];
+  for (size_t i = 0; i < P["uvw"].size(); ++i)
+    pts.push_back({{"patch", P["patch"][i]}, {"uvw", P["uvw"][i]}});
+  const std::string ptsFile = testing::TempDir() + "/pts.json";
+  const std::string outFile = testing::TempDir() + "/vals.json";
+  std::ofstream(ptsFile) << pts.dump();
+  const CliResult r = run("eval -q " + test::dataPath("examples/quarter_ring.json") + " --points " +
+                          ptsFile + " -o " + outFile);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json out = nlohmann::json::parse(readTextFile(outFile));
+  ASSERT_EQ(out.size(), pts.size());
+  // 1e-12 x model size (3.46), as in the in-memory oracle test; JSON text keeps doubles.
+  const double tol = 1e-12 * 3.4641016;
+  for (size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(out[i]["patch"], P["patch"][i]);
+    for (int row = 0; row < 3; ++row) {
+      EXPECT_NEAR(out[i]["xyz"][row].get<double>(), P["xyz"][i][row].get<double>(), tol);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(out[i]["jacobian"][row][c].get<double>(),
+                    P["jacobian"][i][row][c].get<double>(), tol);
+    }
+    for (const char* a : {"u", "g_cp"}) {
+      EXPECT_NEAR(out[i]["attributes"][a].get<double>(), P["attributes"][a][i].get<double>(), tol);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(out[i]["attribute_gradient_uvw"][a][c].get<double>(),
+                    P["attribute_gradient_uvw"][a][i][c].get<double>(), tol);
+    }
+  }
+}
+
+TEST(Cli, BadInputGivesOneMessageAndExitCode2) {
+  const std::string bad = testing::TempDir() + "/bad.json";
+  std::ofstream(bad) << R"({"format": "nurbs-volume-model", "version": 1, "patches": [
+    {"degrees": [1, 1, 1], "knots": [[0, 0, 1, 1], [0, 0, 1, 1], [0, 1, 0, 1]], "size": [2, 2, 2],
+     "control_points": [[0,0,0,1],[1,0,0,1],[0,1,0,1],[1,1,0,1],[0,0,1,1],[1,0,1,1],[0,1,1,1],[1,1,1,1]]}]})";
+  const CliResult r = run("info -q " + bad);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("error: " + bad + ": patch 0: knots[2]:"), std::string::npos) << r.out;
+  const std::string pts = testing::TempDir() + "/outside.json";
+  std::ofstream(pts) << R"([{"patch": 0, "uvw": [0.5, 1.5, 0.5]}])";
+  const CliResult e = run("eval -q " + test::dataPath("examples/quarter_ring.json") + " --points " +
+                          pts + " -o " + testing::TempDir() + "/x.json");
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.out.find("outside the knot range [0, 1]"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("[0].uvw[1]"), std::string::npos) << e.out;
+  const CliResult u = run("info --no-such-option " + test::dataPath("examples/quarter_ring.json"));
+  EXPECT_NE(u.code, 0);
+  const CliResult w = run("info -q " + test::sourcePath("tests/data/mfem/c200.mesh"));
+  EXPECT_EQ(w.code, 0);
+  EXPECT_NE(w.out.find("warning: "), std::string::npos) << w.out;
+}
+
+}  // namespace
+}  // namespace igacast

@@ -1,0 +1,120 @@
+// MFEM NURBS meshes against MFEM itself (PyMFEM 4.10 reference points in
+// tests/data/mfem/), and the MFEM form of the quarter ring against the JSON example.
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "kernel/evaluate.h"
+#include "model/error.h"
+#include "model/io/model_io.h"
+#include "model/model.h"
+#include "test_util.h"
+
+namespace igacast {
+namespace {
+
+using nlohmann::json;
+
+std::string meshPath(const std::string& name) {
+  if (name.rfind("c2", 0) == 0 || name.rfind("s0", 0) == 0)
+    return test::sourcePath("tests/data/mfem/" + name);
+  return test::dataPath("mfem/" + name);
+}
+
+// MFEM's element e is our cell e (patch-major, span i fastest): both orders are
+// NURBSExtension's. Tolerance 1e-12 x model size: MFEM and we evaluate the same
+// rational polynomials with different algorithms (de Boor vs Bezier extraction).
+TEST(MfemMesh, MatchesPyMfemReferencePoints) {
+  const json ref =
+      json::parse(readTextFile(test::sourcePath("tests/data/mfem/mfem_reference_points.json")));
+  int meshes = 0;
+  for (auto it = ref["meshes"].begin(); it != ref["meshes"].end(); ++it) {
+    SCOPED_TRACE(it.key());
+    const Model m = preprocess(loadModel(meshPath(it.key())));
+    ASSERT_EQ(m.cells.count(), it.value()["elements"].get<size_t>());
+    const double tol = 1e-12 * m.size;
+    for (const json& p : it.value()["points"]) {
+      const uint32_t c = p["cell"].get<uint32_t>();
+      const glm::dvec3 local(p["local"][0].get<double>(), p["local"][1].get<double>(),
+                             p["local"][2].get<double>());
+      const glm::dvec3 x = evaluateCell(m.cells.view(c), local).x;
+      for (int r = 0; r < 3; ++r) EXPECT_NEAR(x[r], p["xyz"][r].get<double>(), tol) << "cell " << c;
+    }
+    ++meshes;
+  }
+  EXPECT_EQ(meshes, 8);
+}
+
+// These random meshes share dofs but list a knot vector on parallel edges whose vertex
+// ids ascend in opposite directions, so MFEM 4.10 (and we, matching it above) place
+// the knot breaks of two neighbouring patches at mirrored positions: the patch
+// surfaces coincide, the cell faces do not. That is a non-conforming interface, which
+// must be found and reported, not joined and not left as outer boundary.
+TEST(MfemMesh, MirroredKnotInterfacesAreReportedAsNonConforming) {
+  for (const char* name : {"c200.mesh", "c204.mesh", "s01.mesh"}) {
+    SCOPED_TRACE(name);
+    const Model m = preprocess(loadModel(meshPath(name)));
+    EXPECT_GT(m.faces.nonConforming, 0u);
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_NE(m.warnings[0].find(name), std::string::npos) << m.warnings[0];
+    EXPECT_NE(m.warnings[0].find("non-conforming interface"), std::string::npos) << m.warnings[0];
+  }
+}
+
+TEST(MfemMesh, PipeAndBallPatchesJoinAlongSharedFaces) {
+  const Model pipe = preprocess(loadModel(test::dataPath("mfem/pipe-nurbs.mesh")));
+  // 4 patches x 2 cells: inner and outer wall 8 + 8, end caps 4 + 4.
+  EXPECT_EQ(pipe.faces.outer, 24u);
+  EXPECT_EQ(pipe.faces.inner, 12u);  // 8 across patches + 4 across the C0 knot
+  EXPECT_EQ(pipe.faces.degenerate, 0u);
+  const Model ball = preprocess(loadModel(test::dataPath("mfem/ball-nurbs.mesh")));
+  EXPECT_EQ(ball.faces.outer, 6u);   // the sphere, one face per outer patch
+  EXPECT_EQ(ball.faces.inner, 18u);  // centre cube 6 + 12 between the outer patches
+  EXPECT_EQ(ball.faces.nonConforming, 0u);
+}
+
+TEST(MfemMesh, QuarterRingMeshAndGridFunctionEqualTheJsonExample) {
+  const NurbsModel a = loadModel(test::dataPath("examples/quarter_ring_mfem.mesh"),
+                                 {{"u", test::dataPath("examples/quarter_ring_u.gf")}});
+  const NurbsModel b = loadModel(test::dataPath("examples/quarter_ring.json"));
+  ASSERT_EQ(a.patches.size(), b.patches.size());
+  const int ua = a.attributeIndex("u"), ub = b.attributeIndex("u");
+  ASSERT_GE(ua, 0);
+  ASSERT_GE(ub, 0);
+  for (size_t p = 0; p < a.patches.size(); ++p) {
+    const NurbsPatch& A = a.patches[p];
+    const NurbsPatch& B = b.patches[p];
+    EXPECT_EQ(A.degree, B.degree);
+    EXPECT_EQ(A.size, B.size);
+    for (int d = 0; d < 3; ++d) {
+      ASSERT_EQ(A.knots[d].size(), B.knots[d].size());
+      for (size_t i = 0; i < A.knots[d].size(); ++i)
+        EXPECT_NEAR(A.knots[d][i], B.knots[d][i], 1e-15);
+    }
+    ASSERT_EQ(A.control.size(), B.control.size());
+    // Both files were written from one model; 2e-15 covers their decimal printing.
+    for (size_t i = 0; i < A.control.size(); ++i) {
+      for (int c = 0; c < 4; ++c) EXPECT_NEAR(A.control[i][c], B.control[i][c], 2e-15) << i;
+      EXPECT_NEAR(A.attributes[ua][i], B.attributes[ub][i], 2e-15) << i;
+    }
+  }
+}
+
+TEST(MfemMesh, GridFunctionOfTheWrongSizeIsAClearError) {
+  const std::string gf = testing::TempDir() + "/short.gf";
+  {
+    std::ofstream f(gf);
+    f << "FiniteElementSpace\nFiniteElementCollection: NURBS2\nVDim: 1\nOrdering: 0\n\n1\n2\n3\n";
+  }
+  try {
+    loadModel(test::dataPath("examples/quarter_ring_mfem.mesh"), {{"u", gf}});
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("short.gf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("3 values"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("120 dofs"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace igacast

@@ -1,0 +1,54 @@
+// Shared helpers of the test suite: paths to the reference data and the scenes.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace igacast::test {
+
+// ../shared/data/<rel>, relative to the project root. A missing file fails the test
+// with its path: a test never passes because its data is absent.
+inline std::string dataPath(const std::string& rel) {
+  const std::string p = std::string(IGACAST_DATA_DIR) + "/" + rel;
+  if (!std::filesystem::exists(p)) ADD_FAILURE() << "reference data file missing: " << p;
+  return p;
+}
+
+inline std::string sourcePath(const std::string& rel) {
+  return std::string(IGACAST_SOURCE_DIR) + "/" + rel;
+}
+
+}  // namespace igacast::test
+
+#include <functional>
+#include <vector>
+
+#include "model/io/model_io.h"
+#include "model/nurbs.h"
+
+namespace igacast::test {
+
+// Every model the project knows: the generators with their default parameters (the
+// turbine small) and every file in ../shared/data.
+struct NamedModel {
+  std::string name;
+  std::function<NurbsModel()> load;
+};
+std::vector<NamedModel> allModels();
+inline void PrintTo(const NamedModel& m, std::ostream* os) {
+  *os << m.name;
+}
+// Test-name suffix for INSTANTIATE_TEST_SUITE_P: the model name, alphanumerics only.
+struct ModelTestName {
+  template <class Info>
+  std::string operator()(const Info& i) const {
+    std::string n = i.param.name;
+    for (char& ch : n)
+      if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return n;
+  }
+};
+
+}  // namespace igacast::test
