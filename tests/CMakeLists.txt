@@ -16,7 +16,6 @@ target_link_libraries(igacast_tests PRIVATE igacast_model igacast_scenes GTest::
                       nlohmann_json::nlohmann_json igacast_warnings)
 target_compile_definitions(igacast_tests PRIVATE
   IGACAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  IGACAST_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   IGACAST_BINARY="$<TARGET_FILE:igacast>")
 add_dependencies(igacast_tests igacast)
 gtest_discover_tests(igacast_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120)

@@ -1,6 +1,7 @@
 // Shared helpers of the test suite: paths to the reference data and the scenes.
 #pragma once
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -8,10 +9,19 @@
 
 namespace igacast::test {
 
-// ../shared/data/<rel>, relative to the project root. A missing file fails the test
-// with its path: a test never passes because its data is absent.
+// The reference data: $IGACAST_DATA_DIR if set, else ../shared/data beside the project
+// root, else shared/data inside it.
+inline std::string dataDir() {
+  if (const char* env = std::getenv("IGACAST_DATA_DIR")) return env;
+  const std::string beside = std::string(IGACAST_SOURCE_DIR) + "/../shared/data";
+  if (std::filesystem::exists(beside)) return beside;
+  return std::string(IGACAST_SOURCE_DIR) + "/shared/data";
+}
+
+// <data>/<rel>. A missing file fails the test with its path: a test never passes
+// because its data is absent.
 inline std::string dataPath(const std::string& rel) {
-  const std::string p = std::string(IGACAST_DATA_DIR) + "/" + rel;
+  const std::string p = dataDir() + "/" + rel;
   if (!std::filesystem::exists(p)) ADD_FAILURE() << "reference data file missing: " << p;
   return p;
 }
