@@ -18,7 +18,7 @@ struct CliResult {
 };
 
 CliResult run(const std::string& args) {
-  const std::string outFile = testing::TempDir() + "/cli_out.txt";
+  const std::string outFile = test::tempPath("cli_out.txt");
   const std::string cmd = std::string(IGACAST_BINARY) + " " + args + " > " + outFile + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(outFile);
@@ -60,8 +60,8 @@ TEST(Cli, EvalReproducesTheOracle) {
   const auto& P = oracle["points"];
   for (size_t i = 0; i < P["uvw"].size(); ++i)
     pts.push_back({{"patch", P["patch"][i]}, {"uvw", P["uvw"][i]}});
-  const std::string ptsFile = testing::TempDir() + "/pts.json";
-  const std::string outFile = testing::TempDir() + "/vals.json";
+  const std::string ptsFile = test::tempPath("pts.json");
+  const std::string outFile = test::tempPath("vals.json");
   std::ofstream(ptsFile) << pts.dump();
   const CliResult r = run("eval -q " + test::dataPath("examples/quarter_ring.json") + " --points " +
                           ptsFile + " -o " + outFile);
@@ -88,17 +88,17 @@ TEST(Cli, EvalReproducesTheOracle) {
 }
 
 TEST(Cli, BadInputGivesOneMessageAndExitCode2) {
-  const std::string bad = testing::TempDir() + "/bad.json";
+  const std::string bad = test::tempPath("bad.json");
   std::ofstream(bad) << R"({"format": "nurbs-volume-model", "version": 1, "patches": [
     {"degrees": [1, 1, 1], "knots": [[0, 0, 1, 1], [0, 0, 1, 1], [0, 1, 0, 1]], "size": [2, 2, 2],
      "control_points": [[0,0,0,1],[1,0,0,1],[0,1,0,1],[1,1,0,1],[0,0,1,1],[1,0,1,1],[0,1,1,1],[1,1,1,1]]}]})";
   const CliResult r = run("info -q " + bad);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("error: " + bad + ": patch 0: knots[2]:"), std::string::npos) << r.out;
-  const std::string pts = testing::TempDir() + "/outside.json";
+  const std::string pts = test::tempPath("outside.json");
   std::ofstream(pts) << R"([{"patch": 0, "uvw": [0.5, 1.5, 0.5]}])";
   const CliResult e = run("eval -q " + test::dataPath("examples/quarter_ring.json") + " --points " +
-                          pts + " -o " + testing::TempDir() + "/x.json");
+                          pts + " -o " + test::tempPath("x.json"));
   EXPECT_EQ(e.code, 2);
   EXPECT_NE(e.out.find("outside the knot range [0, 1]"), std::string::npos) << e.out;
   EXPECT_NE(e.out.find("[0].uvw[1]"), std::string::npos) << e.out;

@@ -101,7 +101,7 @@ TEST(MfemMesh, QuarterRingMeshAndGridFunctionEqualTheJsonExample) {
 }
 
 TEST(MfemMesh, GridFunctionOfTheWrongSizeIsAClearError) {
-  const std::string gf = testing::TempDir() + "/short.gf";
+  const std::string gf = test::tempPath("short.gf");
   {
     std::ofstream f(gf);
     f << "FiniteElementSpace\nFiniteElementCollection: NURBS2\nVDim: 1\nOrdering: 0\n\n1\n2\n3\n";

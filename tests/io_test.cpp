@@ -27,12 +27,12 @@ TEST(JsonModel, WriteReadRoundTripIsExact) {
     SCOPED_TRACE(g);
     NurbsModel m = generateModel(g, nlohmann::json::object());
     addCoordinateAttributes(m);
-    const std::string path = testing::TempDir() + "/roundtrip_" + g + ".json";
+    const std::string path = test::tempPath("roundtrip_") + g + ".json";
     std::ofstream(path) << writeJsonModel(m);
     expectSameModel(m, loadModel(path));
   }
   const NurbsModel q = loadModel(test::dataPath("examples/quarter_ring.json"));
-  const std::string path = testing::TempDir() + "/roundtrip_quarter_ring.json";
+  const std::string path = test::tempPath("roundtrip_quarter_ring.json");
   std::ofstream(path) << writeJsonModel(q);
   expectSameModel(q, loadModel(path));
 }

@@ -51,7 +51,7 @@ TEST(Scenes, GeneratorsMatchThePapersSizes) {
 }
 
 TEST(Scenes, BadSceneFilesGiveClearErrors) {
-  const std::string path = testing::TempDir() + "/bad_scene.json";
+  const std::string path = test::tempPath("bad_scene.json");
   auto expectError = [&](const std::string& content, const std::string& field) {
     std::ofstream(path) << content;
     try {

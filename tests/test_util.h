@@ -1,6 +1,8 @@
 // Shared helpers of the test suite: paths to the reference data and the scenes.
 #pragma once
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -24,6 +26,11 @@ inline std::string dataPath(const std::string& rel) {
   const std::string p = dataDir() + "/" + rel;
   if (!std::filesystem::exists(p)) ADD_FAILURE() << "reference data file missing: " << p;
   return p;
+}
+
+// A temporary file name unique to this test process (ctest runs tests in parallel).
+inline std::string tempPath(const std::string& name) {
+  return testing::TempDir() + "/igacast_" + std::to_string(::getpid()) + "_" + name;
 }
 
 inline std::string sourcePath(const std::string& rel) {

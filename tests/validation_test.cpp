@@ -31,7 +31,7 @@ json validModel() {
 }
 
 std::string writeTemp(const std::string& name, const std::string& content) {
-  const std::string path = testing::TempDir() + "/" + name;
+  const std::string path = test::tempPath("") + name;
   std::ofstream(path) << content;
   return path;
 }
