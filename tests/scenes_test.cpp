@@ -50,6 +50,29 @@ TEST(Scenes, GeneratorsMatchThePapersSizes) {
   EXPECT_EQ(turbine.generatorParams.value("cells", 0), 705600);
 }
 
+// thin: g = (x - x0)^2 exactly, so g = iso is the pair of planes x = x0 +- sqrt(iso).
+// Along the default view's rays through the slab they are less than a pixel apart.
+TEST(Scenes, ThinFeatureIsBelowOnePixelInTheDefaultView) {
+  const Scene s = loadScene(test::sourcePath("scenes/thin.json"));
+  const double x0 = s.generatorParams.value("x0", 0.0);
+  ASSERT_EQ(s.iso.size(), 1u);
+  const double half = std::sqrt(s.iso[0].value);
+  const CameraFrame k = cameraFrame(*s.view(s.defaultView));
+  int rays = 0;
+  for (int row = 0; row < k.height; row += 37)
+    for (int col = 0; col < k.width; col += 37) {
+      const glm::dvec3 d = rayDirection(k, row, col);
+      const double t0 = (x0 - half - k.eye.x) / d.x, t1 = (x0 + half - k.eye.x) / d.x;
+      const glm::dvec3 p = k.eye + d * t0;
+      if (p.y < 0 || p.y > 3 || p.z < 0 || p.z > 1) continue;  // misses the slab there
+      const double pixel = pixelFootprint(k, std::min(t0, t1));
+      EXPECT_LT(std::abs(t1 - t0), 0.6 * pixel) << "pixel " << row << "," << col;
+      EXPECT_GT(std::abs(t1 - t0), 0.1 * pixel);
+      ++rays;
+    }
+  EXPECT_GT(rays, 20);
+}
+
 TEST(Scenes, BadSceneFilesGiveClearErrors) {
   const std::string path = test::tempPath("bad_scene.json");
   auto expectError = [&](const std::string& content, const std::string& field) {
