@@ -29,3 +29,4 @@ target_link_libraries(igacast_model
   PRIVATE igacast_hull nlohmann_json::nlohmann_json igacast_warnings)
 
 add_subdirectory(render)
+add_subdirectory(truth)

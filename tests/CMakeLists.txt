@@ -11,8 +11,10 @@ add_executable(igacast_tests
   io_test.cpp
   scenes_test.cpp
   cli_test.cpp
+  truth_test.cpp
+  render_test.cpp
 )
-target_link_libraries(igacast_tests PRIVATE igacast_model igacast_scenes GTest::gtest_main
+target_link_libraries(igacast_tests PRIVATE igacast_model igacast_scenes igacast_truth igacast_render GTest::gtest_main
                       nlohmann_json::nlohmann_json igacast_warnings)
 target_compile_definitions(igacast_tests PRIVATE
   IGACAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

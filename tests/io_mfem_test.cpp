@@ -6,6 +6,7 @@
 
 #include "kernel/evaluate.h"
 #include "model/error.h"
+#include "model/faces.h"
 #include "model/io/model_io.h"
 #include "model/model.h"
 #include "test_util.h"
@@ -49,15 +50,24 @@ TEST(MfemMesh, MatchesPyMfemReferencePoints) {
 // ids ascend in opposite directions, so MFEM 4.10 (and we, matching it above) place
 // the knot breaks of two neighbouring patches at mirrored positions: the patch
 // surfaces coincide, the cell faces do not. That is a non-conforming interface, which
-// must be found and reported, not joined and not left as outer boundary.
+// must be found and reported (faces wholly on the other side become inner transitions,
+// faces only partly covered stay outer), never silently joined.
 TEST(MfemMesh, MirroredKnotInterfacesAreReportedAsNonConforming) {
   for (const char* name : {"c200.mesh", "c204.mesh", "s01.mesh"}) {
     SCOPED_TRACE(name);
     const Model m = preprocess(loadModel(meshPath(name)));
-    EXPECT_GT(m.faces.nonConforming, 0u);
-    ASSERT_EQ(m.warnings.size(), 1u);
-    EXPECT_NE(m.warnings[0].find(name), std::string::npos) << m.warnings[0];
-    EXPECT_NE(m.warnings[0].find("non-conforming interface"), std::string::npos) << m.warnings[0];
+    size_t flagged = 0;
+    for (uint8_t f : m.faces.flags)
+      flagged += (f & (kFaceNonConforming | kFacePartialContact)) != 0;
+    EXPECT_GT(flagged, 0u);
+    ASSERT_GE(m.warnings.size(), 1u);
+    bool reported = false;
+    for (const std::string& w : m.warnings) {
+      EXPECT_NE(w.find(name), std::string::npos) << w;
+      reported = reported || w.find("non-conforming interface") != std::string::npos ||
+                 w.find("partly in contact") != std::string::npos;
+    }
+    EXPECT_TRUE(reported);
   }
 }
 

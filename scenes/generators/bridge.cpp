@@ -100,13 +100,17 @@ NurbsModel bridge(const nlohmann::json& p) {
     return 0.08 * sag(x) * std::clamp(x.z / kDeckTop, 0.0, 1.0) * (1.0 + 0.05 * x.y / 6.0);
   };
   const auto strain = [&](const glm::dvec3& x) {
-    // Bending of the deck about its mid-plane, compression growing down the piers and
-    // columns, a transverse twist near the lane load.
-    const double bending = 1.2e-3 * std::cos(M_PI * x.x / 60.0) * (x.z - 21.0);
-    const double compression = -0.9e-3 * std::clamp((kDeckBottom - x.z) / kDeckBottom, 0.0, 1.0) *
-                               (1.0 + 0.3 * std::sin(0.8 * x.x));
+    // Bending of the deck about its mid-plane, compression down the piers and columns
+    // (growing towards the ground, with a wave along the span), a transverse twist near
+    // the lane load.
+    const double s = std::clamp((x.z - 19.0) / 1.5, 0.0, 1.0);
+    const double deck = s * s * (3.0 - 2.0 * s);  // smoothstep: 1 in the deck, 0 below
+    const double bending = 1.0e-3 * std::cos(M_PI * x.x / 60.0) * (x.z - 21.0);
+    const double compression =
+        -0.6e-3 * (1.0 + 0.4 * std::clamp((kDeckBottom - x.z) / kDeckBottom, 0.0, 1.0)) *
+        (1.0 + 0.25 * std::sin(0.8 * x.x + 0.5 * x.y));
     const double lane = 0.4e-3 * std::exp(-((x.x - 15.0) * (x.x - 15.0)) / 200.0) * x.y / 6.0;
-    return bending + compression + lane;
+    return deck * bending + (1.0 - deck) * compression + lane;
   };
   const auto stress = [&](const glm::dvec3& x) {
     double conc = 0.0;

@@ -3,7 +3,12 @@
 
 #include <string>
 
+#include <map>
+
+#include <nlohmann/json.hpp>
+
 #include "cli/common.h"
+#include "cli/render_setup.h"
 
 namespace igacast::cli {
 
@@ -19,5 +24,45 @@ struct EvalOptions {
   std::string output;
 };
 int runEval(const EvalOptions& o);
+
+struct RenderOptions {
+  InputOptions input;
+  ViewOptions view;
+  KernelCliOptions kernel;
+  std::string output, png, stats;
+};
+int runRender(const RenderOptions& o);
+
+struct TruthOptions {
+  InputOptions input;
+  ViewOptions view;
+  double stepPx = 0.2;
+  int threads = 0;
+  std::string output, png;
+};
+int runTruth(const TruthOptions& o);
+
+struct DiffOptions {
+  std::string a, b, json;
+  int silhouettePx = 1;
+  int list = 0;
+  double maxKindMismatch = -1, maxInteriorMismatch = -1, maxDepthPx = -1, maxDepthP99Px = -1;
+  bool failOnNan = false;
+};
+int runDiff(const DiffOptions& o);
+
+struct TraceOptions {
+  InputOptions input;
+  ViewOptions view;
+  KernelCliOptions kernel;
+  std::string pixel;
+};
+int runTrace(const TraceOptions& o);
+std::string formatTraceRecord(const TraceRecord& r);
+
+// Shared by render, truth and bench: the resolved options as JSON, EXR header info.
+nlohmann::json optionsJson(const ResolvedView& v, const KernelCliOptions& k);
+std::map<std::string, std::string> exrInfo(const Input& in, const ResolvedView& v,
+                                           const KernelCliOptions& k, const std::string& kind);
 
 }  // namespace igacast::cli

@@ -9,6 +9,9 @@
 
 namespace {
 
+using igacast::cli::addKernelOptions;
+using igacast::cli::addViewOptions;
+
 void addInput(CLI::App* sub, igacast::cli::InputOptions& in, const char* what) {
   sub->add_option("input", in.path, what)->required()->check(CLI::ExistingFile);
   sub->add_option("--attribute-file", in.attributeFiles,
@@ -37,10 +40,61 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   cEval->add_option("-o,--output", eval.output, "output JSON file")->required();
 
+  igacast::cli::RenderOptions render;
+  CLI::App* cRender = app.add_subcommand("render", "ray cast the isosurface(s) and boundary");
+  addInput(cRender, render.input, "SCENE or MODEL file");
+  addViewOptions(cRender, render.view);
+  addKernelOptions(cRender, render.kernel);
+  cRender->add_option("-o,--output", render.output, "output EXR")->required();
+  cRender->add_option("--png", render.png, "PNG preview");
+  cRender->add_option("--stats", render.stats, "stats JSON");
+
+  igacast::cli::TruthOptions truth;
+  CLI::App* cTruth =
+      app.add_subcommand("truth", "brute-force reference render (slow, small images)");
+  addInput(cTruth, truth.input, "SCENE or MODEL file");
+  addViewOptions(cTruth, truth.view);
+  cTruth->add_option("--step-px", truth.stepPx, "sample spacing in pixel footprints (default 0.2)")
+      ->check(CLI::PositiveNumber);
+  cTruth->add_option("--threads", truth.threads, "worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cTruth->add_option("-o,--output", truth.output, "output EXR")->required();
+  cTruth->add_option("--png", truth.png, "PNG preview");
+
+  igacast::cli::DiffOptions diff;
+  CLI::App* cDiff = app.add_subcommand("diff", "per-channel error of a against the reference b");
+  cDiff->add_option("a", diff.a, "image under test (EXR)")->required()->check(CLI::ExistingFile);
+  cDiff->add_option("b", diff.b, "reference image (EXR)")->required()->check(CLI::ExistingFile);
+  cDiff->add_option("--silhouette-px", diff.silhouettePx,
+                    "a kind mismatch this close to a kind change counts as silhouette (default 1)");
+  cDiff->add_option("--max-kind-mismatch", diff.maxKindMismatch,
+                    "exit 1 if more than this fraction of pixels differ in kind");
+  cDiff->add_option("--max-interior-mismatch", diff.maxInteriorMismatch,
+                    "exit 1 if more pixels than this differ in kind away from silhouettes");
+  cDiff->add_option("--max-depth-px", diff.maxDepthPx,
+                    "exit 1 if a depth error away from silhouettes exceeds this many footprints");
+  cDiff->add_option("--max-depth-p99-px", diff.maxDepthP99Px,
+                    "exit 1 if the 99th percentile depth error exceeds this many footprints");
+  cDiff->add_option("--list", diff.list, "print the first N pixels whose kind differs");
+  cDiff->add_flag("--fail-on-nan", diff.failOnNan, "exit 1 if a has NaN anywhere");
+  cDiff->add_option("--json", diff.json, "write the report as JSON");
+
+  igacast::cli::TraceOptions trace;
+  CLI::App* cTrace =
+      app.add_subcommand("trace", "one ray, single thread, every kernel step printed");
+  addInput(cTrace, trace.input, "SCENE or MODEL file");
+  addViewOptions(cTrace, trace.view);
+  addKernelOptions(cTrace, trace.kernel);
+  cTrace->add_option("--pixel", trace.pixel, "COL,ROW (row 0 at the top)")->required();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (cInfo->parsed()) return igacast::cli::runInfo(info);
     if (cEval->parsed()) return igacast::cli::runEval(eval);
+    if (cRender->parsed()) return igacast::cli::runRender(render);
+    if (cTruth->parsed()) return igacast::cli::runTruth(truth);
+    if (cDiff->parsed()) return igacast::cli::runDiff(diff);
+    if (cTrace->parsed()) return igacast::cli::runTrace(trace);
   } catch (const igacast::ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return igacast::cli::kExitBadInput;

@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "kernel/evaluate.h"
 #include "model/knot_insertion.h"
 
 namespace igacast {
@@ -78,6 +79,7 @@ void extractCells(const NurbsModel& model, CellSet& cells, std::vector<PatchCell
   cells.offset.resize(nc);
   cells.stride.resize(nc);
   cells.size.resize(nc);
+  cells.orientation.resize(nc);
   cells.lo.resize(nc);
   cells.hi.resize(nc);
   cells.ctrl.resize(4 * npts);
@@ -156,6 +158,10 @@ void extractCells(const NurbsModel& model, CellSet& cells, std::vector<PatchCell
     cells.lo[c] = lo;
     cells.hi[c] = hi;
     cells.size[c] = glm::length(hi - lo);
+    // Whether the parameters are a right- or left-handed frame inside the cell (the
+    // kernel tells entering from leaving a face by it, 6.4).
+    const double det = glm::determinant(evaluateCell(cells.view(c), glm::dvec3(0.5)).J);
+    cells.orientation[c] = det < 0.0 ? -1 : 1;
   });
 }
 

@@ -29,6 +29,7 @@ struct CellSet {
   std::vector<BigVector<double>> attr;          // per attribute: plain control value per point
   std::vector<std::vector<glm::dvec2>> bounds;  // per attribute, per cell: (min, max)
   std::vector<double> size;                     // S: diagonal of the control-net bounding box
+  std::vector<int8_t> orientation;              // sign of det J at the cell's centre
   std::vector<glm::dvec3> lo, hi;               // control-net bounding box
 
   size_t count() const { return patch.size(); }

@@ -47,16 +47,16 @@ void basisFunctionsWithDerivative(const std::vector<double>& U, int p, int s, do
   }
 }
 
-PatchSample evaluatePatch(const NurbsPatch& patch, const glm::dvec3& uvw) {
+PatchPoint evaluatePatchPoint(const NurbsPatch& patch, const glm::dvec3& uvw, int attribute) {
   int span[3];
   double N[3][kMaxOrder], dN[3][kMaxOrder];
   for (int d = 0; d < 3; ++d) {
     span[d] = findSpan(patch.knots[d], patch.degree[d], patch.size[d], uvw[d]);
     basisFunctionsWithDerivative(patch.knots[d], patch.degree[d], span[d], uvw[d], N[d], dN[d]);
   }
-  const size_t na = patch.attributes.size();
+  const std::vector<double>* attr = attribute >= 0 ? &patch.attributes[attribute] : nullptr;
   glm::dvec4 H[4] = {glm::dvec4(0.0), glm::dvec4(0.0), glm::dvec4(0.0), glm::dvec4(0.0)};
-  std::vector<glm::dvec4> A(na, glm::dvec4(0.0));  // (A, A_u, A_v, A_w)
+  glm::dvec4 A(0.0);  // (A, A_u, A_v, A_w) of the homogeneous attribute w a
   for (int k = 0; k <= patch.degree[2]; ++k) {
     for (int j = 0; j <= patch.degree[1]; ++j) {
       for (int i = 0; i <= patch.degree[0]; ++i) {
@@ -64,30 +64,33 @@ PatchSample evaluatePatch(const NurbsPatch& patch, const glm::dvec3& uvw) {
                                   span[2] - patch.degree[2] + k);
         const glm::dvec4& c = patch.control[I];
         const glm::dvec4 h(c.x * c.w, c.y * c.w, c.z * c.w, c.w);
-        const double b = N[0][i] * N[1][j] * N[2][k];
-        const double bu = dN[0][i] * N[1][j] * N[2][k];
-        const double bv = N[0][i] * dN[1][j] * N[2][k];
-        const double bw = N[0][i] * N[1][j] * dN[2][k];
-        H[0] += b * h;
-        H[1] += bu * h;
-        H[2] += bv * h;
-        H[3] += bw * h;
-        for (size_t a = 0; a < na; ++a) {
-          const double wa = c.w * patch.attributes[a][I];
-          A[a] += glm::dvec4(b, bu, bv, bw) * wa;
-        }
+        const glm::dvec4 b(N[0][i] * N[1][j] * N[2][k], dN[0][i] * N[1][j] * N[2][k],
+                           N[0][i] * dN[1][j] * N[2][k], N[0][i] * N[1][j] * dN[2][k]);
+        for (int q = 0; q < 4; ++q) H[q] += b[q] * h;
+        if (attr) A += b * (c.w * (*attr)[I]);
       }
     }
   }
-  PatchSample r;
+  PatchPoint r;
   const double W = H[0].w;
   r.x = glm::dvec3(H[0]) / W;
   for (int c = 0; c < 3; ++c) r.J[c] = (glm::dvec3(H[c + 1]) - r.x * H[c + 1].w) / W;
-  r.a.resize(na);
-  r.da.resize(na);
-  for (size_t a = 0; a < na; ++a) {
-    r.a[a] = A[a][0] / W;
-    for (int c = 0; c < 3; ++c) r.da[a][c] = (A[a][c + 1] - r.a[a] * H[c + 1].w) / W;
+  if (attr) {
+    r.a = A[0] / W;
+    for (int c = 0; c < 3; ++c) r.da[c] = (A[c + 1] - r.a * H[c + 1].w) / W;
+  }
+  return r;
+}
+
+PatchSample evaluatePatch(const NurbsPatch& patch, const glm::dvec3& uvw) {
+  const PatchPoint g = evaluatePatchPoint(patch, uvw, -1);
+  PatchSample r;
+  r.x = g.x;
+  r.J = g.J;
+  for (size_t a = 0; a < patch.attributes.size(); ++a) {
+    const PatchPoint p = evaluatePatchPoint(patch, uvw, static_cast<int>(a));
+    r.a.push_back(p.a);
+    r.da.push_back(p.da);
   }
   return r;
 }

@@ -1,5 +1,6 @@
 // Direct evaluation of a NURBS patch from its knot vectors (de Boor / Cox recursion),
-// independent of the Bezier extraction: the reference that cells are tested against.
+// independent of the Bezier extraction: the reference that cells are tested against
+// and what the brute-force truth renderer evaluates.
 #pragma once
 
 #include <vector>
@@ -18,13 +19,23 @@ int findSpan(const std::vector<double>& U, int degree, int size, double u);
 void basisFunctionsWithDerivative(const std::vector<double>& U, int degree, int span, double u,
                                   double* N, double* dN);
 
+// Point, Jacobian (J[c] = d x / d u_c, column c) and one attribute with its parameter
+// gradient (attribute < 0: none). No allocation.
+struct PatchPoint {
+  glm::dvec3 x{0.0};
+  glm::dmat3 J{0.0};
+  double a = 0.0;
+  glm::dvec3 da{0.0};
+};
+PatchPoint evaluatePatchPoint(const NurbsPatch& patch, const glm::dvec3& uvw, int attribute);
+
+// Every attribute at once (tests, generators).
 struct PatchSample {
   glm::dvec3 x{0.0};
-  glm::dmat3 J{0.0};  // J[c] = d x / d u_c (column c)
+  glm::dmat3 J{0.0};
   std::vector<double> a;
-  std::vector<glm::dvec3> da;  // d a / d u_c
+  std::vector<glm::dvec3> da;
 };
-
 PatchSample evaluatePatch(const NurbsPatch& patch, const glm::dvec3& uvw);
 
 }  // namespace igacast

@@ -315,15 +315,19 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
         for (int64_t y = a.y; y <= b.y; ++y)
           for (int64_t x = a.x; x <= b.x; ++x) boxes[{x, y, z}].push_back(static_cast<uint32_t>(r));
     }
-    // Probe 3x3 interior points of each face: on a non-conforming interface every face
-    // has a probe on some face of the other side (points on edges count).
-    std::vector<uint8_t> overlaps(rest.size(), 0);
+    // Probe 5x5 points of each face (the outer ones close to its edges) against the
+    // faces of other cells. On a non-conforming interface every probe lies on some face
+    // of the other side (points on edges count): the face is an inner transition. A face
+    // only partly covered (a column standing on a beam) stays outer: its uncovered part
+    // is boundary.
+    std::vector<uint8_t> covered(rest.size(), 0);
     tbb::parallel_for(size_t(0), rest.size(), [&](size_t r) {
       const uint32_t id = cand[rest[r]];
       const uint32_t cell = id / kFacesPerCell;
       const int f = id % kFacesPerCell;
-      for (int q = 0; q < 9 && !overlaps[r]; ++q) {
-        const glm::dvec2 s(0.25 + 0.25 * (q % 3), 0.25 + 0.25 * (q / 3));
+      const double at[5] = {0.02, 0.25, 0.5, 0.75, 0.98};
+      for (int q = 0; q < 25; ++q) {
+        const glm::dvec2 s(at[q % 5], at[q / 5]);
         const glm::dvec3 x = evaluateCell(cells.view(cell), faceToCell(f, s)).x;
         const auto it = boxes.find(keyOf(x, cellSize));
         if (it == boxes.end()) continue;
@@ -335,27 +339,47 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
           const double d = projectOnFace(cells, oid / kFacesPerCell, oid % kFacesPerCell, x, st);
           const double e = 1e-6;
           if (d <= 10.0 * tol && st.x >= -e && st.x <= 1 + e && st.y >= -e && st.y <= 1 + e) {
-            overlaps[r] = 1;
+            ++covered[r];
             break;
           }
         }
       }
     });
-    std::map<int, int> pairs;  // patch -> faces on a non-conforming interface
+    std::map<int, int> pairs;    // patch -> faces on a non-conforming interface
+    std::map<int, int> partial;  // patch -> faces partly in contact with another patch
     for (size_t r = 0; r < rest.size(); ++r) {
-      if (!overlaps[r]) continue;
+      if (!covered[r]) continue;
       const uint32_t id = cand[rest[r]];
-      faces.kind[id] = FaceKind::Inner;
-      faces.flags[id] |= kFaceNonConforming;
-      ++pairs[static_cast<int>(cells.patch[id / kFacesPerCell])];
+      const int patch = static_cast<int>(cells.patch[id / kFacesPerCell]);
+      if (covered[r] == 25) {
+        faces.kind[id] = FaceKind::Inner;
+        faces.flags[id] |= kFaceNonConforming;
+        ++pairs[patch];
+      } else {
+        faces.flags[id] |= kFacePartialContact;
+        ++partial[patch];
+      }
     }
-    if (!pairs.empty()) {
+    auto listOf = [](const std::map<int, int>& m, size_t& total) {
       std::string list;
-      size_t total = 0;
-      for (const auto& [patch, n] : pairs) {
+      total = 0;
+      for (const auto& [patch, n] : m) {
         list += fmt::format("{}{} ({} faces)", list.empty() ? "" : ", ", patch, n);
         total += n;
       }
+      return list;
+    };
+    if (!partial.empty()) {
+      size_t total = 0;
+      const std::string list = listOf(partial, total);
+      (model.contactsByDesign ? notes : warnings)
+          .push_back(fmt::format("{}: {} patch-boundary faces are partly in contact with faces of "
+                                 "another patch (patches {}); they stay outer boundary",
+                                 model.source, total, list));
+    }
+    if (!pairs.empty()) {
+      size_t total = 0;
+      const std::string list = listOf(pairs, total);
       (model.contactsByDesign ? notes : warnings)
           .push_back(fmt::format(
               "{}: non-conforming interface: {} patch-boundary faces overlap faces of another "

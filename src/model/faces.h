@@ -19,7 +19,8 @@ enum class FaceKind : uint8_t {
   Degenerate = 2,  // collapsed to an edge or a point: excluded from rendering
 };
 
-inline constexpr uint8_t kFaceNonConforming = 1;  // inner, but meets a non-matching face
+inline constexpr uint8_t kFaceNonConforming = 1;   // inner, but meets a non-matching face
+inline constexpr uint8_t kFacePartialContact = 2;  // outer, partly touching another patch
 
 // Face id = 6 * cell + local face (kernel/face.h). Inner faces that match another
 // face have twin = that face id; its parameters map to ours by twinOrientation

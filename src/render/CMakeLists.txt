@@ -1,5 +1,22 @@
+find_package(OpenEXR 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+
 add_library(igacast_render STATIC
   camera.cpp
   progress.cpp
+  framebuffer.cpp
+  image_io.cpp
+  renderer.cpp
+  stats.cpp
+  compare.cpp
+  ${PROJECT_SOURCE_DIR}/accel/factory.cpp
+  ${PROJECT_SOURCE_DIR}/accel/lists/fragment_lists.cpp
+  ${PROJECT_SOURCE_DIR}/accel/lists/raster.cpp
+  ${PROJECT_SOURCE_DIR}/accel/lists/intervals.cpp
+  ${PROJECT_SOURCE_DIR}/accel/lists/lists.cpp
 )
-target_link_libraries(igacast_render PUBLIC igacast_kernel fmt::fmt PRIVATE igacast_warnings)
+target_include_directories(igacast_render PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(igacast_render
+  PUBLIC igacast_kernel igacast_model fmt::fmt TBB::tbb
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE OpenEXR::OpenEXR ZLIB::ZLIB igacast_warnings)

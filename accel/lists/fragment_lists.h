@@ -1,0 +1,75 @@
+// Per-pixel fragment lists stored as in paper section 7: one buffer of pages of
+// `pageSize` fragments; a pixel's list is a chain of pages (newest first); pages are
+// handed out by an allocation grid of gx x gy atomic counters, pixel (x, y) asking
+// counter (x mod gx, y mod gy), counter c owning pages c, c + G, c + 2G, ... (G = gx
+// gy): concurrent requests rarely meet on one counter, at the price of unused pages
+// between the counters' high-water marks (Fig. 8), which memoryExtent() measures.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace igacast {
+
+// 16 bytes, as in the paper: depth, surface with front/back/flat flags, face
+// parameters of the hull point.
+struct Fragment {
+  float t;
+  uint32_t surfaceAndFlags;
+  float s, u;
+
+  static constexpr uint32_t kBack = 1u << 31;
+  static constexpr uint32_t kFlat = 1u << 30;
+  uint32_t surface() const { return surfaceAndFlags & ~(kBack | kFlat); }
+  bool back() const { return (surfaceAndFlags & kBack) != 0; }
+  bool flat() const { return (surfaceAndFlags & kFlat) != 0; }
+};
+static_assert(sizeof(Fragment) == 16);
+
+class FragmentLists {
+ public:
+  FragmentLists(int width, int height, int pageSize, int gridX, int gridY, size_t budgetBytes);
+
+  // Empties every list and every counter (a new wave).
+  void reset();
+  // Appends to pixel (row, col); false if its counter has no page left (overflow).
+  // Safe for concurrent calls on different pixels.
+  bool append(int row, int col, const Fragment& f);
+
+  template <class F>
+  void forEach(int row, int col, F&& f) const {
+    const size_t p = static_cast<size_t>(row) * width_ + col;
+    uint32_t page = head_[p];
+    uint32_t n = headCount_[p];
+    while (page != kNone) {
+      const Fragment* base = &pool_[static_cast<size_t>(page) * pageSize_];
+      for (uint32_t i = 0; i < n; ++i) f(base[i]);
+      page = next_[page];
+      n = pageSize_;
+    }
+  }
+  uint32_t count(int row, int col) const;
+
+  size_t capacityBytes() const { return poolSize_ * sizeof(Fragment); }
+  // Bytes of the buffer up to the highest page any counter handed out: what a GPU
+  // would have to reserve for this frame.
+  size_t memoryExtent() const;
+  size_t pagesUsed() const;
+  int pageSize() const { return pageSize_; }
+  int counterCount() const { return gx_ * gy_; }
+
+ private:
+  static constexpr uint32_t kNone = 0xffffffffu;
+  int width_, height_, pageSize_, gx_, gy_;
+  size_t pagesPerCounter_;
+  std::vector<uint32_t> head_, headCount_;  // per pixel: newest page, fragments in it
+  // The budget, allocated but not initialised: pages are touched only when used.
+  size_t poolSize_;
+  std::unique_ptr<Fragment[]> pool_;
+  std::unique_ptr<uint32_t[]> next_;  // per page: the pixel's previous page
+  std::unique_ptr<std::atomic<uint32_t>[]> counters_;
+};
+
+}  // namespace igacast

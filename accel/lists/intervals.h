@@ -1,0 +1,27 @@
+// The sort pass of the lists front end (paper 6.2): a pixel's fragments become
+// intervals (front and back fragment of one hull), sorted by entry depth.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "accel/lists/fragment_lists.h"
+#include "kernel/scene.h"
+
+namespace igacast {
+
+enum class SortMethod { Insertion, Std, Bubble };
+SortMethod sortMethod(const std::string& name);  // throws std::invalid_argument
+
+// Pairs fragments of one hull into an interval: the nearest front fragment and the
+// farthest back one. A hull seen edge-on may give only a front fragment (interval of
+// zero length at it), one cut by the near plane only a back one (the interval starts
+// at tNear); a flat hull (a polygon) gives [t, t].
+// `scratch` is the caller's per-thread buffer; intervals are appended to `out`.
+void fragmentsToIntervals(std::vector<Fragment>& scratch, float tNear, SortMethod sort,
+                          std::vector<Interval>& out);
+
+// Sorts by entry depth, ties by surface (deterministic).
+void sortIntervals(Interval* iv, size_t n, SortMethod method);
+
+}  // namespace igacast

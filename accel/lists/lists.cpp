@@ -1,0 +1,191 @@
+#include "accel/lists/lists.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include "accel/lists/fragment_lists.h"
+#include "accel/lists/intervals.h"
+#include "accel/lists/raster.h"
+
+namespace igacast {
+
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Tile {
+  int row0, row1, col0, col1;
+  std::vector<uint32_t> hulls;  // indices into HullProjection::hulls()
+  // After the sort pass: the intervals of each pixel (row-major inside the tile).
+  std::vector<Interval> intervals;
+  std::vector<uint32_t> begin;
+};
+
+}  // namespace
+
+void ListsFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (setup.options.cull) {
+    // 6.1.1: outer surfaces, and the surfaces of cells whose attribute bounds hold an
+    // isovalue (found through the attribute bins).
+    surfaces_ = neededSurfaces(model, setup.attribute, setup.isovalues, setup.boundary);
+  } else {
+    surfaces_.resize(model.faces.surfaces.size());
+    for (size_t s = 0; s < surfaces_.size(); ++s) surfaces_[s] = static_cast<uint32_t>(s);
+  }
+  const double hullMs = ensureHulls(model, surfaces_);
+  report.buildMs += msSince(t0);
+  report.counters["surfaces_rendered"] = static_cast<double>(surfaces_.size());
+  report.counters["surfaces_culled"] =
+      static_cast<double>(model.faces.surfaces.size() - surfaces_.size());
+  report.counters["hull_ms"] = hullMs;
+}
+
+void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
+                           FrontEndReport& report) {
+  const Model& m = *setup.model;
+  const CameraFrame& cam = setup.camera;
+  const FrontEndOptions& opt = setup.options;
+  const SortMethod sort = sortMethod(opt.sort);
+  const PixelWindow& win = setup.window;
+  const double zNear = 1e-6 * std::max(m.size, glm::length(cam.eye - 0.5 * (m.lo + m.hi)));
+
+  // Generate, part 1: the hulls in screen space, binned to tiles.
+  auto t0 = std::chrono::steady_clock::now();
+  HullProjection proj;
+  proj.project(m, cam, surfaces_, zNear);
+  const int ts = std::max(1, opt.tileSize);
+  std::vector<Tile> tiles;
+  const int tilesY = (win.row1 - win.row0 + ts - 1) / ts,
+            tilesX = (win.col1 - win.col0 + ts - 1) / ts;
+  for (int ty = 0; ty < tilesY; ++ty)
+    for (int tx = 0; tx < tilesX; ++tx) {
+      Tile t;
+      t.row0 = win.row0 + ty * ts;
+      t.row1 = std::min(win.row1, t.row0 + ts);
+      t.col0 = win.col0 + tx * ts;
+      t.col1 = std::min(win.col1, t.col0 + ts);
+      tiles.push_back(std::move(t));
+    }
+  const auto& hulls = proj.hulls();
+  for (size_t h = 0; h < hulls.size(); ++h) {
+    const ScreenHull& sh = hulls[h];
+    if (!(sh.x1 >= sh.x0)) continue;
+    // Pixel centres c + 0.5 in [x0, x1].
+    const int c0 = std::max(win.col0, static_cast<int>(std::ceil(sh.x0 - 0.5)));
+    const int c1 = std::min(win.col1 - 1, static_cast<int>(std::floor(sh.x1 - 0.5)));
+    const int r0 = std::max(win.row0, static_cast<int>(std::ceil(sh.y0 - 0.5)));
+    const int r1 = std::min(win.row1 - 1, static_cast<int>(std::floor(sh.y1 - 0.5)));
+    if (c0 > c1 || r0 > r1) continue;
+    for (int ty = (r0 - win.row0) / ts; ty <= (r1 - win.row0) / ts; ++ty)
+      for (int tx = (c0 - win.col0) / ts; tx <= (c1 - win.col0) / ts; ++tx)
+        tiles[static_cast<size_t>(ty) * tilesX + tx].hulls.push_back(static_cast<uint32_t>(h));
+  }
+  FragmentLists lists(cam.width, cam.height, opt.pageSize, opt.allocGrid, opt.allocGrid,
+                      static_cast<size_t>(opt.listBudgetMb * 1024.0 * 1024.0));
+  report.generateMs += msSince(t0);
+
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < tiles.size(); ++i)
+    if (!tiles[i].hulls.empty()) pending.push_back(i);
+  double fragments = 0, intervals = 0, overflowTiles = 0, waves = 0, maxExtent = 0, maxPerPixel = 0;
+  std::atomic<size_t> tilesCast{0};
+  const size_t tilesToCast = pending.size();
+  while (!pending.empty()) {
+    ++waves;
+    // Generate, part 2: rasterize. A tile that runs out of pages is redone later.
+    t0 = std::chrono::steady_clock::now();
+    lists.reset();
+    std::vector<uint8_t> failed(pending.size(), 0);
+    std::vector<uint64_t> tileFragments(pending.size(), 0);
+    tbb::parallel_for(size_t(0), pending.size(), [&](size_t k) {
+      Tile& t = tiles[pending[k]];
+      for (uint32_t h : t.hulls)
+        if (!rasterizeHull(m, proj, hulls[h], t.row0, t.row1, t.col0, t.col1, lists,
+                           tileFragments[k])) {
+          failed[k] = 1;
+          break;
+        }
+    });
+    std::vector<size_t> ok, again;
+    for (size_t k = 0; k < pending.size(); ++k) {
+      (failed[k] ? again : ok).push_back(pending[k]);
+      if (!failed[k]) fragments += static_cast<double>(tileFragments[k]);
+    }
+    maxExtent = std::max(maxExtent, static_cast<double>(lists.memoryExtent()));
+    report.generateMs += msSince(t0);
+    if (ok.empty())
+      throw std::runtime_error(fmt::format(
+          "lists: the fragments of one tile exceed the list budget ({} MB, {} fragments per "
+          "counter); raise --list-budget-mb",
+          opt.listBudgetMb, lists.capacityBytes() / sizeof(Fragment) / lists.counterCount()));
+    overflowTiles += static_cast<double>(again.size());
+
+    // Sort: per pixel, fragments to intervals in depth order.
+    t0 = std::chrono::steady_clock::now();
+    std::vector<double> tileMax(ok.size(), 0.0);
+    tbb::parallel_for(size_t(0), ok.size(), [&](size_t k) {
+      Tile& t = tiles[ok[k]];
+      std::vector<Fragment> scratch;
+      t.intervals.clear();
+      t.begin.assign(1, 0);
+      for (int r = t.row0; r < t.row1; ++r)
+        for (int c = t.col0; c < t.col1; ++c) {
+          scratch.clear();
+          lists.forEach(r, c, [&](const Fragment& f) { scratch.push_back(f); });
+          tileMax[k] = std::max(tileMax[k], static_cast<double>(scratch.size()));
+          if (!scratch.empty())
+            fragmentsToIntervals(scratch, static_cast<float>(zNear), sort, t.intervals);
+          t.begin.push_back(static_cast<uint32_t>(t.intervals.size()));
+        }
+    });
+    for (size_t k = 0; k < ok.size(); ++k) {
+      intervals += static_cast<double>(tiles[ok[k]].intervals.size());
+      maxPerPixel = std::max(maxPerPixel, tileMax[k]);
+    }
+    report.sortMs += msSince(t0);
+
+    // Cast: the kernel walks every pixel's intervals front to back.
+    t0 = std::chrono::steady_clock::now();
+    tbb::parallel_for(size_t(0), ok.size(), [&](size_t k) {
+      Tile& t = tiles[ok[k]];
+      std::unique_ptr<PixelWalker> w = caster.walker();
+      size_t p = 0;
+      for (int r = t.row0; r < t.row1; ++r)
+        for (int c = t.col0; c < t.col1; ++c, ++p) {
+          const uint32_t b = t.begin[p], e = t.begin[p + 1];
+          if (b == e) continue;  // no candidate: the pixel stays a miss
+          w->begin(r, c);
+          for (uint32_t i = b; i < e && !w->done(); ++i) {
+            w->flush(t.intervals[i].tIn);
+            w->add(t.intervals[i]);
+          }
+          w->end();
+        }
+      std::vector<Interval>().swap(t.intervals);
+      if (setup.progress) setup.progress(double(++tilesCast) / double(tilesToCast));
+    });
+    report.castMs += msSince(t0);
+    pending = std::move(again);
+  }
+  report.counters["fragments"] = fragments;
+  report.counters["intervals"] = intervals;
+  report.counters["max_fragments_per_pixel"] = maxPerPixel;
+  report.counters["list_waves"] = waves;
+  report.counters["list_overflow_tiles"] = overflowTiles;
+  report.counters["hulls_projected"] = static_cast<double>(hulls.size());
+  report.memory["list_budget"] = static_cast<double>(lists.capacityBytes());
+  report.memory["list_extent"] = maxExtent;
+  // Fig. 8: unused entries of the buffer extent relative to the fragments stored.
+  if (waves == 1 && fragments > 0)
+    report.counters["list_memory_overhead"] = maxExtent / (fragments * sizeof(Fragment)) - 1.0;
+}
+
+}  // namespace igacast

@@ -1,0 +1,102 @@
+// igacast trace SCENE|MODEL --pixel COL,ROW [options]: one ray, single thread, every
+// step of the kernel printed: the same front end and kernel code path as render.
+#include <cstdio>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "model/error.h"
+
+namespace igacast::cli {
+
+std::string formatTraceRecord(const TraceRecord& r) {
+  const double a = r.a, b = r.b;
+  const int i = r.i, j = r.j;
+  const glm::dvec3& v = r.v;
+  switch (r.event) {
+    case TraceEvent::Interval:
+      return fmt::format("interval     surface {:<8} t [{:.9g}, {:.9g}]  st in ({:.4f}, {:.4f})", i,
+                         a, b, v.x, v.y);
+    case TraceEvent::RootSample:
+      return fmt::format("  root-sample  t {:.9g}  g {:+.3e}  uvw ({:.6f}, {:.6f}, {:.6f}){}", a, b,
+                         v.x, v.y, v.z, j ? "" : "  (inversion failed)");
+    case TraceEvent::IsoSample:
+      return fmt::format("  iso-sample   t {:.9g}  psi-rho {:+.3e}  uvw ({:.6f}, {:.6f}, {:.6f}){}",
+                         a, b, v.x, v.y, v.z, j ? "" : "  (inversion failed)");
+    case TraceEvent::Newton:
+      return fmt::format("    newton     it {:2}  residual {:.3e}  t {:.9g}  st ({:.6f}, {:.6f})",
+                         i, a, b, v.x, v.y);
+    case TraceEvent::FaceRoot:
+      return fmt::format(
+          "  face-root    surface {}  t {:.12g}  st ({:.6f}, {:.6f})  residual {:.2e}", i, a, v.x,
+          v.y, b);
+    case TraceEvent::FaceReject:
+      return fmt::format(
+          "  face-reject  surface {}  t {:.9g}  st ({:.6f}, {:.6f})  residual {:.2e}{}", i, a, v.x,
+          v.y, b, j ? "  (bracket refined)" : "");
+    case TraceEvent::Classify:
+      return fmt::format("classify     t {:.12g}  cell {}  {}", a, i, j ? "entering" : "leaving");
+    case TraceEvent::Segment:
+      return fmt::format("segment      cell {}  t [{:.12g}, {:.12g}]", i, a, b);
+    case TraceEvent::Bisection:
+      return fmt::format("    bisection  [{:.12g}, {:.12g}]  isovalue {}", a, b, j);
+    case TraceEvent::IsoHit:
+      return fmt::format(
+          "iso-hit      t {:.12g}  cell {}  isovalue {}  uvw ({:.6f}, {:.6f}, {:.6f})", a, i, j,
+          v.x, v.y, v.z);
+    case TraceEvent::BoundaryHit:
+      return fmt::format("boundary-hit t {:.12g}  cell {} face {}  alpha {:.3f}", a, i, j, b);
+    case TraceEvent::Anomaly:
+      return fmt::format(
+          "anomaly      cell {}  t {:.12g} (segment from {:.12g}) resolved by adjacency", i, a, b);
+    case TraceEvent::Terminate:
+      return fmt::format("terminate    opacity {:.4f}", a);
+  }
+  return "?";
+}
+
+int runTrace(const TraceOptions& o) {
+  ThreadLimit threads(1);
+  Input in = readInput(o.input);
+  Model m = preprocessWithProgress(std::move(in.nurbs), true);
+  printWarnings(m.warnings);
+  const ResolvedView view = resolveView(in, m, o.view);
+  int col = 0, row = 0;
+  char comma = 0;
+  std::istringstream ss(o.pixel);
+  if (!(ss >> col >> comma >> row) || comma != ',' || !ss.eof())
+    throw ModelError("command line", -1, "--pixel", fmt::format("'{}' is not COL,ROW", o.pixel));
+  if (col < 0 || row < 0 || col >= view.camera.width || row >= view.camera.height)
+    throw ModelError("command line", -1, "--pixel",
+                     fmt::format("{},{} is outside the {}x{} image", col, row, view.camera.width,
+                                 view.camera.height));
+  KernelCliOptions k = o.kernel;
+  const RenderSettings s = makeSettings(view, m, k);
+  const CameraFrame cf = cameraFrame(view.camera);
+  const glm::dvec3 d = rayDirection(cf, row, col);
+  std::printf(
+      "pixel col %d row %d of %dx%d, view %s: ray origin (%.9g, %.9g, %.9g) direction "
+      "(%.9g, %.9g, %.9g), footprint %.4g per unit depth\n",
+      col, row, view.camera.width, view.camera.height, view.viewName.c_str(), cf.eye.x, cf.eye.y,
+      cf.eye.z, d.x, d.y, d.z, 2.0 * cf.tanHalf / cf.height);
+  const RenderOutput out = traceFrame(m, view.camera, s, row, col, [](const TraceRecord& r) {
+    std::printf("%s\n", formatTraceRecord(r).c_str());
+  });
+  const Framebuffer& fb = out.fb;
+  std::printf(
+      "result: kind %g  Z %.12g  Ziso %.12g  RGBA (%.4f %.4f %.4f %.4f)  cell %g  uvw (%.6f %.6f "
+      "%.6f)\n",
+      fb.at(kKind, row, col), fb.at(kZ, row, col), fb.at(kZiso, row, col), fb.at(kR, row, col),
+      fb.at(kG, row, col), fb.at(kB, row, col), fb.at(kA, row, col), fb.at(kCell, row, col),
+      fb.at(kU, row, col), fb.at(kV, row, col), fb.at(kW, row, col));
+  const RayCounters& c = out.counters;
+  std::printf(
+      "counters: intervals %u, point evaluations %u, Newton iterations %u, samples %u, face "
+      "roots %u, bisection steps %u, isosurface hits %u, anomalies %u\n",
+      c.intervals, c.pointEvaluations, c.newtonIterations, c.samples, c.faceRoots, c.bisectionSteps,
+      c.isoHits, c.anomalies);
+  return 0;
+}
+
+}  // namespace igacast::cli

@@ -1,0 +1,251 @@
+// Ray-face intersection (paper section 6.3): Newton on the face from an initial
+// guess, and the two ways of finding the guesses: sampling-based root isolation
+// (rootiso) between the hull's entry and exit, or two starts at the hull's entry and
+// exit (heuristic, at most two hits).
+#pragma once
+
+#include "kernel/face.h"
+#include "kernel/hermite.h"
+#include "kernel/invert.h"
+#include "kernel/ray.h"
+#include "kernel/trace.h"
+
+namespace igacast {
+
+inline constexpr int kMaxFaceHits = 8;
+
+template <class T>
+struct FaceHit {
+  T t;               // depth along the ray
+  Vec2<T> st;        // face parameters
+  Vec3<T> tangents;  // C_s x C_t at the hit (orientation of the face there)
+};
+
+template <class T>
+struct FaceHits {
+  int count = 0;
+  FaceHit<T> hit[kMaxFaceHits];
+};
+
+template <class T>
+struct FaceNewtonResult {
+  FaceHit<T> hit;
+  T residual;
+  bool converged;
+};
+
+// Newton on face f: unknowns (s, t), equations the two planes that contain the ray,
+// f_k = n_k . (C(s, t) - o) (eq. 4 restricted to the face, its own parameter fixed).
+template <class T, class Trace>
+inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, const Ray<T>& ray,
+                                            Vec2<T> st, T eps, int maxIterations,
+                                            RayCounters& counters, Trace& trace) {
+  const int a = faceAxisS(f), b = faceAxisT(f);
+  FaceNewtonResult<T> r;
+  r.converged = false;
+  for (int it = 0;; ++it) {
+    const CellPoint<T> p = evaluateCell(cell, faceToCell(f, st));
+    ++counters.pointEvaluations;
+    const Vec3<T> q = p.x - ray.o;
+    const T f1 = glm::dot(ray.n1, q), f2 = glm::dot(ray.n2, q);
+    r.residual = std::sqrt(f1 * f1 + f2 * f2);
+    r.hit.t = glm::dot(ray.d, q);
+    r.hit.st = st;
+    r.hit.tangents = glm::cross(p.J[a], p.J[b]);
+    if constexpr (Trace::enabled)
+      trace(TraceEvent::Newton, r.residual, r.hit.t, it, 1, Vec3<T>(st, T(0)));
+    if (r.residual <= eps) {
+      r.converged = true;
+      return r;
+    }
+    if (it >= maxIterations) return r;
+    ++counters.newtonIterations;
+    Vec2<T> step;
+    if (!solve2(glm::dot(ray.n1, p.J[a]), glm::dot(ray.n1, p.J[b]), glm::dot(ray.n2, p.J[a]),
+                glm::dot(ray.n2, p.J[b]), f1, f2, step))
+      return r;
+    const T len = glm::length(step);
+    if (len > T(0.5)) step *= T(0.5) / len;
+    st -= step;
+  }
+}
+
+namespace detail {
+
+template <class T>
+inline bool acceptFaceHit(const FaceNewtonResult<T>& r, T tIn, T tOut, T slackT,
+                          const KernelOptions<T>& opt) {
+  const T s = opt.domainSlack;
+  return r.converged && r.hit.st.x >= -s && r.hit.st.x <= T(1) + s && r.hit.st.y >= -s &&
+         r.hit.st.y <= T(1) + s && r.hit.t >= tIn - slackT && r.hit.t <= tOut + slackT;
+}
+
+template <class T, class Trace>
+inline void addFaceHit(FaceHits<T>& hits, const FaceNewtonResult<T>& r, T tIn, T tOut, T slackT,
+                       T dupT, const KernelOptions<T>& opt, RayCounters& counters, Trace& trace,
+                       int surface) {
+  if (!acceptFaceHit(r, tIn, tOut, slackT, opt)) {
+    if constexpr (Trace::enabled)
+      trace(TraceEvent::FaceReject, r.hit.t, r.residual, surface, 0, Vec3<T>(r.hit.st, T(0)));
+    return;
+  }
+  for (int k = 0; k < hits.count; ++k)
+    if (std::abs(hits.hit[k].t - r.hit.t) <= dupT &&
+        glm::length(hits.hit[k].st - r.hit.st) <= T(1e-4))
+      return;  // the same root reached twice
+  if (hits.count == kMaxFaceHits) {
+    ++counters.anomalies;
+    return;
+  }
+  hits.hit[hits.count++] = r.hit;
+  ++counters.faceRoots;
+  if constexpr (Trace::enabled)
+    trace(TraceEvent::FaceRoot, r.hit.t, r.residual, surface, 0, Vec3<T>(r.hit.st, T(0)));
+}
+
+// One root-isolation sample: the ray point at t inverted in the cell, the signed
+// distance g = u_d - side to the face's parameter plane and its derivative along the
+// ray, dg/dt = (J^{-1} d)_d (eq. 11).
+template <class T>
+struct RootSample {
+  T t, g, dg;
+  Vec3<T> u, du;  // parameters and their derivative along the ray
+  bool ok;
+};
+
+template <class T, class Trace>
+inline RootSample<T> rootSample(const CellView<T>& cell, int f, const Ray<T>& ray, T t,
+                                const Vec3<T>& guess, const KernelOptions<T>& opt,
+                                RayCounters& counters, Trace& trace, int surface) {
+  RootSample<T> s;
+  s.t = t;
+  const InvertResult<T> inv = invertPoint(cell, rayPoint(ray, t), guess,
+                                          opt.epsPx * footprint(ray, t), opt.maxNewton, counters);
+  ++counters.samples;
+  s.u = inv.u;
+  s.ok = inv.status == InvertStatus::Converged;
+  const int d = faceDirection(f);
+  s.g = inv.u[d] - T(faceSide(f));
+  Vec3<T> du(T(0));
+  if (!solve3(inv.point.J, ray.d, du)) s.ok = false;
+  s.du = du;
+  s.dg = du[d];
+  if constexpr (Trace::enabled) trace(TraceEvent::RootSample, t, s.g, surface, s.ok ? 1 : 0, s.u);
+  return s;
+}
+
+}  // namespace detail
+
+// All hits of the ray with face f of the cell inside the hull interval [tIn, tOut],
+// whose hull fragments carry the face-parameter guesses stIn and stOut.
+template <class T, class Trace>
+inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tIn, T tOut,
+                         Vec2<T> stIn, Vec2<T> stOut, const KernelOptions<T>& opt,
+                         RayCounters& counters, Trace& trace, int surface, FaceHits<T>& hits) {
+  hits.count = 0;
+  // A face touches its hull at its corner control points, so a hit can sit exactly at
+  // the interval's ends (and the front end stores them in float): sample a little
+  // beyond both.
+  {
+    const T pad = T(1e-3) * (tOut - tIn) + T(1e-6) * std::abs(tOut) + T(0.01) * footprint(ray, tIn);
+    tIn = std::max(tIn - pad, ray.tNear);
+    tOut += pad;
+  }
+  const T fpIn = footprint(ray, tIn);
+  const T slackT = fpIn + T(1e-3) * (tOut - tIn);
+  const T dupT = T(4) * opt.epsPx * fpIn + T(1e-9) * tOut;
+  auto newton = [&](Vec2<T> st) {
+    st = glm::clamp(st, Vec2<T>(T(-0.5)), Vec2<T>(T(1.5)));
+    return intersectRayFace(cell, f, ray, st, opt.epsPx * fpIn, opt.maxNewton, counters, trace);
+  };
+  if (opt.faces == FaceMethod::Heuristic) {
+    detail::addFaceHit(hits, newton(stIn), tIn, tOut, slackT, dupT, opt, counters, trace, surface);
+    detail::addFaceHit(hits, newton(stOut), tIn, tOut, slackT, dupT, opt, counters, trace, surface);
+    return;
+  }
+  // Flat-hull shortcut (a top view of a flat hull holds at most one hit): no sampling,
+  // Newton from the mean of the two fragments' guesses.
+  if (tOut - tIn < fpIn) {
+    detail::addFaceHit(hits, newton(T(0.5) * (stIn + stOut)), tIn, tOut, slackT, dupT, opt,
+                       counters, trace, surface);
+    return;
+  }
+  const int n = std::max(std::max(cell.degree[faceAxisS(f)], cell.degree[faceAxisT(f)]), 1);
+  const T maxStep = (tOut - tIn) / T(n);  // section 8: S / n for the sampled interval
+  // Newton from the linearly interpolated root of a sign change between two samples. If
+  // Newton lands outside the face (or fails), the bracket is halved on g and Newton
+  // starts again from the better guess, a few times (near collapsed edges the ray's
+  // parameters change fast and the linear guess is poor).
+  auto bracket = [&](detail::RootSample<T> a, detail::RootSample<T> b) {
+    for (int refine = 0;; ++refine) {
+      const T w = a.g / (a.g - b.g);
+      const Vec3<T> u = a.u + w * (b.u - a.u);
+      const FaceNewtonResult<T> r = newton(cellToFace(f, u));
+      if (detail::acceptFaceHit(r, tIn, tOut, slackT, opt) || refine == 3) {
+        detail::addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
+        return;
+      }
+      if constexpr (Trace::enabled)
+        trace(TraceEvent::FaceReject, r.hit.t, r.residual, surface, 1, Vec3<T>(r.hit.st, T(0)));
+      const T tm = a.t + w * (b.t - a.t);
+      const detail::RootSample<T> m =
+          detail::rootSample(cell, f, ray, tm, u, opt, counters, trace, surface);
+      if (!m.ok) return;
+      // The crossing of the face's parameter plane lies outside the face: no hit here.
+      const Vec2<T> st = cellToFace(f, m.u);
+      const T out = T(0.25);
+      if (st.x < -out || st.x > T(1) + out || st.y < -out || st.y > T(1) + out) return;
+      if ((m.g < T(0)) == (a.g < T(0)))
+        a = m;
+      else
+        b = m;
+    }
+  };
+  detail::RootSample<T> prev =
+      detail::rootSample(cell, f, ray, tIn, faceToCell(f, stIn), opt, counters, trace, surface);
+  int samples = 1;
+  while (prev.t < tOut) {
+    if (++samples > opt.maxSamples) {
+      ++counters.anomalies;
+      break;
+    }
+    // Next sample: just past the linearly extrapolated face crossing (offset of one
+    // projected pixel), unless that is behind us or further than the step limit.
+    // The offset is one projected pixel, but at most half the step limit: on coarse
+    // images a pixel can be longer than the whole hull interval.
+    T step = maxStep;
+    if (prev.ok && prev.dg != T(0)) {
+      const T delta = -prev.g / prev.dg;
+      if (delta >= T(0) && delta <= maxStep)
+        step = delta + std::min(footprint(ray, prev.t), T(0.5) * maxStep);
+    }
+    const T t = std::min(prev.t + std::max(step, fpIn * T(1e-3)), tOut);
+    const Vec3<T> guess = prev.ok ? prev.u + prev.du * (t - prev.t) : faceToCell(f, stOut);
+    const detail::RootSample<T> cur =
+        detail::rootSample(cell, f, ray, t, guess, opt, counters, trace, surface);
+    if (prev.ok && cur.ok) {
+      if ((prev.g < T(0)) != (cur.g < T(0))) {
+        bracket(prev, cur);
+      } else if (opt.cubicCheck) {
+        const T h = cur.t - prev.t;
+        const T s = cubicMissedCrossing(prev.g, prev.dg, cur.g, cur.dg, h);
+        if (s > T(0)) {
+          const detail::RootSample<T> mid =
+              detail::rootSample(cell, f, ray, prev.t + s * h, prev.u + prev.du * (s * h), opt,
+                                 counters, trace, surface);
+          ++samples;
+          if (mid.ok && (mid.g < T(0)) != (prev.g < T(0))) {
+            bracket(prev, mid);
+            bracket(mid, cur);
+          }
+        }
+      }
+    }
+    if (cur.ok || !prev.ok)
+      prev = cur;
+    else
+      prev.t = cur.t;  // keep the last good parameters for the next guess
+  }
+}
+
+}  // namespace igacast

@@ -1,0 +1,171 @@
+// Isosurface search inside one cell segment (paper section 6.5, eq. 6-13): samples
+// along the ray placed by the distance estimate of a first-order extrapolation
+// (adaptive) or at fixed steps (equidistant), bisection on every sign change of
+// Psi - rho_0, and the thin-feature check of a cubic interpolation between samples.
+#pragma once
+
+#include "kernel/hermite.h"
+#include "kernel/invert.h"
+#include "kernel/ray.h"
+#include "kernel/trace.h"
+
+namespace igacast {
+
+template <class T>
+struct IsoSample {
+  T t;
+  Vec3<T> u;        // cell parameters
+  Vec3<T> du;       // du/dt = J^{-1} d (eq. 11)
+  CellSample<T> s;  // position, Jacobian, attribute, parameter gradient
+  T dPsi;           // dPsi/dt = du/dt . grad_u Psi (eq. 10, 12)
+  bool ok;
+};
+
+template <class T, class Trace>
+inline IsoSample<T> isoSample(const CellView<T>& cell, const Ray<T>& ray, T t, const Vec3<T>& guess,
+                              const KernelOptions<T>& opt, RayCounters& counters, Trace& trace,
+                              int cellId) {
+  IsoSample<T> r;
+  r.t = t;
+  const InvertResult<T> inv = invertPoint(cell, rayPoint(ray, t), guess,
+                                          opt.epsPx * footprint(ray, t), opt.maxNewton, counters);
+  ++counters.samples;
+  r.u = inv.u;
+  r.s = evaluateCellWithAttribute(cell, inv.u);
+  ++counters.pointEvaluations;
+  r.ok = inv.status == InvertStatus::Converged && solve3(r.s.J, ray.d, r.du);
+  if (!r.ok) r.du = Vec3<T>(T(0));
+  r.dPsi = glm::dot(r.du, r.s.da);
+  if constexpr (Trace::enabled) {
+    T nearest = T(0);
+    for (int i = 0; i < opt.isoCount; ++i)
+      if (i == 0 || std::abs(r.s.a - opt.iso[i].value) < std::abs(nearest))
+        nearest = r.s.a - opt.iso[i].value;
+    trace(TraceEvent::IsoSample, t, nearest, cellId, r.ok ? 1 : 0, r.u);
+  }
+  return r;
+}
+
+namespace detail {
+
+// Eq. (8)-(9): the step to the next sample. delta is the distance at which the linear
+// extrapolation of Psi along the ray reaches the nearest isovalue ahead.
+template <class T>
+inline T isoStep(const IsoSample<T>& s, T tmin, T tmax, const KernelOptions<T>& opt) {
+  if (opt.sampling == SamplingMethod::Equidistant) return tmin * opt.stepPx;
+  T delta = T(-1);
+  if (s.ok && s.dPsi != T(0))
+    for (int i = 0; i < opt.isoCount; ++i) {
+      const T d = (opt.iso[i].value - s.s.a) / s.dPsi;  // eq. (9)
+      if (d >= T(0) && (delta < T(0) || d < delta)) delta = d;
+    }
+  if (delta >= T(0) && delta < tmax) return std::max(tmin, delta);  // eq. (8)
+  return tmax;
+}
+
+}  // namespace detail
+
+// Searches [ta, tb] (inside the cell, entered at parameters ua) for crossings of every
+// isovalue, front to back. onHit(t, isoIndex, sample) is called per crossing and
+// returns false to stop (the pixel is saturated). Returns false if stopped.
+template <class T, class Trace, class OnHit>
+inline bool searchIsosurface(const CellView<T>& cell, const Ray<T>& ray, T ta, T tb,
+                             const Vec3<T>& ua, T cellSize, const KernelOptions<T>& opt,
+                             RayCounters& counters, Trace& trace, int cellId, OnHit&& onHit) {
+  if (opt.isoCount == 0 || !(tb > ta)) return true;
+  const int n = std::max(std::max(cell.degree[0], cell.degree[1]), std::max(cell.degree[2], 1));
+  const T tmax = opt.tmaxScale * cellSize / T(n);  // t_max = S / n (section 6.5)
+  // A sample belongs to the cell if its parameters are within 1e-3 of [0,1]^3 or it is
+  // within a tenth of a pixel of the cell (rays grazing a face shared by two cells
+  // find the crossing a hair outside either: either cell gives it to 0.1 px).
+  auto inCell = [&](const IsoSample<T>& x) {
+    T excess = T(0);
+    for (int d = 0; d < 3; ++d) excess = std::max(excess, std::max(-x.u[d], x.u[d] - T(1)));
+    return excess <= T(1e-3) || excess * cellSize <= T(0.1) * footprint(ray, x.t);
+  };
+  IsoSample<T> prev = isoSample(cell, ray, ta, ua, opt, counters, trace, cellId);
+  int samples = 1;
+  NoTrace silent;  // bisection samples are traced as steps, not as samples
+  // The crossing of isovalue i between samples a and b: bisection (6.5) to a bracket
+  // of bisectPx footprints, then the linear interpolation inside it.
+  auto bisect = [&](IsoSample<T> a, IsoSample<T> b, int i) {
+    const T rho = opt.iso[i].value;
+    for (int k = 0; k < opt.maxBisection && b.t - a.t > opt.bisectPx * footprint(ray, a.t); ++k) {
+      ++counters.bisectionSteps;
+      if constexpr (Trace::enabled) trace(TraceEvent::Bisection, a.t, b.t, cellId, i, a.u);
+      const T tm = T(0.5) * (a.t + b.t);
+      const IsoSample<T> m =
+          isoSample(cell, ray, tm, T(0.5) * (a.u + b.u), opt, counters, silent, cellId);
+      if ((m.s.a < rho) == (a.s.a < rho))
+        a = m;
+      else
+        b = m;
+    }
+    const T fa = a.s.a - rho, fb = b.s.a - rho;
+    const T w = (fa != fb) ? fa / (fa - fb) : T(0.5);
+    const T t = a.t + w * (b.t - a.t);
+    return isoSample(cell, ray, t, a.u + w * (b.u - a.u), opt, counters, silent, cellId);
+  };
+  // Reports every crossing between two consecutive samples, nearest first.
+  auto crossings = [&](const IsoSample<T>& a, const IsoSample<T>& b) {
+    IsoSample<T> found[kMaxIsovalues];
+    int index[kMaxIsovalues];
+    int count = 0;
+    for (int i = 0; i < opt.isoCount; ++i) {
+      const T rho = opt.iso[i].value;
+      if ((a.s.a < rho) == (b.s.a < rho)) continue;
+      const IsoSample<T> r = bisect(a, b, i);
+      if (!inCell(r)) continue;  // outside the cell: not its isosurface
+      int k = count++;
+      while (k > 0 && found[k - 1].t > r.t) found[k] = found[k - 1], index[k] = index[k - 1], --k;
+      found[k] = r;
+      index[k] = i;
+    }
+    for (int k = 0; k < count; ++k) {
+      ++counters.isoHits;
+      if constexpr (Trace::enabled)
+        trace(TraceEvent::IsoHit, found[k].t, T(0), cellId, index[k], found[k].u);
+      if (!onHit(found[k].t, index[k], found[k])) return false;
+    }
+    return true;
+  };
+  while (prev.t < tb) {
+    if (++samples > opt.maxSamples) {
+      ++counters.anomalies;
+      break;
+    }
+    const T tmin = footprint(ray, prev.t);  // one pixel (6.5)
+    const T t = std::min(prev.t + detail::isoStep(prev, tmin, tmax, opt), tb);
+    const IsoSample<T> cur =
+        isoSample(cell, ray, t, prev.u + prev.du * (t - prev.t), opt, counters, trace, cellId);
+    if (prev.ok && cur.ok) {
+      bool any = false;
+      for (int i = 0; i < opt.isoCount; ++i)
+        any = any || ((prev.s.a < opt.iso[i].value) != (cur.s.a < opt.iso[i].value));
+      if (any) {
+        if (!crossings(prev, cur)) return false;
+      } else if (opt.cubicCheck) {
+        // Thin features: an extremum of the cubic through both samples' values and
+        // derivatives that crosses an isovalue means a pair of crossings in between.
+        const T h = cur.t - prev.t;
+        for (int i = 0; i < opt.isoCount; ++i) {
+          const T rho = opt.iso[i].value;
+          const T s = cubicMissedCrossing(prev.s.a - rho, prev.dPsi, cur.s.a - rho, cur.dPsi, h);
+          if (s < T(0)) continue;
+          const IsoSample<T> mid = isoSample(cell, ray, prev.t + s * h, prev.u + prev.du * (s * h),
+                                             opt, counters, trace, cellId);
+          ++samples;
+          if (mid.ok && (mid.s.a < rho) != (prev.s.a < rho)) {
+            if (!crossings(prev, mid) || !crossings(mid, cur)) return false;
+          }
+          break;
+        }
+      }
+    }
+    if (cur.ok && !inCell(cur)) break;  // left the cell: the segment ends
+    prev = cur;
+  }
+  return true;
+}
+
+}  // namespace igacast

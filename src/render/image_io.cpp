@@ -1,0 +1,166 @@
+#include "render/image_io.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
+#include <OpenEXR/ImfVecAttribute.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace igacast {
+
+namespace {
+
+Imath::V3d v3(const glm::dvec3& v) {
+  return Imath::V3d(v.x, v.y, v.z);
+}
+glm::dvec3 v3(const Imath::V3d& v) {
+  return glm::dvec3(v.x, v.y, v.z);
+}
+
+}  // namespace
+
+const std::vector<float>* ExrImage::channel(const std::string& name) const {
+  const auto it = channels.find(name);
+  return it == channels.end() ? nullptr : &it->second;
+}
+
+void writeExr(const std::string& path, const Framebuffer& fb, const Camera& camera,
+              const std::map<std::string, std::string>& info) {
+  Imf::setGlobalThreadCount(0);  // OpenEXR's own pool stays out: --threads 1 means one thread
+  try {
+    Imf::Header header(fb.width, fb.height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    for (int c = 0; c < kChannelCount; ++c)
+      header.channels().insert(kChannelNames[c], Imf::Channel(Imf::FLOAT));
+    header.insert("igacast.eye", Imf::V3dAttribute(v3(camera.eye)));
+    header.insert("igacast.target", Imf::V3dAttribute(v3(camera.target)));
+    header.insert("igacast.up", Imf::V3dAttribute(v3(camera.up)));
+    header.insert("igacast.fov_y_deg", Imf::DoubleAttribute(camera.fovYDeg));
+    for (const auto& [k, v] : info) header.insert("igacast." + k, Imf::StringAttribute(v));
+    Imf::FrameBuffer frame;
+    for (int c = 0; c < kChannelCount; ++c)
+      frame.insert(kChannelNames[c],
+                   Imf::Slice(Imf::FLOAT, (char*)fb.plane[c].data(), sizeof(float),
+                              sizeof(float) * static_cast<size_t>(fb.width)));
+    Imf::OutputFile file(path.c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(fb.height);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: cannot write EXR: {}", path, e.what()));
+  }
+}
+
+ExrImage readExr(const std::string& path) {
+  Imf::setGlobalThreadCount(0);
+  ExrImage img;
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i dw = file.header().dataWindow();
+    img.width = dw.max.x - dw.min.x + 1;
+    img.height = dw.max.y - dw.min.y + 1;
+    Imf::FrameBuffer frame;
+    const size_t n = static_cast<size_t>(img.width) * img.height;
+    for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+      std::vector<float>& v = img.channels[it.name()];
+      v.assign(n, 0.0f);
+      frame.insert(
+          it.name(),
+          Imf::Slice(Imf::FLOAT,
+                     (char*)(v.data() - dw.min.x - static_cast<size_t>(dw.min.y) * img.width),
+                     sizeof(float), sizeof(float) * static_cast<size_t>(img.width)));
+    }
+    file.setFrameBuffer(frame);
+    file.readPixels(dw.min.y, dw.max.y);
+    const auto* eye = file.header().findTypedAttribute<Imf::V3dAttribute>("igacast.eye");
+    const auto* target = file.header().findTypedAttribute<Imf::V3dAttribute>("igacast.target");
+    const auto* up = file.header().findTypedAttribute<Imf::V3dAttribute>("igacast.up");
+    const auto* fov = file.header().findTypedAttribute<Imf::DoubleAttribute>("igacast.fov_y_deg");
+    if (eye && target && up && fov) {
+      Camera c;
+      c.eye = v3(eye->value());
+      c.target = v3(target->value());
+      c.up = v3(up->value());
+      c.fovYDeg = fov->value();
+      c.width = img.width;
+      c.height = img.height;
+      img.camera = c;
+    }
+    for (auto it = file.header().begin(); it != file.header().end(); ++it) {
+      const std::string name = it.name();
+      if (name.rfind("igacast.", 0) != 0) continue;
+      if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+        img.info[name.substr(8)] = s->value();
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: cannot read EXR: {}", path, e.what()));
+  }
+  return img;
+}
+
+namespace {
+
+void putBigEndian(std::vector<unsigned char>& out, uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<unsigned char>(v >> s));
+}
+
+void chunk(std::vector<unsigned char>& png, const char* type,
+           const std::vector<unsigned char>& data) {
+  putBigEndian(png, static_cast<uint32_t>(data.size()));
+  const size_t start = png.size();
+  png.insert(png.end(), type, type + 4);
+  png.insert(png.end(), data.begin(), data.end());
+  const uLong crc = crc32(0L, png.data() + start, static_cast<uInt>(png.size() - start));
+  putBigEndian(png, static_cast<uint32_t>(crc));
+}
+
+}  // namespace
+
+void writePng(const std::string& path, const Framebuffer& fb) {
+  // PNG: signature, IHDR, one zlib-compressed IDAT of filter-0 rows, IEND.
+  std::vector<unsigned char> raw;
+  raw.reserve(static_cast<size_t>(fb.height) * (1 + 3 * fb.width));
+  const float bg = 0.92f;
+  for (int r = 0; r < fb.height; ++r) {
+    raw.push_back(0);
+    for (int c = 0; c < fb.width; ++c) {
+      const float a = fb.at(kA, r, c);
+      for (int k = 0; k < 3; ++k) {
+        float v = fb.at(static_cast<Channel>(kR + k), r, c) + (1.0f - a) * bg;  // premultiplied
+        v = std::pow(std::clamp(v, 0.0f, 1.0f), 1.0f / 2.2f);
+        raw.push_back(static_cast<unsigned char>(std::lround(v * 255.0f)));
+      }
+    }
+  }
+  uLongf size = compressBound(static_cast<uLong>(raw.size()));
+  std::vector<unsigned char> z(size);
+  if (compress2(z.data(), &size, raw.data(), static_cast<uLong>(raw.size()), 6) != Z_OK)
+    throw std::runtime_error(fmt::format("{}: PNG compression failed", path));
+  z.resize(size);
+  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::vector<unsigned char> ihdr;
+  putBigEndian(ihdr, static_cast<uint32_t>(fb.width));
+  putBigEndian(ihdr, static_cast<uint32_t>(fb.height));
+  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8-bit RGB, deflate, no filter choice, no interlace
+  chunk(png, "IHDR", ihdr);
+  chunk(png, "IDAT", z);
+  chunk(png, "IEND", {});
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error(fmt::format("{}: cannot open for writing", path));
+  const size_t written = std::fwrite(png.data(), 1, png.size(), f);
+  const bool ok = std::fclose(f) == 0 && written == png.size();
+  if (!ok) throw std::runtime_error(fmt::format("{}: write failed", path));
+}
+
+}  // namespace igacast

@@ -1,0 +1,93 @@
+#include "render/renderer.h"
+
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "render/caster.h"
+#include "render/kernel_data.h"
+
+namespace igacast {
+
+namespace {
+
+template <class T>
+KernelOptions<T> convertOptions(const KernelOptions<double>& o) {
+  KernelOptions<T> r;
+  r.faces = o.faces;
+  r.cubicCheck = o.cubicCheck;
+  r.sampling = o.sampling;
+  r.tmaxScale = T(o.tmaxScale);
+  r.stepPx = T(o.stepPx);
+  r.epsPx = T(o.epsPx);
+  r.bisectPx = T(o.bisectPx);
+  r.domainSlack = T(o.domainSlack);
+  r.maxNewton = o.maxNewton;
+  r.maxBisection = o.maxBisection;
+  r.maxSamples = o.maxSamples;
+  r.boundary = o.boundary;
+  r.boundaryOpacity = T(o.boundaryOpacity);
+  r.opacityCutoff = T(o.opacityCutoff);
+  r.isoCount = o.isoCount;
+  for (int i = 0; i < o.isoCount; ++i) {
+    r.iso[i].value = T(o.iso[i].value);
+    r.iso[i].color = Vec3<T>(o.iso[i].color);
+    r.iso[i].opacity = T(o.iso[i].opacity);
+  }
+  r.legendLo = T(o.legendLo);
+  r.legendHi = T(o.legendHi);
+  r.haveAttribute = o.haveAttribute;
+  return r;
+}
+
+template <class T, class Trace>
+RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Trace& trace) {
+  RenderOutput out;
+  FrameSetup setup;
+  setup.model = &model;
+  setup.camera = cameraFrame(camera);
+  setup.window = s.window.value_or(PixelWindow{0, camera.height, 0, camera.width});
+  setup.attribute = s.attribute;
+  for (int i = 0; i < s.kernel.isoCount; ++i) setup.isovalues.push_back(s.kernel.iso[i].value);
+  setup.boundary = s.kernel.boundary != BoundaryMode::Off;
+  setup.options = s.frontEnd;
+  setup.progress = s.progress;
+  std::unique_ptr<FrontEnd> fe = makeFrontEnd(s.accel);
+  fe->build(model, setup, out.report);
+
+  KernelData<T> data;
+  makeKernelData(model, s.attribute, data);
+  const KernelOptions<T> opt = convertOptions<T>(s.kernel);
+  out.fb.resize(camera.width, camera.height);
+  const T tNear =
+      T(1e-6 * std::max(model.size, glm::length(camera.eye - 0.5 * (model.lo + model.hi))));
+  KernelCaster<T, Trace> caster(data.scene, opt, setup.camera, tNear, setup.window, out.fb, trace);
+  const auto t0 = std::chrono::steady_clock::now();
+  fe->render(setup, caster, out.report);
+  out.totalMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  out.counters = caster.totals();
+  out.rays = static_cast<size_t>(setup.window.row1 - setup.window.row0) *
+             static_cast<size_t>(setup.window.col1 - setup.window.col0);
+  return out;
+}
+
+}  // namespace
+
+RenderOutput renderFrame(Model& model, const Camera& camera, const RenderSettings& s) {
+  NoTrace none;
+  if (s.precision == Precision::Float) return run<float>(model, camera, s, none);
+  return run<double>(model, camera, s, none);
+}
+
+RenderOutput traceFrame(Model& model, const Camera& camera, const RenderSettings& settings, int row,
+                        int col, const TraceSink& sink) {
+  SinkTrace trace{sink};
+  RenderSettings s = settings;
+  s.window = PixelWindow{row, row + 1, col, col + 1};
+  s.progress = nullptr;
+  if (s.precision == Precision::Float) return run<float>(model, camera, s, trace);
+  return run<double>(model, camera, s, trace);
+}
+
+}  // namespace igacast

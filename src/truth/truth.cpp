@@ -1,0 +1,503 @@
+#include "truth/truth.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include <tbb/parallel_for.h>
+
+#include "kernel/shade.h"
+#include "model/deboor.h"
+
+namespace igacast {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Ray vs axis-aligned box: the parameter range inside, or false.
+bool rayBox(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi,
+            double& t0, double& t1) {
+  t0 = 0.0;
+  t1 = kInf;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0.0) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return false;
+      continue;
+    }
+    double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Least-squares Newton step J x = r with damping for singular J.
+glm::dvec3 newtonStep(const glm::dmat3& J, const glm::dvec3& r) {
+  const double det = glm::determinant(J);
+  const double scale = glm::length(J[0]) * glm::length(J[1]) * glm::length(J[2]);
+  if (std::abs(det) > 1e-13 * scale && scale > 0.0) return glm::inverse(J) * r;
+  const glm::dmat3 JtJ = glm::transpose(J) * J;
+  const double lambda = 1e-8 * (JtJ[0][0] + JtJ[1][1] + JtJ[2][2]) + 1e-300;
+  return glm::inverse(JtJ + glm::dmat3(lambda)) * (glm::transpose(J) * r);
+}
+
+}  // namespace
+
+TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& settings)
+    : m_(model), s_(settings) {
+  glm::dvec3 lo(kInf), hi(-kInf);
+  uint32_t cell = 0;
+  for (size_t pi = 0; pi < m_.patches.size(); ++pi) {
+    const NurbsPatch& P = m_.patches[pi];
+    std::array<std::vector<int>, 3> spanKnot;
+    std::array<std::vector<double>, 3> br;
+    glm::dvec3 plo, phi;
+    for (int d = 0; d < 3; ++d) {
+      const auto& U = P.knots[d];
+      for (int s = P.degree[d]; s < P.size[d]; ++s)
+        if (U[s + 1] > U[s]) spanKnot[d].push_back(s);
+      br[d].push_back(U[P.degree[d]]);
+      for (int s : spanKnot[d]) br[d].push_back(U[s + 1]);
+      plo[d] = U[P.degree[d]];
+      phi[d] = U[P.size[d]];
+    }
+    patchLo_.push_back(plo);
+    patchHi_.push_back(phi);
+    patchFirstCell_.push_back(cell);
+    breaks_.push_back(br);
+    // One box per knot span, from the control points that span depends on.
+    for (size_t k = 0; k < spanKnot[2].size(); ++k)
+      for (size_t j = 0; j < spanKnot[1].size(); ++j)
+        for (size_t i = 0; i < spanKnot[0].size(); ++i, ++cell) {
+          Span sp;
+          sp.patch = static_cast<int>(pi);
+          sp.cell = cell;
+          const int s[3] = {spanKnot[0][i], spanKnot[1][j], spanKnot[2][k]};
+          for (int d = 0; d < 3; ++d) {
+            sp.plo[d] = P.knots[d][s[d]];
+            sp.phi[d] = P.knots[d][s[d] + 1];
+          }
+          sp.lo = glm::dvec3(kInf);
+          sp.hi = glm::dvec3(-kInf);
+          for (int c = s[2] - P.degree[2]; c <= s[2]; ++c)
+            for (int b = s[1] - P.degree[1]; b <= s[1]; ++b)
+              for (int a = s[0] - P.degree[0]; a <= s[0]; ++a) {
+                const glm::dvec3 x(P.control[P.index(a, b, c)]);
+                sp.lo = glm::min(sp.lo, x);
+                sp.hi = glm::max(sp.hi, x);
+              }
+          lo = glm::min(lo, sp.lo);
+          hi = glm::max(hi, sp.hi);
+          spans_.push_back(sp);
+        }
+  }
+  size_ = glm::length(hi - lo);
+  const glm::dvec3 pad(1e-9 * size_);
+  for (Span& sp : spans_) sp.lo -= pad, sp.hi += pad;
+}
+
+// Bound-constrained Gauss-Newton on |x(u) - p| over the patch's parameter box, from u:
+// a Newton step, and where it leaves the box the coordinates at their bounds are held
+// and the step is solved again for the free ones (so it converges on a face or an edge
+// too). Inside if it reaches p (within 1e-11 of the model size); Outside if it settles
+// at a point of the box boundary (the closest point there); u is the last iterate.
+TruthRenderer::Inversion TruthRenderer::invertInPatch(int patch, const glm::dvec3& p, glm::dvec3& u,
+                                                      int maxIterations, uint64_t& evals) const {
+  const NurbsPatch& P = m_.patches[patch];
+  const glm::dvec3 lo = patchLo_[patch], hi = patchHi_[patch];
+  const double tol = 1e-11 * size_;
+  const double uTol = 1e-13 * glm::length(hi - lo);
+  u = glm::clamp(u, lo, hi);
+  PatchPoint pt = evaluatePatchPoint(P, u, -1);
+  ++evals;
+  double dist = glm::length(pt.x - p);
+  for (int it = 0; it < maxIterations && dist > tol; ++it) {
+    const glm::dvec3 r = pt.x - p;
+    glm::dvec3 step = newtonStep(pt.J, r);
+    // Hold the coordinates that would leave the box, solve for the others.
+    bool held[3] = {false, false, false};
+    for (int pass = 0; pass < 3; ++pass) {
+      bool changed = false;
+      for (int d = 0; d < 3; ++d) {
+        const double v = u[d] - step[d];
+        if (!held[d] && (v < lo[d] || v > hi[d]) && (u[d] == lo[d] || u[d] == hi[d] || pass > 0)) {
+          held[d] = true;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+      // Least squares over the free columns: (J_F^T J_F) s = J_F^T r.
+      int free[3], nf = 0;
+      for (int d = 0; d < 3; ++d)
+        if (!held[d]) free[nf++] = d;
+      step = glm::dvec3(0.0);
+      if (nf == 2) {
+        const glm::dvec3 a = pt.J[free[0]], b = pt.J[free[1]];
+        const double m00 = glm::dot(a, a), m01 = glm::dot(a, b), m11 = glm::dot(b, b);
+        const double g0 = glm::dot(a, r), g1 = glm::dot(b, r);
+        const double det = m00 * m11 - m01 * m01;
+        if (std::abs(det) > 1e-300) {
+          step[free[0]] = (m11 * g0 - m01 * g1) / det;
+          step[free[1]] = (m00 * g1 - m01 * g0) / det;
+        }
+      } else if (nf == 1) {
+        const glm::dvec3 a = pt.J[free[0]];
+        const double m = glm::dot(a, a);
+        if (m > 0) step[free[0]] = glm::dot(a, r) / m;
+      }
+    }
+    double scale = 1.0;
+    bool moved = false;
+    for (int k = 0; k < 8; ++k, scale *= 0.5) {
+      const glm::dvec3 un = glm::clamp(u - scale * step, lo, hi);
+      const PatchPoint q = evaluatePatchPoint(P, un, -1);
+      ++evals;
+      const double dn = glm::length(q.x - p);
+      if (dn < dist) {
+        moved = glm::length(un - u) > uTol;
+        u = un;
+        pt = q;
+        dist = dn;
+        break;
+      }
+    }
+    if (!moved) break;  // settled
+  }
+  if (dist <= tol) return Inversion::Inside;
+  bool onBox = false;
+  for (int d = 0; d < 3; ++d) onBox = onBox || u[d] == lo[d] || u[d] == hi[d];
+  return onBox ? Inversion::Outside : Inversion::Failed;
+}
+
+TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vector<int>& cands,
+                                            const Inside& prev, uint64_t& evals) const {
+  // Continuation from the previous sample (inside or not) first.
+  Inside r;
+  r.patch = prev.patch;
+  r.u = prev.u;
+  r.distance = kInf;
+  if (prev.patch >= 0) {
+    glm::dvec3 u = prev.u;
+    const Inversion inv = invertInPatch(prev.patch, p, u, 30, evals);
+    if (inv == Inversion::Inside) return {true, prev.patch, u, 0.0};
+    r.u = u;
+  }
+  // Then the spans whose boxes hold p, deepest inside its box first, at most three per
+  // patch: where many boxes overlap (collapsed corners, apexes) more spans of one patch
+  // find nothing new.
+  struct Cand {
+    int span;
+    double depth;
+  };
+  Cand order[64];
+  int nc = 0;
+  for (int c : cands) {
+    const Span& sp = spans_[c];
+    // Outside the box: its distance is a lower bound of the distance to this span.
+    const glm::dvec3 gap = glm::max(glm::max(sp.lo - p, p - sp.hi), glm::dvec3(0.0));
+    if (gap.x > 0 || gap.y > 0 || gap.z > 0) {
+      r.distance = std::min(r.distance, glm::length(gap));
+      continue;
+    }
+    const glm::dvec3 ext = glm::max(sp.hi - sp.lo, glm::dvec3(1e-300));
+    const glm::dvec3 depth = glm::min(p - sp.lo, sp.hi - p) / ext;
+    if (nc < 64) order[nc++] = {c, std::min(depth.x, std::min(depth.y, depth.z))};
+  }
+  std::sort(order, order + nc, [](const Cand& a, const Cand& b) { return a.depth > b.depth; });
+  int tried[4][2] = {{-1, 0}, {-1, 0}, {-1, 0}, {-1, 0}};  // patch, spans tried (small cache)
+  for (int q = 0; q < nc; ++q) {
+    const Span& sp = spans_[order[q].span];
+    int slot = -1;
+    for (int k = 0; k < 4; ++k)
+      if (tried[k][0] == sp.patch) slot = k;
+    if (slot >= 0 && tried[slot][1] >= 3) continue;
+    if (slot < 0) {
+      slot = 0;
+      while (slot < 3 && tried[slot][0] >= 0) ++slot;
+      tried[slot][0] = sp.patch;
+      tried[slot][1] = 0;
+    }
+    ++tried[slot][1];
+    // Starts: the span's centre, then two more (near opposite corners of the span's
+    // box). A verdict "outside" from the centre is trusted only away from the patch:
+    // close to it, a non-convex patch can trap Newton on the wrong face.
+    const glm::dvec3 ext = sp.phi - sp.plo;
+    const glm::dvec3 starts[3] = {sp.plo + 0.5 * ext, sp.plo + 0.15 * ext, sp.plo + 0.85 * ext};
+    const double near = 0.02 * glm::length(sp.hi - sp.lo);
+    for (int k = 0; k < 3; ++k) {
+      glm::dvec3 u = starts[k];
+      const Inversion inv = invertInPatch(sp.patch, p, u, 30, evals);
+      if (inv == Inversion::Inside) return {true, sp.patch, u, 0.0};
+      if (r.patch < 0) r.patch = sp.patch, r.u = u;
+      if (inv == Inversion::Outside) {
+        // The closest point of the patch near here (a local minimum of the distance).
+        ++evals;
+        const double dist = glm::length(evaluatePatchPoint(m_.patches[sp.patch], u, -1).x - p);
+        r.distance = std::min(r.distance, dist);
+        if (dist > near) break;
+      }
+    }
+  }
+  r.inside = false;
+  return r;
+}
+
+int TruthRenderer::boundaryFace(int patch, const glm::dvec3& u) const {
+  int best = 0;
+  double bestDist = kInf;
+  for (int d = 0; d < 3; ++d) {
+    const double range = patchHi_[patch][d] - patchLo_[patch][d];
+    const double a = (u[d] - patchLo_[patch][d]) / range, b = (patchHi_[patch][d] - u[d]) / range;
+    if (a < bestDist) bestDist = a, best = 2 * d;
+    if (b < bestDist) bestDist = b, best = 2 * d + 1;
+  }
+  return best;
+}
+
+// Newton on the patch face (its parameter d fixed at the range limit) against the two
+// planes that contain the ray; returns the depth, or NaN if it does not converge.
+double TruthRenderer::polishOnFace(int patch, int face, const glm::dvec3& o, const glm::dvec3& d,
+                                   glm::dvec3& u, double tGuess, uint64_t& evals) const {
+  const NurbsPatch& P = m_.patches[patch];
+  const int dir = face / 2;
+  const int a = dir == 0 ? 1 : 0, b = dir == 2 ? 1 : 2;
+  glm::dvec3 x = u;
+  x[dir] = (face & 1) ? patchHi_[patch][dir] : patchLo_[patch][dir];
+  const glm::dvec3 h = std::abs(d.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 n1 = glm::normalize(glm::cross(d, h)), n2 = glm::cross(d, n1);
+  for (int it = 0; it < 40; ++it) {
+    const PatchPoint pt = evaluatePatchPoint(P, x, -1);
+    ++evals;
+    const glm::dvec3 q = pt.x - o;
+    const double f1 = glm::dot(n1, q), f2 = glm::dot(n2, q);
+    if (std::hypot(f1, f2) <= 1e-13 * size_) {
+      const double range = glm::length(patchHi_[patch] - patchLo_[patch]);
+      if (x[a] < patchLo_[patch][a] - 1e-9 * range || x[a] > patchHi_[patch][a] + 1e-9 * range ||
+          x[b] < patchLo_[patch][b] - 1e-9 * range || x[b] > patchHi_[patch][b] + 1e-9 * range)
+        return std::nan("");
+      const double t = glm::dot(d, q);
+      if (std::abs(t - tGuess) > 1e-6 * size_) return std::nan("");
+      u = x;
+      return t;
+    }
+    const double j11 = glm::dot(n1, pt.J[a]), j12 = glm::dot(n1, pt.J[b]);
+    const double j21 = glm::dot(n2, pt.J[a]), j22 = glm::dot(n2, pt.J[b]);
+    const double det = j11 * j22 - j12 * j21;
+    if (!(std::abs(det) > 0.0)) return std::nan("");
+    x[a] -= (j22 * f1 - j12 * f2) / det;
+    x[b] -= (j11 * f2 - j21 * f1) / det;
+  }
+  return std::nan("");
+}
+
+void TruthRenderer::cellOf(int patch, const glm::dvec3& u, uint32_t& cell,
+                           glm::dvec3& local) const {
+  int s[3], n[3];
+  for (int d = 0; d < 3; ++d) {
+    const auto& B = breaks_[patch][d];
+    n[d] = static_cast<int>(B.size()) - 1;
+    int i = static_cast<int>(std::upper_bound(B.begin(), B.end(), u[d]) - B.begin()) - 1;
+    i = std::clamp(i, 0, n[d] - 1);
+    s[d] = i;
+    local[d] = (u[d] - B[i]) / (B[i + 1] - B[i]);
+  }
+  cell = patchFirstCell_[patch] + static_cast<uint32_t>(s[0] + n[0] * (s[1] + n[1] * s[2]));
+}
+
+std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::dvec3& d,
+                                                double pixelPerT, bool stopAtBoundary,
+                                                uint64_t* evalCount) const {
+  uint64_t evals = 0;
+  std::vector<TruthEvent> events;
+  // Spans whose boxes the ray crosses, by entry depth, merged into ranges to march.
+  struct Hit {
+    double t0, t1;
+    int span;
+  };
+  std::vector<Hit> hits;
+  for (size_t i = 0; i < spans_.size(); ++i) {
+    double t0, t1;
+    if (rayBox(o, d, spans_[i].lo, spans_[i].hi, t0, t1))
+      hits.push_back({t0, t1, static_cast<int>(i)});
+  }
+  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t0 < b.t0; });
+  const int attr = s_.attribute;
+  const double tolT = 1e-13 * size_;
+  std::vector<int> active;
+  size_t next = 0;
+  Inside prev;
+  double tPrev = 0.0;
+  bool havePrev = false;
+  bool stop = false;
+  auto attributeAt = [&](const Inside& in) {
+    if (attr < 0) return 0.0;
+    ++evals;
+    return evaluatePatchPoint(m_.patches[in.patch], in.u, attr).a;
+  };
+  auto insideAt = [&](double t, const Inside& guess) {
+    return locate(o + t * d, active, guess, evals);
+  };
+  // Isosurface crossings between two inside points (tA, aA) and (tB, aB): bisection on
+  // Psi - rho, nearest first.
+  auto isoCrossings = [&](double tA, double aA, const Inside& inA, double tB, double aB) {
+    std::vector<TruthEvent> found;
+    for (size_t i = 0; i < s_.iso.size(); ++i) {
+      const double rho = s_.iso[i].value;
+      if ((aA < rho) == (aB < rho)) continue;
+      double lo = tA, hi = tB, flo = aA - rho;
+      Inside in = inA;
+      for (int k = 0; k < 200 && hi - lo > 1e-12 * size_; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        const Inside im = insideAt(mid, in);
+        if (!im.inside) break;  // left the model between the points
+        in = im;
+        const double fm = attributeAt(im) - rho;
+        if ((fm < 0.0) == (flo < 0.0))
+          lo = mid, flo = fm;
+        else
+          hi = mid;
+      }
+      found.push_back({0.5 * (lo + hi), true, static_cast<int>(i), false, in.patch, in.u, -1});
+    }
+    std::sort(found.begin(), found.end(),
+              [](const TruthEvent& x, const TruthEvent& y) { return x.t < y.t; });
+    events.insert(events.end(), found.begin(), found.end());
+  };
+  while (next < hits.size() && !stop) {
+    // A range of overlapping boxes.
+    double a = hits[next].t0, b = hits[next].t1;
+    size_t j = next;
+    while (j < hits.size() && hits[j].t0 <= b) b = std::max(b, hits[j].t1), ++j;
+    active.clear();
+    for (size_t k = next; k < j; ++k) active.push_back(hits[k].span);
+    next = j;
+    havePrev = false;
+    prev = Inside();
+    // The last inside point: a sample or a boundary entry (tLast, aLast, inLast).
+    double tLast = 0.0, aLast = 0.0;
+    Inside inLast;
+    for (double t = a;;) {
+      const Inside cur = insideAt(t, prev);
+      const double aCur = cur.inside ? attributeAt(cur) : 0.0;
+      if (havePrev && cur.inside != prev.inside) {
+        // Boundary crossing in (tPrev, t): bisection, then Newton on the patch face.
+        double lo = tPrev, hi = t;
+        Inside in = prev.inside ? prev : cur;
+        for (int k = 0; k < 200 && hi - lo > tolT; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          const Inside im = insideAt(mid, in);
+          if (im.inside == prev.inside)
+            lo = mid;
+          else
+            hi = mid;
+          if (im.inside) in = im;
+        }
+        double tb = 0.5 * (lo + hi);
+        const int face = boundaryFace(in.patch, in.u);
+        glm::dvec3 u = in.u;
+        const double tp = polishOnFace(in.patch, face, o, d, u, tb, evals);
+        if (std::isfinite(tp))
+          tb = tp;
+        else
+          u = in.u;
+        Inside onFace = in;
+        onFace.u = u;
+        const double aFace = attr >= 0 ? attributeAt(onFace) : 0.0;
+        if (!cur.inside && attr >= 0) isoCrossings(tLast, aLast, inLast, tb, aFace);  // leaving
+        events.push_back({tb, false, -1, cur.inside, in.patch, u, face});
+        if (stopAtBoundary && cur.inside) stop = true;
+        if (cur.inside) tLast = tb, aLast = aFace, inLast = onFace;  // entering
+      }
+      // Inside again: crossings since the last inside point (a sample or the entry).
+      if (!stop && cur.inside && attr >= 0 && havePrev && (prev.inside || tLast > tPrev))
+        isoCrossings(tLast, aLast, inLast, t, aCur);
+      if (stop) break;
+      if (cur.inside) tLast = t, aLast = aCur, inLast = cur;
+      prev = cur;
+      tPrev = t;
+      havePrev = true;
+      if (t >= b) break;
+      // Outside, no step may reach further than the distance to the model (sphere
+      // tracing): thin slivers at silhouettes and corners are not skipped.
+      double step = std::max(s_.stepPx * pixelPerT * t, 1e-9 * size_);
+      if (!cur.inside && cur.distance < step) step = std::max(0.9 * cur.distance, 0.01 * step);
+      t = std::min(b, t + step);
+    }
+  }
+  std::sort(events.begin(), events.end(),
+            [](const TruthEvent& x, const TruthEvent& y) { return x.t < y.t; });
+  if (evalCount) *evalCount += evals;
+  return events;
+}
+
+Framebuffer TruthRenderer::render(const Camera& camera) const {
+  const CameraFrame k = cameraFrame(camera);
+  Framebuffer fb;
+  fb.resize(camera.width, camera.height);
+  const PixelWindow w = s_.window.value_or(PixelWindow{0, camera.height, 0, camera.width});
+  const double pixelPerT = 2.0 * k.tanHalf / k.height;
+  std::atomic<int> rowsDone{0};
+  tbb::parallel_for(w.row0, w.row1, [&](int row) {
+    for (int col = w.col0; col < w.col1; ++col) {
+      const glm::dvec3 d = rayDirection(k, row, col);
+      uint64_t evals = 0;
+      const std::vector<TruthEvent> ev =
+          traceRay(k.eye, d, pixelPerT, s_.boundary == BoundaryMode::Opaque, &evals);
+      // Composite front to back exactly as the render does (kernel/shade.h).
+      glm::dvec4 acc(0.0);
+      int kind = 0;
+      for (const TruthEvent& e : ev) {
+        if (!e.iso && s_.boundary == BoundaryMode::Off) continue;
+        const NurbsPatch& P = m_.patches[e.patch];
+        const PatchPoint pt = evaluatePatchPoint(P, e.u, s_.attribute);
+        glm::dvec3 n, base;
+        double alpha;
+        if (e.iso) {
+          n = glm::inverse(glm::transpose(pt.J)) * pt.da;
+          base = s_.iso[e.isoIndex].color;
+          alpha = s_.iso[e.isoIndex].opacity;
+          if (!(fb.at(kZiso, row, col) <= e.t)) fb.at(kZiso, row, col) = static_cast<float>(e.t);
+        } else {
+          const int dir = e.face / 2;
+          const int a = dir == 0 ? 1 : 0, b = dir == 2 ? 1 : 2;
+          n = glm::cross(pt.J[a], pt.J[b]);
+          const double range = s_.legendHi - s_.legendLo;
+          base = s_.attribute >= 0 ? colormap(range > 0 ? (pt.a - s_.legendLo) / range : 0.5)
+                                   : glm::dvec3(0.7);
+          alpha = s_.boundary == BoundaryMode::Opaque ? 1.0 : s_.boundaryOpacity;
+        }
+        const glm::dvec3 color = headlight(base, n, d);
+        if (kind == 0) {
+          kind = e.iso ? 2 : 1;
+          uint32_t cell;
+          glm::dvec3 local;
+          cellOf(e.patch, e.u, cell, local);
+          fb.at(kZ, row, col) = static_cast<float>(e.t);
+          fb.at(kKind, row, col) = static_cast<float>(kind);
+          fb.at(kNX, row, col) = static_cast<float>(n.x);
+          fb.at(kNY, row, col) = static_cast<float>(n.y);
+          fb.at(kNZ, row, col) = static_cast<float>(n.z);
+          fb.at(kCell, row, col) = static_cast<float>(cell);
+          fb.at(kU, row, col) = static_cast<float>(local.x);
+          fb.at(kV, row, col) = static_cast<float>(local.y);
+          fb.at(kW, row, col) = static_cast<float>(local.z);
+        }
+        compositeFrontToBack(acc, color, alpha);
+        if (acc.a >= s_.opacityCutoff) break;
+      }
+      fb.at(kR, row, col) = static_cast<float>(acc.r);
+      fb.at(kG, row, col) = static_cast<float>(acc.g);
+      fb.at(kB, row, col) = static_cast<float>(acc.b);
+      fb.at(kA, row, col) = static_cast<float>(acc.a);
+      fb.at(kEvals, row, col) = static_cast<float>(evals);
+    }
+    if (s_.progress) s_.progress(double(++rowsDone) / double(w.row1 - w.row0));
+  });
+  return fb;
+}
+
+}  // namespace igacast

@@ -1,0 +1,92 @@
+// The brute-force reference renderer, independent of the kernel's code: it works on
+// the NURBS patches themselves (de Boor evaluation), samples every ray densely in
+// world space (a step well below the pixel footprint), inverts each sample by a
+// projected Newton with continuation from the previous sample and several starts,
+// refines inside/outside changes by bisection and polishes them on the patch face,
+// and refines attribute sign changes by bisection to ~1e-12 of the model size.
+// Slow by design, for images up to about 128x128; it writes the render's channels.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "accel/accel.h"
+#include "kernel/options.h"
+#include "model/nurbs.h"
+#include "render/camera.h"
+#include "render/framebuffer.h"
+
+namespace igacast {
+
+struct TruthSettings {
+  int attribute = -1;
+  std::vector<IsoStyle<double>> iso;
+  BoundaryMode boundary = BoundaryMode::Opaque;
+  double boundaryOpacity = 0.35;
+  double opacityCutoff = 0.995;
+  double legendLo = 0, legendHi = 1;
+  double stepPx = 0.2;  // sample spacing in pixel footprints
+  std::optional<PixelWindow> window;
+  std::function<void(double)> progress;
+};
+
+// Where the ray crosses the model's boundary or an isosurface.
+struct TruthEvent {
+  double t;
+  bool iso;       // isosurface crossing (else boundary)
+  int isoIndex;   // which isovalue
+  bool entering;  // boundary: into the model
+  int patch;
+  glm::dvec3 u;  // patch parameters
+  int face;      // boundary: the patch face (2 d + side) it lies on
+};
+
+class TruthRenderer {
+ public:
+  TruthRenderer(const NurbsModel& model, const TruthSettings& settings);
+
+  // Every event along one ray, in depth order, up to the first boundary hit if
+  // stopAtBoundary (an opaque boundary hides the rest).
+  std::vector<TruthEvent> traceRay(const glm::dvec3& o, const glm::dvec3& d, double pixelPerT,
+                                   bool stopAtBoundary, uint64_t* evaluations = nullptr) const;
+
+  Framebuffer render(const Camera& camera) const;
+
+ private:
+  struct Span {
+    int patch;
+    uint32_t cell;
+    glm::dvec3 plo, phi;  // parameter box of the span
+    glm::dvec3 lo, hi;    // world box of its control points (convex-hull property)
+  };
+  struct Inside {
+    bool inside = false;
+    int patch = -1;
+    glm::dvec3 u{0.0};
+    double distance = 0.0;  // outside: the distance to the model as far as known
+  };
+  Inside locate(const glm::dvec3& p, const std::vector<int>& candidates, const Inside& previous,
+                uint64_t& evals) const;
+  // Inside: reached p; Outside: stuck at a local minimum of the distance on the
+  // boundary of the parameter box (p is not in the patch there); Failed: neither.
+  enum class Inversion { Inside, Outside, Failed };
+  Inversion invertInPatch(int patch, const glm::dvec3& p, glm::dvec3& u, int maxIterations,
+                          uint64_t& evals) const;
+  double polishOnFace(int patch, int face, const glm::dvec3& o, const glm::dvec3& d, glm::dvec3& u,
+                      double tGuess, uint64_t& evals) const;
+  int boundaryFace(int patch, const glm::dvec3& u) const;
+  void cellOf(int patch, const glm::dvec3& u, uint32_t& cell, glm::dvec3& local) const;
+
+  const NurbsModel& m_;
+  TruthSettings s_;
+  double size_ = 1;
+  std::vector<Span> spans_;
+  std::vector<glm::dvec3> patchLo_, patchHi_;  // parameter ranges
+  std::vector<uint32_t> patchFirstCell_;
+  std::vector<std::array<std::vector<double>, 3>> breaks_;  // non-empty span boundaries
+};
+
+}  // namespace igacast

@@ -1,0 +1,125 @@
+// Renders against the brute-force truth (issue "The cell kernel, the lists front end
+// and the renderer"): every scene's hard view and every shared data model with an
+// isosurface, at 96x96, with lists, rootiso, adaptive sampling, double precision.
+#include <tbb/global_control.h>
+
+#include "model/model.h"
+#include "render/compare.h"
+#include "render/renderer.h"
+#include "scene.h"
+#include "test_util.h"
+#include "truth/truth.h"
+
+namespace igacast {
+namespace {
+
+struct Case {
+  std::string scene;  // relative to the project root
+  std::string view;   // empty: the default view
+  double truthStepPx = 0.2;
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scene << " " << c.view;
+}
+
+// Settings as the CLI resolves them from the scene's defaults.
+RenderSettings settingsFor(const Scene& s, const Model& m) {
+  RenderSettings r;
+  r.attribute = m.nurbs.attributeIndex(s.attribute);
+  KernelOptions<double>& o = r.kernel;
+  o.isoCount = static_cast<int>(s.iso.size());
+  for (int i = 0; i < o.isoCount; ++i)
+    o.iso[i] = {s.iso[i].value, s.iso[i].color, s.iso[i].opacity};
+  o.boundary = s.boundary == "opaque" ? BoundaryMode::Opaque
+               : s.boundary == "off"  ? BoundaryMode::Off
+                                      : BoundaryMode::Transparent;
+  o.boundaryOpacity = 0.35;
+  o.haveAttribute = r.attribute >= 0;
+  if (r.attribute >= 0) {
+    o.legendLo = m.attributeRange[r.attribute].x;
+    o.legendHi = m.attributeRange[r.attribute].y;
+  }
+  return r;
+}
+
+TruthSettings truthFor(const RenderSettings& r, double stepPx) {
+  TruthSettings t;
+  t.attribute = r.attribute;
+  for (int i = 0; i < r.kernel.isoCount; ++i) t.iso.push_back(r.kernel.iso[i]);
+  t.boundary = r.kernel.boundary;
+  t.boundaryOpacity = r.kernel.boundaryOpacity;
+  t.legendLo = r.kernel.legendLo;
+  t.legendHi = r.kernel.legendHi;
+  t.stepPx = stepPx;
+  return t;
+}
+
+class RenderVsTruth : public ::testing::TestWithParam<Case> {};
+
+// Tolerances (the issue's): no kind mismatch away from silhouettes, at most 0.1% of
+// the pixels at them; depth error (Z and Ziso) p99 <= 0.1 pixel footprint and max <= 1
+// footprint away from silhouettes; at silhouettes (kind changes and depth jumps, where
+// a corner sliver thinner than the truth's sampling is a matter of sampling) pixels
+// with more than 1 footprint count against the same 0.1% as kind mismatches. No NaN.
+TEST_P(RenderVsTruth, LowResolutionRenderMatchesTheTruth) {
+  const Case& c = GetParam();
+  const Scene s = loadScene(test::sourcePath(c.scene));
+  Model m = preprocess(loadSceneModel(s));
+  Camera cam = *s.view(c.view.empty() ? s.defaultView : c.view);
+  cam.width = cam.height = 96;
+  const RenderSettings settings = settingsFor(s, m);
+  const RenderOutput out = renderFrame(m, cam, settings);
+  const TruthRenderer truth(m.nurbs, truthFor(settings, c.truthStepPx));
+  const Framebuffer ref = truth.render(cam);
+  const DiffReport d = compareImages(toImage(out.fb), toImage(ref), cam);
+  const double budget = 0.001 * d.pixels;
+  EXPECT_EQ(d.nanPixels, 0u);
+  EXPECT_EQ(d.kindMismatchInterior, 0u);
+  EXPECT_LE(double(d.kindMismatchSilhouette + d.silhouetteDepthOutliers), budget);
+  EXPECT_LE(d.depthPx.p99, 0.1);
+  EXPECT_LE(d.isoPx.p99, 0.1);
+  EXPECT_LE(d.depthInteriorPx.max, 1.0);
+  EXPECT_LE(d.isoInteriorPx.max, 1.0);
+  EXPECT_LE(double(d.isoOnlyA + d.isoOnlyB), budget) << "isosurface hits in one image only";
+  EXPECT_GT(d.depth.count, 300u) << "the view shows too little of the model to test anything";
+  if (settings.kernel.isoCount > 0 && settings.kernel.boundary != BoundaryMode::Opaque) {
+    EXPECT_GT(d.iso.count, 20u) << "the isosurface is barely visible";
+  }
+  RecordProperty("report", d.json().dump());
+}
+
+const Case kCases[] = {
+    {"scenes/ring.json", "side"},
+    {"scenes/bridge.json", "closeup"},
+    {"scenes/bridge.json", "pier"},
+    {"scenes/turbine.json", "wake"},
+    {"scenes/tricubic.json", "grazing"},
+    {"scenes/twisted.json", "closeup"},
+    {"scenes/degenerate.json", "apex"},
+    // 96 pixels make the thin scene's sheets 0.08 footprints apart: the truth samples finer.
+    {"scenes/thin.json", "", 0.02},
+    {"scenes/quarter_ring.json", ""},
+    {"scenes/data/ball.json", ""},
+    {"scenes/data/pipe.json", ""},
+    {"scenes/data/beam.json", ""},
+    {"scenes/data/cube.json", ""},
+    {"scenes/data/nc_nurbs.json", ""},
+    {"scenes/data/cylinder.json", ""},
+    {"scenes/data/gshaped.json", ""},
+    {"scenes/data/gismo_cube.json", ""},
+    {"scenes/data/fichera.json", ""},
+    {"scenes/data/twisted_fichera.json", ""},
+    {"scenes/data/linear_elasticity.json", ""},
+};
+
+INSTANTIATE_TEST_SUITE_P(Scenes, RenderVsTruth, ::testing::ValuesIn(kCases), [](const auto& p) {
+  std::string n = p.param.scene.substr(p.param.scene.rfind('/') + 1);
+  n = n.substr(0, n.size() - 5) + (p.param.view.empty() ? "" : "_" + p.param.view);
+  for (char& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+});
+
+}  // namespace
+}  // namespace igacast

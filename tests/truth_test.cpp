@@ -1,0 +1,75 @@
+// The brute-force truth against the shared reference render of the quarter ring.
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "model/io/model_io.h"
+#include "model/model.h"
+#include "test_util.h"
+#include "truth/truth.h"
+
+namespace igacast {
+namespace {
+
+using nlohmann::json;
+
+// quarter_ring_truth.json: first boundary hit and first isosurface hit (u = 0.5) per
+// pixel, null for none, made by an independent brute-force tracer. Ours must agree on
+// hit/miss everywhere and on both depths within 1e-9 x model size. Depths are compared
+// in double through the library (the EXR holds float32).
+TEST(Truth, MatchesTheSharedQuarterRingReference) {
+  const json ref = json::parse(readTextFile(test::dataPath("examples/quarter_ring_truth.json")));
+  NurbsModel nm = loadModel(test::dataPath("examples/quarter_ring.json"));
+  const Model m = preprocess(nm);
+  Camera cam;
+  const json& c = ref["camera"];
+  cam.eye = glm::dvec3(c["eye"][0], c["eye"][1], c["eye"][2]);
+  cam.target = glm::dvec3(c["target"][0], c["target"][1], c["target"][2]);
+  cam.up = glm::dvec3(c["up"][0], c["up"][1], c["up"][2]);
+  cam.fovYDeg = c["fov_y_deg"];
+  cam.width = c["width"];
+  cam.height = c["height"];
+  const CameraFrame k = cameraFrame(cam);
+  TruthSettings s;
+  s.attribute = m.nurbs.attributeIndex(ref["attribute"].get<std::string>());
+  s.iso.push_back({ref["isovalue"].get<double>(), glm::dvec3(1.0), 1.0});
+  s.boundary = BoundaryMode::Transparent;
+  // The reference sampled every 0.0043 world units; 0.05 footprints is 0.003 here.
+  s.stepPx = 0.05;
+  const TruthRenderer truth(m.nurbs, s);
+  const double tol = 1e-9 * m.size;
+  int boundaryHits = 0, isoHits = 0;
+  double worst = 0.0;
+  for (int row = 0; row < cam.height; ++row)
+    for (int col = 0; col < cam.width; ++col) {
+      const auto ev =
+          truth.traceRay(k.eye, rayDirection(k, row, col), 2.0 * k.tanHalf / k.height, false);
+      double tb = NAN, ti = NAN;
+      for (const TruthEvent& e : ev) {
+        if (!e.iso && e.entering && std::isnan(tb)) tb = e.t;
+        if (e.iso && std::isnan(ti)) ti = e.t;
+      }
+      const json& rb = ref["t_boundary"][row][col];
+      const json& ri = ref["t_iso"][row][col];
+      ASSERT_EQ(rb.is_null(), std::isnan(tb))
+          << "boundary hit/miss at row " << row << " col " << col;
+      ASSERT_EQ(ri.is_null(), std::isnan(ti))
+          << "isosurface hit/miss at row " << row << " col " << col;
+      if (!rb.is_null()) {
+        EXPECT_NEAR(tb, rb.get<double>(), tol) << "row " << row << " col " << col;
+        worst = std::max(worst, std::abs(tb - rb.get<double>()));
+        ++boundaryHits;
+      }
+      if (!ri.is_null()) {
+        EXPECT_NEAR(ti, ri.get<double>(), tol) << "row " << row << " col " << col;
+        worst = std::max(worst, std::abs(ti - ri.get<double>()));
+        ++isoHits;
+      }
+    }
+  EXPECT_EQ(boundaryHits, ref["boundary_hits"].get<int>());
+  EXPECT_EQ(isoHits, ref["iso_hits"].get<int>());
+  RecordProperty("max_depth_error", std::to_string(worst));
+}
+
+}  // namespace
+}  // namespace igacast
