@@ -6,8 +6,14 @@
 namespace igacast {
 
 FragmentLists::FragmentLists(int width, int height, int pageSize, int gridX, int gridY,
-                             size_t budgetBytes)
-    : width_(width), height_(height), pageSize_(pageSize), gx_(gridX), gy_(gridY) {
+                             size_t budgetBytes, int row0, int col0)
+    : width_(width),
+      height_(height),
+      pageSize_(pageSize),
+      gx_(gridX),
+      gy_(gridY),
+      row0_(row0),
+      col0_(col0) {
   if (pageSize < 1 || gridX < 1 || gridY < 1)
     throw std::invalid_argument("lists: page size and allocation grid must be positive");
   const size_t G = static_cast<size_t>(gx_) * gy_;
@@ -31,7 +37,7 @@ void FragmentLists::reset() {
 }
 
 bool FragmentLists::append(int row, int col, const Fragment& f) {
-  const size_t p = static_cast<size_t>(row) * width_ + col;
+  const size_t p = static_cast<size_t>(row - row0_) * width_ + (col - col0_);
   if (head_[p] == kNone || headCount_[p] == static_cast<uint32_t>(pageSize_)) {
     const int c = (col % gx_) + gx_ * (row % gy_);
     const uint32_t k = counters_[c].fetch_add(1, std::memory_order_relaxed);

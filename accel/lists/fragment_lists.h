@@ -30,7 +30,9 @@ static_assert(sizeof(Fragment) == 16);
 
 class FragmentLists {
  public:
-  FragmentLists(int width, int height, int pageSize, int gridX, int gridY, size_t budgetBytes);
+  // Lists for the pixels of [row0, row0 + height) x [col0, col0 + width).
+  FragmentLists(int width, int height, int pageSize, int gridX, int gridY, size_t budgetBytes,
+                int row0 = 0, int col0 = 0);
 
   // Empties every list and every counter (a new wave).
   void reset();
@@ -40,7 +42,7 @@ class FragmentLists {
 
   template <class F>
   void forEach(int row, int col, F&& f) const {
-    const size_t p = static_cast<size_t>(row) * width_ + col;
+    const size_t p = static_cast<size_t>(row - row0_) * width_ + (col - col0_);
     uint32_t page = head_[p];
     uint32_t n = headCount_[p];
     while (page != kNone) {
@@ -62,7 +64,7 @@ class FragmentLists {
 
  private:
   static constexpr uint32_t kNone = 0xffffffffu;
-  int width_, height_, pageSize_, gx_, gy_;
+  int width_, height_, pageSize_, gx_, gy_, row0_, col0_;
   size_t pagesPerCounter_;
   std::vector<uint32_t> head_, headCount_;  // per pixel: newest page, fragments in it
   // The budget, allocated but not initialised: pages are touched only when used.

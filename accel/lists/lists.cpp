@@ -95,18 +95,21 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   std::vector<size_t> pending;
   for (size_t i = 0; i < tiles.size(); ++i)
     if (!tiles[i].hulls.empty()) pending.push_back(i);
-  double fragments = 0, intervals = 0, overflowTiles = 0, waves = 0, maxExtent = 0, maxPerPixel = 0;
+  double fragments = 0, intervals = 0, overflowTiles = 0, waves = 0, maxExtent = 0, maxPerPixel = 0,
+         ownBytes = 0;
   std::atomic<size_t> tilesCast{0};
   const size_t tilesToCast = pending.size();
-  while (!pending.empty()) {
+  // One wave: generate, sort and cast the given tiles with `lists`; returns the tiles
+  // whose fragments did not fit (nothing of them is kept).
+  auto wave = [&](const std::vector<size_t>& which, FragmentLists& lists) {
     ++waves;
     // Generate, part 2: rasterize. A tile that runs out of pages is redone later.
-    t0 = std::chrono::steady_clock::now();
+    auto t0 = std::chrono::steady_clock::now();
     lists.reset();
-    std::vector<uint8_t> failed(pending.size(), 0);
-    std::vector<uint64_t> tileFragments(pending.size(), 0);
-    tbb::parallel_for(size_t(0), pending.size(), [&](size_t k) {
-      Tile& t = tiles[pending[k]];
+    std::vector<uint8_t> failed(which.size(), 0);
+    std::vector<uint64_t> tileFragments(which.size(), 0);
+    tbb::parallel_for(size_t(0), which.size(), [&](size_t k) {
+      Tile& t = tiles[which[k]];
       for (uint32_t h : t.hulls)
         if (!rasterizeHull(m, proj, hulls[h], t.row0, t.row1, t.col0, t.col1, lists,
                            tileFragments[k])) {
@@ -115,18 +118,12 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
         }
     });
     std::vector<size_t> ok, again;
-    for (size_t k = 0; k < pending.size(); ++k) {
-      (failed[k] ? again : ok).push_back(pending[k]);
+    for (size_t k = 0; k < which.size(); ++k) {
+      (failed[k] ? again : ok).push_back(which[k]);
       if (!failed[k]) fragments += static_cast<double>(tileFragments[k]);
     }
     maxExtent = std::max(maxExtent, static_cast<double>(lists.memoryExtent()));
     report.generateMs += msSince(t0);
-    if (ok.empty())
-      throw std::runtime_error(fmt::format(
-          "lists: the fragments of one tile exceed the list budget ({} MB, {} fragments per "
-          "counter); raise --list-budget-mb",
-          opt.listBudgetMb, lists.capacityBytes() / sizeof(Fragment) / lists.counterCount()));
-    overflowTiles += static_cast<double>(again.size());
 
     // Sort: per pixel, fragments to intervals in depth order.
     t0 = std::chrono::steady_clock::now();
@@ -173,6 +170,33 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
       if (setup.progress) setup.progress(double(++tilesCast) / double(tilesToCast));
     });
     report.castMs += msSince(t0);
+    return again;
+  };
+  const size_t budget = static_cast<size_t>(opt.listBudgetMb * 1024.0 * 1024.0);
+  while (!pending.empty()) {
+    std::vector<size_t> again = wave(pending, lists);
+    overflowTiles += static_cast<double>(again.size());
+    if (!again.empty() && again.size() == pending.size()) {
+      // Not one tile fits the shared budget: each gets lists of its own, with more
+      // room each time it does not fit (counted as memory beyond the budget).
+      for (size_t i : again) {
+        const Tile& t = tiles[i];
+        for (size_t room = 2 * budget;; room *= 2) {
+          if (room > 64 * budget)
+            throw std::runtime_error(fmt::format(
+                "lists: the fragments of tile at row {} col {} need more than 64 times the list "
+                "budget ({} MB)",
+                t.row0, t.col0, opt.listBudgetMb));
+          FragmentLists own(t.col1 - t.col0, t.row1 - t.row0, opt.pageSize, opt.allocGrid,
+                            opt.allocGrid, room, t.row0, t.col0);
+          if (wave({i}, own).empty()) {
+            ownBytes = std::max(ownBytes, static_cast<double>(room));
+            break;
+          }
+        }
+      }
+      again.clear();
+    }
     pending = std::move(again);
   }
   report.counters["fragments"] = fragments;
@@ -183,6 +207,7 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   report.counters["hulls_projected"] = static_cast<double>(hulls.size());
   report.memory["list_budget"] = static_cast<double>(lists.capacityBytes());
   report.memory["list_extent"] = maxExtent;
+  report.memory["list_beyond_budget"] = ownBytes;
   // Fig. 8: unused entries of the buffer extent relative to the fragments stored.
   if (waves == 1 && fragments > 0)
     report.counters["list_memory_overhead"] = maxExtent / (fragments * sizeof(Fragment)) - 1.0;

@@ -54,16 +54,19 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
     r.hit.tangents = glm::cross(p.J[a], p.J[b]);
     if constexpr (Trace::enabled)
       trace(TraceEvent::Newton, r.residual, r.hit.t, it, 1, Vec3<T>(st, T(0)));
-    if (r.residual <= eps) {
+    Vec2<T> step;
+    const bool solved = solve2(glm::dot(ray.n1, p.J[a]), glm::dot(ray.n1, p.J[b]),
+                               glm::dot(ray.n2, p.J[a]), glm::dot(ray.n2, p.J[b]), f1, f2, step);
+    // Converged when the residual is below eps and so is the move the next Newton step
+    // would make: near a tangential pair of roots a small residual alone can be far
+    // from either root along the ray.
+    const T move = solved ? glm::length(p.J[a] * step.x + p.J[b] * step.y) : T(0);
+    if (r.residual <= eps && move <= eps) {
       r.converged = true;
       return r;
     }
-    if (it >= maxIterations) return r;
+    if (it >= maxIterations || !solved) return r;
     ++counters.newtonIterations;
-    Vec2<T> step;
-    if (!solve2(glm::dot(ray.n1, p.J[a]), glm::dot(ray.n1, p.J[b]), glm::dot(ray.n2, p.J[a]),
-                glm::dot(ray.n2, p.J[b]), f1, f2, step))
-      return r;
     const T len = glm::length(step);
     if (len > T(0.5)) step *= T(0.5) / len;
     st -= step;
@@ -172,24 +175,31 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   }
   const int n = std::max(std::max(cell.degree[faceAxisS(f)], cell.degree[faceAxisT(f)]), 1);
   const T maxStep = (tOut - tIn) / T(n);  // section 8: S / n for the sampled interval
-  // Newton from the linearly interpolated root of a sign change between two samples. If
-  // Newton lands outside the face (or fails), the bracket is halved on g and Newton
-  // starts again from the better guess, a few times (near collapsed edges the ray's
+  // Newton from the linearly interpolated root of a sign change between two samples.
+  // The root must lie in the bracket: if Newton lands outside it (it found another
+  // root), outside the face, or fails, the bracket is split on g and Newton starts
+  // again from the better guess, a few times (near collapsed edges the ray's
   // parameters change fast and the linear guess is poor).
   auto bracket = [&](detail::RootSample<T> a, detail::RootSample<T> b) {
     for (int refine = 0;; ++refine) {
-      const T w = a.g / (a.g - b.g);
+      T w = a.g / (a.g - b.g);
       const Vec3<T> u = a.u + w * (b.u - a.u);
       const FaceNewtonResult<T> r = newton(cellToFace(f, u));
-      if (detail::acceptFaceHit(r, tIn, tOut, slackT, opt) || refine == 3) {
-        detail::addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
+      const T pad = T(1e-3) * (b.t - a.t) + T(1e-4) * footprint(ray, a.t);
+      const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
+      if ((inBracket && detail::acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
+        if (inBracket)
+          detail::addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
         return;
       }
       if constexpr (Trace::enabled)
         trace(TraceEvent::FaceReject, r.hit.t, r.residual, surface, 1, Vec3<T>(r.hit.st, T(0)));
+      // Split where the line through the samples crosses zero, but never too close to
+      // an end (so that the bracket shrinks).
+      w = std::clamp(w, T(0.2), T(0.8));
       const T tm = a.t + w * (b.t - a.t);
-      const detail::RootSample<T> m =
-          detail::rootSample(cell, f, ray, tm, u, opt, counters, trace, surface);
+      const detail::RootSample<T> m = detail::rootSample(cell, f, ray, tm, a.u + w * (b.u - a.u),
+                                                         opt, counters, trace, surface);
       if (!m.ok) return;
       // The crossing of the face's parameter plane lies outside the face: no hit here.
       const Vec2<T> st = cellToFace(f, m.u);

@@ -27,12 +27,11 @@ inline IsoSample<T> isoSample(const CellView<T>& cell, const Ray<T>& ray, T t, c
                               int cellId) {
   IsoSample<T> r;
   r.t = t;
-  const InvertResult<T> inv = invertPoint(cell, rayPoint(ray, t), guess,
-                                          opt.epsPx * footprint(ray, t), opt.maxNewton, counters);
+  const InvertResult<T> inv = invertPointWithAttribute(
+      cell, rayPoint(ray, t), guess, opt.epsPx * footprint(ray, t), opt.maxNewton, counters);
   ++counters.samples;
   r.u = inv.u;
-  r.s = evaluateCellWithAttribute(cell, inv.u);
-  ++counters.pointEvaluations;
+  r.s = inv.point;
   r.ok = inv.status == InvertStatus::Converged && solve3(r.s.J, ray.d, r.du);
   if (!r.ok) r.du = Vec3<T>(T(0));
   r.dPsi = glm::dot(r.du, r.s.da);
