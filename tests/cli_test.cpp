@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/io/model_io.h"
+#include "render/image_io.h"
 #include "test_util.h"
 
 namespace igacast {
@@ -107,6 +108,77 @@ TEST(Cli, BadInputGivesOneMessageAndExitCode2) {
   const CliResult w = run("info -q " + test::sourcePath("tests/data/mfem/c200.mesh"));
   EXPECT_EQ(w.code, 0);
   EXPECT_NE(w.out.find("warning: "), std::string::npos) << w.out;
+}
+
+TEST(Cli, RenderWritesTheDesignChannelsPngAndStats) {
+  const std::string exr = test::tempPath("cli_render.exr"), png = test::tempPath("cli_render.png"),
+                    stats = test::tempPath("cli_render.json");
+  const CliResult r = run("render -q " + test::sourcePath("scenes/bridge.json") +
+                          " --view pier --size 64x48 -o " + exr + " --png " + png + " --stats " + stats);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const ExrImage img = readExr(exr);
+  EXPECT_EQ(img.width, 64);
+  EXPECT_EQ(img.height, 48);
+  for (const char* c : {"R", "G", "B", "A", "Z", "kind", "N.X", "N.Y", "N.Z", "cell", "u", "v", "w",
+                        "evals", "Ziso"})
+    EXPECT_TRUE(img.channel(c)) << "channel " << c;
+  ASSERT_TRUE(img.camera.has_value());
+  EXPECT_EQ(img.camera->eye, glm::dvec3(74, -30, 15));
+  EXPECT_EQ(img.info.at("view"), "pier");
+  EXPECT_GT(std::filesystem::file_size(png), 100u);
+  const nlohmann::json j = nlohmann::json::parse(readTextFile(stats));
+  for (const char* k : {"preprocess", "build", "generate", "sort", "cast", "total"})
+    EXPECT_TRUE(j["timings_ms"].contains(k)) << k;
+  EXPECT_EQ(j["front_end"], "lists");
+  EXPECT_EQ(j["image"]["width"], 64);
+  EXPECT_GT(j["counters"]["fragments"].get<double>(), 0.0);
+  EXPECT_GT(j["counters"]["point_evaluations"].get<double>(), 0.0);
+  EXPECT_TRUE(j["memory_bytes"].contains("list_extent"));
+}
+
+TEST(Cli, ThreadCountDoesNotChangeTheFile) {
+  const std::string a = test::tempPath("cli_t1.exr"), b = test::tempPath("cli_t2.exr");
+  const std::string common = "render -q " + test::sourcePath("scenes/degenerate.json") + " --size 80x80 -o ";
+  ASSERT_EQ(run(common + a + " --threads 1").code, 0);
+  ASSERT_EQ(run(common + b + " --threads 2").code, 0);
+  EXPECT_EQ(readTextFile(a), readTextFile(b));
+}
+
+TEST(Cli, TruthDiffAndTrace) {
+  const std::string scene = test::sourcePath("scenes/ring.json");
+  const std::string r = test::tempPath("cli_ring.exr"), t = test::tempPath("cli_ring_truth.exr");
+  ASSERT_EQ(run("render -q " + scene + " --size 40x40 -o " + r).code, 0);
+  ASSERT_EQ(run("truth -q " + scene + " --size 40x40 -o " + t).code, 0);
+  const CliResult ok = run("diff " + r + " " + t +
+                           " --max-kind-mismatch 0.001 --max-interior-mismatch 0 --max-depth-px 1 "
+                           "--max-depth-p99-px 0.1 --fail-on-nan");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("kind mismatch"), std::string::npos);
+  // Past a tolerance: exit 1.
+  const CliResult bad = run("diff " + r + " " + t + " --max-depth-px 0");
+  EXPECT_EQ(bad.code, 1) << bad.out;
+  EXPECT_NE(bad.out.find("FAIL"), std::string::npos);
+  // A trace names every kind of step and ends with the pixel's result.
+  const CliResult tr = run("trace " + scene + " --size 40x40 --pixel 20,20 --boundary off");
+  ASSERT_EQ(tr.code, 0) << tr.out;
+  for (const char* step : {"interval", "newton", "face-root", "classify", "segment", "iso-sample",
+                           "bisection", "iso-hit", "result: kind 2"})
+    EXPECT_NE(tr.out.find(step), std::string::npos) << step;
+  const CliResult tb = run("trace " + scene + " --size 256x256 --pixel 128,128");
+  ASSERT_EQ(tb.code, 0) << tb.out;
+  for (const char* step : {"root-sample", "boundary-hit", "result: kind 1"})
+    EXPECT_NE(tb.out.find(step), std::string::npos) << step;
+}
+
+TEST(Cli, UnknownFrontEndListsTheValidOnes) {
+  const CliResult r = run("render -q " + test::sourcePath("scenes/ring.json") + " --accel nope -o " +
+                          test::tempPath("x.exr"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown front end 'nope' (valid: lists"), std::string::npos) << r.out;
+  const CliResult v = run("render -q " + test::sourcePath("scenes/ring.json") + " --view nope -o " +
+                          test::tempPath("x.exr"));
+  EXPECT_EQ(v.code, 2);
+  EXPECT_NE(v.out.find("no view 'nope' (views: default, side)"), std::string::npos) << v.out;
 }
 
 }  // namespace

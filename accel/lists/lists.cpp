@@ -101,17 +101,17 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   const size_t tilesToCast = pending.size();
   // One wave: generate, sort and cast the given tiles with `lists`; returns the tiles
   // whose fragments did not fit (nothing of them is kept).
-  auto wave = [&](const std::vector<size_t>& which, FragmentLists& lists) {
+  auto wave = [&](const std::vector<size_t>& which, FragmentLists& fl) {
     ++waves;
     // Generate, part 2: rasterize. A tile that runs out of pages is redone later.
-    auto t0 = std::chrono::steady_clock::now();
-    lists.reset();
+    auto w0 = std::chrono::steady_clock::now();
+    fl.reset();
     std::vector<uint8_t> failed(which.size(), 0);
     std::vector<uint64_t> tileFragments(which.size(), 0);
     tbb::parallel_for(size_t(0), which.size(), [&](size_t k) {
       Tile& t = tiles[which[k]];
       for (uint32_t h : t.hulls)
-        if (!rasterizeHull(m, proj, hulls[h], t.row0, t.row1, t.col0, t.col1, lists,
+        if (!rasterizeHull(m, proj, hulls[h], t.row0, t.row1, t.col0, t.col1, fl,
                            tileFragments[k])) {
           failed[k] = 1;
           break;
@@ -122,11 +122,11 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
       (failed[k] ? again : ok).push_back(which[k]);
       if (!failed[k]) fragments += static_cast<double>(tileFragments[k]);
     }
-    maxExtent = std::max(maxExtent, static_cast<double>(lists.memoryExtent()));
-    report.generateMs += msSince(t0);
+    maxExtent = std::max(maxExtent, static_cast<double>(fl.memoryExtent()));
+    report.generateMs += msSince(w0);
 
     // Sort: per pixel, fragments to intervals in depth order.
-    t0 = std::chrono::steady_clock::now();
+    w0 = std::chrono::steady_clock::now();
     std::vector<double> tileMax(ok.size(), 0.0);
     tbb::parallel_for(size_t(0), ok.size(), [&](size_t k) {
       Tile& t = tiles[ok[k]];
@@ -136,7 +136,7 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
       for (int r = t.row0; r < t.row1; ++r)
         for (int c = t.col0; c < t.col1; ++c) {
           scratch.clear();
-          lists.forEach(r, c, [&](const Fragment& f) { scratch.push_back(f); });
+          fl.forEach(r, c, [&](const Fragment& f) { scratch.push_back(f); });
           tileMax[k] = std::max(tileMax[k], static_cast<double>(scratch.size()));
           if (!scratch.empty())
             fragmentsToIntervals(scratch, static_cast<float>(zNear), sort, t.intervals);
@@ -147,10 +147,10 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
       intervals += static_cast<double>(tiles[ok[k]].intervals.size());
       maxPerPixel = std::max(maxPerPixel, tileMax[k]);
     }
-    report.sortMs += msSince(t0);
+    report.sortMs += msSince(w0);
 
     // Cast: the kernel walks every pixel's intervals front to back.
-    t0 = std::chrono::steady_clock::now();
+    w0 = std::chrono::steady_clock::now();
     tbb::parallel_for(size_t(0), ok.size(), [&](size_t k) {
       Tile& t = tiles[ok[k]];
       std::unique_ptr<PixelWalker> w = caster.walker();
@@ -169,7 +169,7 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
       std::vector<Interval>().swap(t.intervals);
       if (setup.progress) setup.progress(double(++tilesCast) / double(tilesToCast));
     });
-    report.castMs += msSince(t0);
+    report.castMs += msSince(w0);
     return again;
   };
   const size_t budget = static_cast<size_t>(opt.listBudgetMb * 1024.0 * 1024.0);
