@@ -113,8 +113,9 @@ TEST(Cli, BadInputGivesOneMessageAndExitCode2) {
 TEST(Cli, RenderWritesTheDesignChannelsPngAndStats) {
   const std::string exr = test::tempPath("cli_render.exr"), png = test::tempPath("cli_render.png"),
                     stats = test::tempPath("cli_render.json");
-  const CliResult r = run("render -q " + test::sourcePath("scenes/bridge.json") +
-                          " --view pier --size 64x48 -o " + exr + " --png " + png + " --stats " + stats);
+  const CliResult r =
+      run("render -q " + test::sourcePath("scenes/bridge.json") + " --view pier --size 64x48 -o " +
+          exr + " --png " + png + " --stats " + stats);
   ASSERT_EQ(r.code, 0) << r.out;
   const ExrImage img = readExr(exr);
   EXPECT_EQ(img.width, 64);
@@ -138,7 +139,8 @@ TEST(Cli, RenderWritesTheDesignChannelsPngAndStats) {
 
 TEST(Cli, ThreadCountDoesNotChangeTheFile) {
   const std::string a = test::tempPath("cli_t1.exr"), b = test::tempPath("cli_t2.exr");
-  const std::string common = "render -q " + test::sourcePath("scenes/degenerate.json") + " --size 80x80 -o ";
+  const std::string common =
+      "render -q " + test::sourcePath("scenes/degenerate.json") + " --size 80x80 -o ";
   ASSERT_EQ(run(common + a + " --threads 1").code, 0);
   ASSERT_EQ(run(common + b + " --threads 2").code, 0);
   EXPECT_EQ(readTextFile(a), readTextFile(b));
@@ -171,8 +173,8 @@ TEST(Cli, TruthDiffAndTrace) {
 }
 
 TEST(Cli, UnknownFrontEndListsTheValidOnes) {
-  const CliResult r = run("render -q " + test::sourcePath("scenes/ring.json") + " --accel nope -o " +
-                          test::tempPath("x.exr"));
+  const CliResult r = run("render -q " + test::sourcePath("scenes/ring.json") +
+                          " --accel nope -o " + test::tempPath("x.exr"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown front end 'nope' (valid: lists"), std::string::npos) << r.out;
   const CliResult v = run("render -q " + test::sourcePath("scenes/ring.json") + " --view nope -o " +

@@ -122,8 +122,8 @@ inline RootSample<T> rootSample(const CellView<T>& cell, int f, const Ray<T>& ra
                                 RayCounters& counters, Trace& trace, int surface) {
   RootSample<T> s;
   s.t = t;
-  const InvertResult<T> inv = invertPoint(cell, rayPoint(ray, t), guess,
-                                          opt.epsPx * footprint(ray, t), opt.maxNewton, counters);
+  const InvertResult<T> inv = invertPoint(
+      cell, rayPoint(ray, t), guess, newtonTolerance(ray, t, opt.epsPx), opt.maxNewton, counters);
   ++counters.samples;
   s.u = inv.u;
   s.ok = inv.status == InvertStatus::Converged;
@@ -159,7 +159,8 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   const T dupT = T(4) * opt.epsPx * fpIn + T(1e-9) * tOut;
   auto newton = [&](Vec2<T> st) {
     st = glm::clamp(st, Vec2<T>(T(-0.5)), Vec2<T>(T(1.5)));
-    return intersectRayFace(cell, f, ray, st, opt.epsPx * fpIn, opt.maxNewton, counters, trace);
+    return intersectRayFace(cell, f, ray, st, newtonTolerance(ray, tIn, opt.epsPx), opt.maxNewton,
+                            counters, trace);
   };
   if (opt.faces == FaceMethod::Heuristic) {
     detail::addFaceHit(hits, newton(stIn), tIn, tOut, slackT, dupT, opt, counters, trace, surface);

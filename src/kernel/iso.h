@@ -28,7 +28,7 @@ inline IsoSample<T> isoSample(const CellView<T>& cell, const Ray<T>& ray, T t, c
   IsoSample<T> r;
   r.t = t;
   const InvertResult<T> inv = invertPointWithAttribute(
-      cell, rayPoint(ray, t), guess, opt.epsPx * footprint(ray, t), opt.maxNewton, counters);
+      cell, rayPoint(ray, t), guess, newtonTolerance(ray, t, opt.epsPx), opt.maxNewton, counters);
   ++counters.samples;
   r.u = inv.u;
   r.s = inv.point;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "kernel/types.h"
 
@@ -37,6 +38,15 @@ inline Ray<T> makeRay(const Vec3<T>& o, const Vec3<T>& d, T pixelPerT, T tNear) 
 template <class T>
 inline T footprint(const Ray<T>& r, T t) {
   return r.pixelPerT * std::max(t, r.tNear);
+}
+
+// Newton tolerance at depth t: epsPx footprints, but never below what the scalar can
+// resolve at that distance from the origin (float: a few 1e-7 of the coordinates).
+template <class T>
+inline T newtonTolerance(const Ray<T>& r, T t, T epsPx) {
+  const T floor = T(16) * std::numeric_limits<T>::epsilon() *
+                  (std::abs(r.o.x) + std::abs(r.o.y) + std::abs(r.o.z) + std::abs(t));
+  return std::max(epsPx * footprint(r, t), floor);
 }
 
 template <class T>
