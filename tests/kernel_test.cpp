@@ -38,7 +38,9 @@ TEST_P(InversionRoundTrip, NewtonReturnsToTheParameters) {
       const glm::dmat3 J = p.J;
       const double cond = glm::length(J[0]) * glm::length(J[1]) * glm::length(J[2]) /
                           std::max(std::abs(glm::determinant(J)), 1e-300);
-      if (cond < 1e6) EXPECT_LT(glm::length(r.u - u), 1e-7) << "cell " << c;
+      if (cond < 1e6) {
+        EXPECT_LT(glm::length(r.u - u), 1e-7) << "cell " << c;
+      }
     }
   }
   // From the centre of a cell Newton converges for (nearly) every point of it.
