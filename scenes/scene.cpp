@@ -142,4 +142,23 @@ NurbsModel loadSceneModel(const Scene& s) {
   return m;
 }
 
+RenderSettings sceneRenderSettings(const Scene& s, const Model& m) {
+  RenderSettings r;
+  r.attribute = m.nurbs.attributeIndex(s.attribute);
+  KernelOptions<double>& o = r.kernel;
+  o.isoCount = static_cast<int>(std::min<size_t>(s.iso.size(), kMaxIsovalues));
+  for (int i = 0; i < o.isoCount; ++i)
+    o.iso[i] = {s.iso[i].value, s.iso[i].color, s.iso[i].opacity};
+  o.boundary = s.boundary == "opaque" ? BoundaryMode::Opaque
+               : s.boundary == "off"  ? BoundaryMode::Off
+                                      : BoundaryMode::Transparent;
+  o.boundaryOpacity = 0.35;
+  o.haveAttribute = r.attribute >= 0;
+  if (r.attribute >= 0) {
+    o.legendLo = m.attributeRange[r.attribute].x;
+    o.legendHi = m.attributeRange[r.attribute].y;
+  }
+  return r;
+}
+
 }  // namespace igacast

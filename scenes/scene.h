@@ -20,8 +20,10 @@
 #include <nlohmann/json.hpp>
 
 #include "model/io/model_io.h"
+#include "model/model.h"
 #include "model/nurbs.h"
 #include "render/camera.h"
+#include "render/renderer.h"
 
 namespace igacast {
 
@@ -55,5 +57,9 @@ Scene loadScene(const std::string& path);
 
 // The scene's model (generated or read, validated, with the coordinate attributes).
 NurbsModel loadSceneModel(const Scene& scene);
+
+// The render settings of the scene's defaults (attribute, isovalues, boundary, the
+// colour map's range), the kernel's and front end's defaults otherwise.
+RenderSettings sceneRenderSettings(const Scene& scene, const Model& model);
 
 }  // namespace igacast

@@ -30,20 +30,7 @@ Loaded load(const std::string& rel, const std::string& view, int size) {
   l.model = preprocess(loadSceneModel(l.scene));
   l.camera = *l.scene.view(view.empty() ? l.scene.defaultView : view);
   l.camera.width = l.camera.height = size;
-  RenderSettings& r = l.settings;
-  r.attribute = l.model.nurbs.attributeIndex(l.scene.attribute);
-  r.kernel.isoCount = static_cast<int>(l.scene.iso.size());
-  for (int i = 0; i < r.kernel.isoCount; ++i)
-    r.kernel.iso[i] = {l.scene.iso[i].value, l.scene.iso[i].color, l.scene.iso[i].opacity};
-  r.kernel.boundary = l.scene.boundary == "opaque" ? BoundaryMode::Opaque
-                      : l.scene.boundary == "off"  ? BoundaryMode::Off
-                                                   : BoundaryMode::Transparent;
-  r.kernel.boundaryOpacity = 0.35;
-  r.kernel.haveAttribute = r.attribute >= 0;
-  if (r.attribute >= 0) {
-    r.kernel.legendLo = l.model.attributeRange[r.attribute].x;
-    r.kernel.legendHi = l.model.attributeRange[r.attribute].y;
-  }
+  l.settings = sceneRenderSettings(l.scene, l.model);
   return l;
 }
 

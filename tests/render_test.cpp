@@ -23,26 +23,6 @@ void PrintTo(const Case& c, std::ostream* os) {
   *os << c.scene << " " << c.view;
 }
 
-// Settings as the CLI resolves them from the scene's defaults.
-RenderSettings settingsFor(const Scene& s, const Model& m) {
-  RenderSettings r;
-  r.attribute = m.nurbs.attributeIndex(s.attribute);
-  KernelOptions<double>& o = r.kernel;
-  o.isoCount = static_cast<int>(s.iso.size());
-  for (int i = 0; i < o.isoCount; ++i)
-    o.iso[i] = {s.iso[i].value, s.iso[i].color, s.iso[i].opacity};
-  o.boundary = s.boundary == "opaque" ? BoundaryMode::Opaque
-               : s.boundary == "off"  ? BoundaryMode::Off
-                                      : BoundaryMode::Transparent;
-  o.boundaryOpacity = 0.35;
-  o.haveAttribute = r.attribute >= 0;
-  if (r.attribute >= 0) {
-    o.legendLo = m.attributeRange[r.attribute].x;
-    o.legendHi = m.attributeRange[r.attribute].y;
-  }
-  return r;
-}
-
 TruthSettings truthFor(const RenderSettings& r, double stepPx) {
   TruthSettings t;
   t.attribute = r.attribute;
@@ -68,7 +48,7 @@ TEST_P(RenderVsTruth, LowResolutionRenderMatchesTheTruth) {
   Model m = preprocess(loadSceneModel(s));
   Camera cam = *s.view(c.view.empty() ? s.defaultView : c.view);
   cam.width = cam.height = 96;
-  const RenderSettings settings = settingsFor(s, m);
+  const RenderSettings settings = sceneRenderSettings(s, m);
   const RenderOutput out = renderFrame(m, cam, settings);
   const TruthRenderer truth(m.nurbs, truthFor(settings, c.truthStepPx));
   const Framebuffer ref = truth.render(cam);
