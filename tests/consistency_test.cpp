@@ -67,8 +67,9 @@ TEST(Consistency, OneAndTwoThreadsGiveByteIdenticalExr) {
 // evals = false the work counter is left out (culling changes the work, not the image).
 void expectSameImage(const Framebuffer& a, const Framebuffer& b, bool evals = true) {
   for (int c = 0; c < kChannelCount; ++c)
-    if (evals || c != kEvals)
+    if (evals || c != kEvals) {
       ASSERT_TRUE(a.plane[c] == b.plane[c]) << "channel " << kChannelNames[c] << " differs";
+    }
 }
 
 TEST(Consistency, OverflowingTheFragmentBudgetLosesNothing) {
