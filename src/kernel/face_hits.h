@@ -43,6 +43,13 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
   const int a = faceAxisS(f), b = faceAxisT(f);
   FaceNewtonResult<T> r;
   r.converged = false;
+  // Once within eps, one more step polishes the root (Newton converges quadratically), so
+  // that the hit does not depend on where Newton started (front ends give different
+  // intervals and so different starts; their images must agree).
+  FaceNewtonResult<T> best;
+  int polish = -1;
+  const T floor = T(16) * std::numeric_limits<T>::epsilon() *
+                  (std::abs(ray.o.x) + std::abs(ray.o.y) + std::abs(ray.o.z));
   for (int it = 0;; ++it) {
     const CellPoint<T> p = evaluateCell(cell, faceToCell(f, st));
     ++counters.pointEvaluations;
@@ -54,6 +61,13 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
     r.hit.tangents = glm::cross(p.J[a], p.J[b]);
     if constexpr (Trace::enabled)
       trace(TraceEvent::Newton, r.residual, r.hit.t, it, 1, Vec3<T>(st, T(0)));
+    if (polish >= 0) {
+      if (!(r.residual < best.residual)) return best;  // no further progress
+      best = r;
+      if (r.residual <= floor + T(16) * std::numeric_limits<T>::epsilon() * std::abs(r.hit.t) ||
+          ++polish >= 1)
+        return best;
+    }
     Vec2<T> step;
     const bool solved = solve2(glm::dot(ray.n1, p.J[a]), glm::dot(ray.n1, p.J[b]),
                                glm::dot(ray.n2, p.J[a]), glm::dot(ray.n2, p.J[b]), f1, f2, step);
@@ -61,11 +75,16 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
     // would make: near a tangential pair of roots a small residual alone can be far
     // from either root along the ray.
     const T move = solved ? glm::length(p.J[a] * step.x + p.J[b] * step.y) : T(0);
-    if (r.residual <= eps && move <= eps) {
+    if (polish < 0 && r.residual <= eps && move <= eps) {
       r.converged = true;
-      return r;
+      best = r;
+      polish = 0;
+      // Already at the resolution (Newton often overshoots into it): nothing to polish.
+      if (!solved || move <= floor + T(16) * std::numeric_limits<T>::epsilon() * std::abs(r.hit.t))
+        return best;
     }
-    if (it >= maxIterations || !solved) return r;
+    if (polish < 0 && (it >= maxIterations || !solved)) return r;
+    if (!solved) return best;
     ++counters.newtonIterations;
     const T len = glm::length(step);
     if (len > T(0.5)) step *= T(0.5) / len;

@@ -21,14 +21,17 @@ struct IsoSample {
   bool ok;
 };
 
+// One point evaluation on the ray (paper section 5); epsPx < 0 takes the option's
+// Newton tolerance, 0 the scalar's resolution (for polishing a root).
 template <class T, class Trace>
 inline IsoSample<T> isoSample(const CellView<T>& cell, const Ray<T>& ray, T t, const Vec3<T>& guess,
                               const KernelOptions<T>& opt, RayCounters& counters, Trace& trace,
-                              int cellId) {
+                              int cellId, T epsPx = T(-1)) {
   IsoSample<T> r;
   r.t = t;
   const InvertResult<T> inv = invertPointWithAttribute(
-      cell, rayPoint(ray, t), guess, newtonTolerance(ray, t, opt.epsPx), opt.maxNewton, counters);
+      cell, rayPoint(ray, t), guess, newtonTolerance(ray, t, epsPx < T(0) ? opt.epsPx : epsPx),
+      opt.maxNewton, counters);
   ++counters.samples;
   r.u = inv.u;
   r.s = inv.point;
@@ -102,8 +105,21 @@ inline bool searchIsosurface(const CellView<T>& cell, const Ray<T>& ray, T ta, T
     }
     const T fa = a.s.a - rho, fb = b.s.a - rho;
     const T w = (fa != fb) ? fa / (fa - fb) : T(0.5);
-    const T t = a.t + w * (b.t - a.t);
-    return isoSample(cell, ray, t, a.u + w * (b.u - a.u), opt, counters, silent, cellId);
+    IsoSample<T> m = isoSample(cell, ray, a.t + w * (b.t - a.t), a.u + w * (b.u - a.u), opt,
+                               counters, silent, cellId, T(0));
+    // Polish: Newton on Psi(t) - rho (points inverted to the scalar's resolution) while
+    // it stays inside the bracket and the value shrinks, so that the root does not
+    // depend on where the samples fell (front ends must give the same image).
+    for (int k = 0; k < 3 && m.ok && m.dPsi != T(0); ++k) {
+      const T tn = m.t - (m.s.a - rho) / m.dPsi;
+      const T width = b.t - a.t;  // the bracket's ends carry the looser tolerance
+      if (!(tn >= a.t - width && tn <= b.t + width)) break;
+      const IsoSample<T> next =
+          isoSample(cell, ray, tn, m.u + m.du * (tn - m.t), opt, counters, silent, cellId, T(0));
+      if (!next.ok || !(std::abs(next.s.a - rho) < std::abs(m.s.a - rho))) break;
+      m = next;
+    }
+    return m;
   };
   // Reports every crossing between two consecutive samples, nearest first.
   auto crossings = [&](const IsoSample<T>& a, const IsoSample<T>& b) {
