@@ -31,6 +31,12 @@ struct FrontEndOptions {
   double listBudgetMb = 256.0;
   bool cull = true;
   std::string sort = "insertion";  // insertion | std | bubble
+  // grid: cells along the model's longest side; 0 chooses about one grid cell per
+  // surface (autoGridResolution).
+  int gridRes = 0;
+  // octree: maximum depth, and the box count at or below which a node stays a leaf.
+  int octreeDepth = 12;
+  int octreeLeaf = 8;
 };
 
 // Everything a front end needs for one frame.

@@ -11,22 +11,9 @@
 #include <memory>
 #include <vector>
 
+#include "accel/common/fragment.h"
+
 namespace igacast {
-
-// 16 bytes, as in the paper: depth, surface with front/back/flat flags, face
-// parameters of the hull point.
-struct Fragment {
-  float t;
-  uint32_t surfaceAndFlags;
-  float s, u;
-
-  static constexpr uint32_t kBack = 1u << 31;
-  static constexpr uint32_t kFlat = 1u << 30;
-  uint32_t surface() const { return surfaceAndFlags & ~(kBack | kFlat); }
-  bool back() const { return (surfaceAndFlags & kBack) != 0; }
-  bool flat() const { return (surfaceAndFlags & kFlat) != 0; }
-};
-static_assert(sizeof(Fragment) == 16);
 
 class FragmentLists {
  public:

@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include "accel/common/intervals.h"
 #include "accel/lists/fragment_lists.h"
-#include "accel/lists/intervals.h"
 #include "accel/lists/raster.h"
 
 namespace igacast {

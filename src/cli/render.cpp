@@ -36,7 +36,10 @@ nlohmann::json optionsJson(const ResolvedView& v, const KernelCliOptions& k) {
           {"alloc_grid", k.frontEnd.allocGrid},
           {"list_budget_mb", k.frontEnd.listBudgetMb},
           {"cull", k.frontEnd.cull},
-          {"sort", k.frontEnd.sort}};
+          {"sort", k.frontEnd.sort},
+          {"grid_res", k.frontEnd.gridRes},
+          {"octree_depth", k.frontEnd.octreeDepth},
+          {"octree_leaf", k.frontEnd.octreeLeaf}};
 }
 
 std::map<std::string, std::string> exrInfo(const Input& in, const ResolvedView& v,

@@ -6,7 +6,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
-#include "accel/lists/intervals.h"
+#include "accel/common/intervals.h"
 #include "model/error.h"
 
 namespace igacast::cli {
@@ -42,7 +42,7 @@ void addViewOptions(CLI::App* app, ViewOptions& v) {
 }
 
 void addKernelOptions(CLI::App* app, KernelCliOptions& k) {
-  app->add_option("--accel", k.accel, "front end: lists (default)");
+  app->add_option("--accel", k.accel, "front end: lists (default) | grid | octree | embree");
   app->add_option("--faces", k.faces, "face intersection: rootiso (default) | heuristic");
   app->add_flag("--no-cubic-check", k.noCubic, "no resampling at cubic-interpolated extrema");
   app->add_option("--sampling", k.sampling,
@@ -72,9 +72,19 @@ void addKernelOptions(CLI::App* app, KernelCliOptions& k) {
                   "lists: fragment budget in MiB (default 256)")
       ->check(CLI::PositiveNumber);
   app->add_flag(
-      "--no-cull", [&k](int64_t) { k.frontEnd.cull = false; }, "lists: rasterize every surface");
+      "--no-cull", [&k](int64_t) { k.frontEnd.cull = false; },
+      "no culling by isovalue: every surface is a candidate");
   app->add_option("--sort", k.frontEnd.sort,
-                  "lists: per-pixel sort: insertion (default) | std | bubble");
+                  "lists, embree: per-pixel sort: insertion (default) | std | bubble");
+  app->add_option("--grid-res", k.frontEnd.gridRes,
+                  "grid: cells along the model's longest side (default 0: about one grid cell "
+                  "per surface)")
+      ->check(CLI::Range(0, 4096));
+  app->add_option("--octree-depth", k.frontEnd.octreeDepth, "octree: maximum depth (default 12)")
+      ->check(CLI::Range(0, 24));
+  app->add_option("--octree-leaf", k.frontEnd.octreeLeaf,
+                  "octree: a node with at most this many boxes is a leaf (default 8)")
+      ->check(CLI::Range(1, 1 << 20));
 }
 
 ResolvedView resolveView(const Input& in, const Model& m, const ViewOptions& v) {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "accel/lists/fragment_lists.h"
+#include "accel/common/fragment.h"
 #include "kernel/scene.h"
 
 namespace igacast {

@@ -1,4 +1,4 @@
-#include "accel/lists/intervals.h"
+#include "accel/common/intervals.h"
 
 #include <algorithm>
 #include <limits>

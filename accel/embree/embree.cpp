@@ -1,0 +1,136 @@
+#include "accel/embree/embree.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+
+#include <tbb/parallel_for.h>
+
+#include "accel/common/intervals.h"
+#include "accel/embree/embree_trace.h"
+#include "render/camera.h"
+
+namespace igacast {
+
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Tile {
+  int row0, row1, col0, col1;
+  std::vector<Fragment> fragments;  // generate: every pixel's crossings, row-major
+  std::vector<uint32_t> begin;      // per pixel plus one, into fragments, then intervals
+  std::vector<Interval> intervals;  // sort: per pixel, in depth order
+};
+
+}  // namespace
+
+void EmbreeFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // The same surfaces and hulls as the lists front end.
+  if (setup.options.cull) {
+    surfaces_ = neededSurfaces(model, setup.attribute, setup.isovalues, setup.boundary);
+  } else {
+    surfaces_.resize(model.faces.surfaces.size());
+    for (size_t s = 0; s < surfaces_.size(); ++s) surfaces_[s] = static_cast<uint32_t>(s);
+  }
+  const double hullMs = ensureHulls(model, surfaces_);
+  scene_ = std::make_unique<EmbreeScene>();
+  scene_->build(model, surfaces_, &embreeCollectFilter);
+  report.buildMs += msSince(t0);
+  report.counters["surfaces_rendered"] = static_cast<double>(surfaces_.size());
+  report.counters["surfaces_culled"] =
+      static_cast<double>(model.faces.surfaces.size() - surfaces_.size());
+  report.counters["hull_ms"] = hullMs;
+  report.counters["embree_triangles"] = static_cast<double>(scene_->triangles().size());
+  report.memory["embree_bvh"] = static_cast<double>(scene_->bytes());
+  report.memory["embree_triangles"] =
+      static_cast<double>(scene_->triangles().size() * sizeof(EmbreeTriangle));
+}
+
+void EmbreeFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
+                            FrontEndReport& report) {
+  const Model& m = *setup.model;
+  const CameraFrame& cam = setup.camera;
+  const PixelWindow& win = setup.window;
+  const SortMethod sort = sortMethod(setup.options.sort);
+  // The lists front end's near plane (camera depth zNear), as a depth along each ray.
+  const double zNear = 1e-6 * std::max(m.size, glm::length(cam.eye - 0.5 * (m.lo + m.hi)));
+  const int ts = std::max(1, setup.options.tileSize);
+  std::vector<Tile> tiles;
+  for (int r = win.row0; r < win.row1; r += ts)
+    for (int c = win.col0; c < win.col1; c += ts)
+      tiles.push_back({r, std::min(win.row1, r + ts), c, std::min(win.col1, c + ts), {}, {}, {}});
+
+  // Generate: every pixel's hull crossings.
+  auto t0 = std::chrono::steady_clock::now();
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
+    Tile& t = tiles[k];
+    t.begin.assign(1, 0);
+    for (int r = t.row0; r < t.row1; ++r)
+      for (int c = t.col0; c < t.col1; ++c) {
+        const glm::dvec3 d = rayDirection(cam, r, c);
+        traceHullCrossings(*scene_, m, cam.eye, d, zNear / glm::dot(d, cam.f), t.fragments);
+        t.begin.push_back(static_cast<uint32_t>(t.fragments.size()));
+      }
+  });
+  report.generateMs += msSince(t0);
+
+  // Sort: crossings to intervals in depth order (the lists' pairing).
+  t0 = std::chrono::steady_clock::now();
+  std::vector<double> tileMax(tiles.size(), 0.0);
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
+    Tile& t = tiles[k];
+    std::vector<Fragment> scratch;
+    std::vector<uint32_t> begin(1, 0);
+    for (size_t p = 0; p + 1 < t.begin.size(); ++p) {
+      scratch.assign(t.fragments.begin() + t.begin[p], t.fragments.begin() + t.begin[p + 1]);
+      tileMax[k] = std::max(tileMax[k], static_cast<double>(scratch.size()));
+      if (!scratch.empty())
+        fragmentsToIntervals(scratch, static_cast<float>(zNear), sort, t.intervals);
+      begin.push_back(static_cast<uint32_t>(t.intervals.size()));
+    }
+    t.begin = std::move(begin);
+  });
+  double fragments = 0, intervals = 0, maxPerPixel = 0, peakBytes = 0;
+  for (size_t k = 0; k < tiles.size(); ++k) {
+    fragments += static_cast<double>(tiles[k].fragments.size());
+    intervals += static_cast<double>(tiles[k].intervals.size());
+    maxPerPixel = std::max(maxPerPixel, tileMax[k]);
+    peakBytes += static_cast<double>(tiles[k].fragments.capacity() * sizeof(Fragment) +
+                                     tiles[k].intervals.capacity() * sizeof(Interval));
+    std::vector<Fragment>().swap(tiles[k].fragments);
+  }
+  report.sortMs += msSince(t0);
+
+  // Cast: the kernel walks every pixel's intervals front to back.
+  t0 = std::chrono::steady_clock::now();
+  std::atomic<size_t> done{0};
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
+    Tile& t = tiles[k];
+    std::unique_ptr<PixelWalker> w = caster.walker();
+    size_t p = 0;
+    for (int r = t.row0; r < t.row1; ++r)
+      for (int c = t.col0; c < t.col1; ++c, ++p) {
+        const uint32_t b = t.begin[p], e = t.begin[p + 1];
+        if (b == e) continue;
+        w->begin(r, c);
+        for (uint32_t i = b; i < e && !w->done(); ++i) {
+          w->flush(t.intervals[i].tIn);
+          w->add(t.intervals[i]);
+        }
+        w->end();
+      }
+    std::vector<Interval>().swap(t.intervals);
+    if (setup.progress) setup.progress(double(++done) / double(tiles.size()));
+  });
+  report.castMs += msSince(t0);
+  report.counters["fragments"] = fragments;
+  report.counters["intervals"] = intervals;
+  report.counters["max_fragments_per_pixel"] = maxPerPixel;
+  report.memory["embree_fragments_and_intervals"] = peakBytes;
+}
+
+}  // namespace igacast
