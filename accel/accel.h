@@ -37,6 +37,10 @@ struct FrontEndOptions {
   // octree: maximum depth, and the box count at or below which a node stays a leaf.
   int octreeDepth = 12;
   int octreeLeaf = 8;
+  // grid, octree: face-parameter guesses from the ray's crossings of the face's convex
+  // hull instead of the box fit. Set by the renderer for `--faces heuristic`, whose two
+  // Newton starts are defined as the hull's entry and exit (DESIGN.md).
+  bool hullGuesses = false;
 };
 
 // Everything a front end needs for one frame.

@@ -15,6 +15,7 @@ add_executable(igacast_tests
   render_test.cpp
   kernel_test.cpp
   consistency_test.cpp
+  frontends_test.cpp
 )
 target_link_libraries(igacast_tests PRIVATE igacast_model igacast_scenes igacast_truth igacast_render GTest::gtest_main
                       nlohmann_json::nlohmann_json igacast_warnings)

@@ -156,8 +156,10 @@ TEST(Cli, TruthDiffAndTrace) {
                            "--max-depth-p99-px 0.1 --fail-on-nan");
   EXPECT_EQ(ok.code, 0) << ok.out;
   EXPECT_NE(ok.out.find("kind mismatch"), std::string::npos);
-  // Past a tolerance: exit 1.
-  const CliResult bad = run("diff " + r + " " + t + " --max-depth-px 0");
+  // Past a tolerance: exit 1 (the boundary left out changes the kind of most pixels).
+  const std::string off = test::tempPath("cli_ring_off.exr");
+  ASSERT_EQ(run("render -q " + scene + " --size 40x40 --boundary off -o " + off).code, 0);
+  const CliResult bad = run("diff " + off + " " + t + " --max-kind-mismatch 0.001");
   EXPECT_EQ(bad.code, 1) << bad.out;
   EXPECT_NE(bad.out.find("FAIL"), std::string::npos);
   // A trace names every kind of step and ends with the pixel's result.

@@ -54,12 +54,15 @@ TEST(Consistency, OneAndTwoThreadsGiveByteIdenticalExr) {
        {std::pair<std::string, std::string>{"scenes/bridge.json", "closeup"},
         {"scenes/turbine.json", "wake"},
         {"scenes/degenerate.json", ""}}) {
-    SCOPED_TRACE(scene);
     Loaded l = load(scene, view, 128);
-    const std::string one = renderToFile(l, "threads1.exr", 1);
-    const std::string two = renderToFile(l, "threads2.exr", 2);
-    ASSERT_GT(one.size(), 1000u);
-    EXPECT_TRUE(one == two) << "EXR files differ between 1 and 2 threads";
+    for (const std::string& fe : frontEndNames()) {
+      SCOPED_TRACE(scene + " " + fe);
+      l.settings.accel = fe;
+      const std::string one = renderToFile(l, "threads1.exr", 1);
+      const std::string two = renderToFile(l, "threads2.exr", 2);
+      ASSERT_GT(one.size(), 1000u);
+      EXPECT_TRUE(one == two) << "EXR files differ between 1 and 2 threads";
+    }
   }
 }
 
@@ -96,6 +99,18 @@ TEST(Consistency, CullingAndSortMethodDoNotChangeTheImage) {
   for (const char* sort : {"std", "bubble"}) {
     l.settings.frontEnd.sort = sort;
     expectSameImage(culled.fb, renderFrame(l.model, l.camera, l.settings).fb);
+  }
+  // The other front ends cull too (grid and octree at traversal): the same image.
+  l.settings.frontEnd.sort = "insertion";
+  for (const char* fe : {"grid", "octree", "embree"}) {
+    SCOPED_TRACE(fe);
+    l.settings.accel = fe;
+    l.settings.frontEnd.cull = true;
+    const RenderOutput on = renderFrame(l.model, l.camera, l.settings);
+    l.settings.frontEnd.cull = false;
+    const RenderOutput off = renderFrame(l.model, l.camera, l.settings);
+    EXPECT_GT(off.report.counters.at("intervals"), on.report.counters.at("intervals"));
+    expectSameImage(on.fb, off.fb, false);
   }
 }
 

@@ -26,6 +26,36 @@ float floatAbove(double x) {
   return f;
 }
 
+// The face parameters of the ray's first and last crossing of the surface's hull,
+// interpolated from its vertices'; false if it has no hull or the ray passes it.
+bool hullCrossings(const HullSet& hulls, uint32_t surface, const glm::dvec3& o, const glm::dvec3& d,
+                   glm::dvec2& first, glm::dvec2& last) {
+  if (surface >= hulls.of.size() || hulls.of[surface] < 0) return false;
+  const int32_t k = hulls.of[surface];
+  const uint32_t v0 = hulls.vertexBegin[k];
+  double t0 = HUGE_VAL, t1 = -HUGE_VAL;
+  for (uint32_t tri = hulls.triangleBegin[k]; tri < hulls.triangleBegin[k + 1]; ++tri) {
+    const auto& ix = hulls.triangles[tri];
+    const glm::dvec3 &a = hulls.position[v0 + ix[0]], &b = hulls.position[v0 + ix[1]],
+                     &c = hulls.position[v0 + ix[2]];
+    const glm::dvec3 e1 = b - a, e2 = c - a, pv = glm::cross(d, e2);
+    const double det = glm::dot(e1, pv);
+    if (!(std::abs(det) > 0.0)) continue;
+    const glm::dvec3 q = o - a;
+    const double u = glm::dot(q, pv) / det;
+    if (u < 0.0 || u > 1.0) continue;
+    const glm::dvec3 r = glm::cross(q, e1);
+    const double v = glm::dot(d, r) / det;
+    if (v < 0.0 || u + v > 1.0) continue;
+    const double t = glm::dot(e2, r) / det;
+    const glm::dvec2 st =
+        (1.0 - u - v) * hulls.uv[v0 + ix[0]] + u * hulls.uv[v0 + ix[1]] + v * hulls.uv[v0 + ix[2]];
+    if (t < t0) t0 = t, first = st;
+    if (t > t1) t1 = t, last = st;
+  }
+  return t1 >= t0;
+}
+
 }  // namespace
 
 std::vector<uint8_t> neededSurfaceMask(const Model& model, const FrameSetup& setup) {
@@ -36,8 +66,14 @@ std::vector<uint8_t> neededSurfaceMask(const Model& model, const FrameSetup& set
   return mask;
 }
 
-void buildBoxProxies(const Model& model, BoxProxies& proxies) {
+void buildBoxProxies(Model& model, const FrameSetup& setup, BoxProxies& proxies) {
+  proxies.model = &model;
   proxies.boxes = &model.boxes;
+  proxies.hulls = nullptr;
+  if (setup.options.hullGuesses) {
+    ensureHulls(model, neededSurfaces(model, setup.attribute, setup.isovalues, setup.boundary));
+    proxies.hulls = &model.hulls;
+  }
   proxies.st.assign(model.boxes.size(), StMap{});
   tbb::parallel_for(size_t(0), model.boxes.size(), [&](size_t s) {
     const uint32_t id = model.faces.surfaces[s];
@@ -75,8 +111,11 @@ Interval boxInterval(const BoxProxies& p, uint32_t surface, const glm::dvec3& o,
                      const glm::dvec3& d, const BoxHit& h) {
   const Parallelepiped& b = p.box(surface);
   const StMap& m = p.st[surface];
-  const glm::dvec2 sIn = glm::clamp(m.m * boxPlaneCoords(b, o + h.t0 * d) + m.b, 0.0, 1.0);
-  const glm::dvec2 sOut = glm::clamp(m.m * boxPlaneCoords(b, o + h.t1 * d) + m.b, 0.0, 1.0);
+  glm::dvec2 sIn, sOut;
+  if (!(p.hulls && hullCrossings(*p.hulls, surface, o, d, sIn, sOut))) {
+    sIn = glm::clamp(m.m * boxPlaneCoords(b, o + h.t0 * d) + m.b, 0.0, 1.0);
+    sOut = glm::clamp(m.m * boxPlaneCoords(b, o + h.t1 * d) + m.b, 0.0, 1.0);
+  }
   Interval iv;
   iv.surface = surface;
   iv.tIn = floatBelow(h.t0);
@@ -120,6 +159,21 @@ void parallelepipedBounds(const Parallelepiped& b, glm::dvec3& lo, glm::dvec3& h
   for (int k = 0; k < 3; ++k) r += glm::abs(b.axis[k]) * b.half[k];
   lo = b.center - r;
   hi = b.center + r;
+}
+
+void allBoxBounds(const std::vector<Parallelepiped>& boxes, double eps, glm::dvec3& lo,
+                  glm::dvec3& hi) {
+  lo = glm::dvec3(HUGE_VAL);
+  hi = glm::dvec3(-HUGE_VAL);
+  for (const Parallelepiped& b : boxes) {
+    glm::dvec3 a, z;
+    parallelepipedBounds(b, a, z);
+    lo = glm::min(lo, a);
+    hi = glm::max(hi, z);
+  }
+  if (boxes.empty()) lo = hi = glm::dvec3(0.0);
+  lo -= glm::dvec3(eps);
+  hi += glm::dvec3(eps);
 }
 
 }  // namespace igacast

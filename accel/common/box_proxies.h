@@ -23,8 +23,10 @@ struct StMap {
 };
 
 struct BoxProxies {
+  const Model* model = nullptr;
   const std::vector<Parallelepiped>* boxes = nullptr;
-  std::vector<StMap> st;  // per surface
+  const HullSet* hulls = nullptr;  // guesses from the hulls (FrontEndOptions::hullGuesses)
+  std::vector<StMap> st;           // per surface
 
   size_t size() const { return boxes->size(); }
   const Parallelepiped& box(uint32_t s) const { return (*boxes)[s]; }
@@ -35,8 +37,9 @@ struct BoxProxies {
 // those of cells whose attribute bounds hold an isovalue; every one with culling off).
 std::vector<uint8_t> neededSurfaceMask(const Model& model, const FrameSetup& setup);
 
-// Fits the parameter maps of every surface (TBB over surfaces).
-void buildBoxProxies(const Model& model, BoxProxies& proxies);
+// Fits the parameter maps of every surface (TBB over surfaces). With hull guesses,
+// computes the hulls of the surfaces the setup needs.
+void buildBoxProxies(Model& model, const FrameSetup& setup, BoxProxies& proxies);
 
 // Where the ray o + t d is inside the box: [t0, t1], false if it misses (or the
 // interval ends before 0). Slabs in the box's frame.
@@ -66,7 +69,9 @@ inline BoxHit intersectRayParallelepiped(const Parallelepiped& b, const glm::dve
 }
 
 // The interval handed to the kernel: [t0, t1] widened to the enclosing floats, with
-// the fitted face parameters of the entry and exit points.
+// the fitted face parameters of the entry and exit points (Uffinger et al.), or with
+// hull guesses, those of the ray's first and last crossing of the surface's hull
+// (the fit where the ray passes the hull, as it may on an edge).
 Interval boxInterval(const BoxProxies& p, uint32_t surface, const glm::dvec3& o,
                      const glm::dvec3& d, const BoxHit& h);
 
@@ -77,5 +82,11 @@ bool parallelepipedOverlapsBox(const Parallelepiped& b, const glm::dvec3& lo, co
 
 // The axis-aligned bounding box of a parallelepiped.
 void parallelepipedBounds(const Parallelepiped& b, glm::dvec3& lo, glm::dvec3& hi);
+
+// The bounds of all the boxes, grown by eps: the domain of a grid or octree, so that
+// every crossing of a box lies inside it (an oriented box sticks out of the model's
+// bounding box at its corners).
+void allBoxBounds(const std::vector<Parallelepiped>& boxes, double eps, glm::dvec3& lo,
+                  glm::dvec3& hi);
 
 }  // namespace igacast

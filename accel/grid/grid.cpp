@@ -11,9 +11,10 @@ namespace igacast {
 
 void GridFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
-  buildBoxProxies(model, proxies_);
+  buildBoxProxies(model, setup, proxies_);
   const double eps = 1e-9 * model.size;
-  const glm::dvec3 lo = model.lo - glm::dvec3(eps), hi = model.hi + glm::dvec3(eps);
+  glm::dvec3 lo, hi;
+  allBoxBounds(model.boxes, eps, lo, hi);
   const int res = setup.options.gridRes > 0 ? setup.options.gridRes
                                             : autoGridResolution(lo, hi, model.boxes.size());
   buildGrid(model.boxes, lo, hi, res, eps, grid_);

@@ -11,10 +11,11 @@ namespace igacast {
 
 void OctreeFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
-  buildBoxProxies(model, proxies_);
+  buildBoxProxies(model, setup, proxies_);
   const double eps = 1e-9 * model.size;
-  buildOctree(model.boxes, model.lo - glm::dvec3(eps), model.hi + glm::dvec3(eps),
-              setup.options.octreeDepth, setup.options.octreeLeaf, eps, tree_);
+  glm::dvec3 lo, hi;
+  allBoxBounds(model.boxes, eps, lo, hi);
+  buildOctree(model.boxes, lo, hi, setup.options.octreeDepth, setup.options.octreeLeaf, eps, tree_);
   needed_ = neededSurfaceMask(model, setup);
   report.buildMs +=
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -8,6 +8,7 @@
 #include "kernel/hermite.h"
 #include "kernel/invert.h"
 #include "kernel/ray.h"
+#include "kernel/scene.h"
 #include "kernel/trace.h"
 
 namespace igacast {
@@ -34,6 +35,8 @@ struct FaceNewtonResult {
   bool converged;
 };
 
+inline constexpr int kFacePolishSteps = 4;
+
 // Newton on face f: unknowns (s, t), equations the two planes that contain the ray,
 // f_k = n_k . (C(s, t) - o) (eq. 4 restricted to the face, its own parameter fixed).
 template <class T, class Trace>
@@ -43,8 +46,9 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
   const int a = faceAxisS(f), b = faceAxisT(f);
   FaceNewtonResult<T> r;
   r.converged = false;
-  // Once within eps, one more step polishes the root (Newton converges quadratically), so
-  // that the hit does not depend on where Newton started (front ends give different
+  // Once within eps, further steps polish the root to the scalar's resolution (one
+  // step where Newton converges quadratically, a few near tangential hits), so that
+  // the hit does not depend on where Newton started (front ends give different
   // intervals and so different starts; their images must agree).
   FaceNewtonResult<T> best;
   int polish = -1;
@@ -61,12 +65,11 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
     r.hit.tangents = glm::cross(p.J[a], p.J[b]);
     if constexpr (Trace::enabled)
       trace(TraceEvent::Newton, r.residual, r.hit.t, it, 1, Vec3<T>(st, T(0)));
+    const T resolution = floor + T(16) * std::numeric_limits<T>::epsilon() * std::abs(r.hit.t);
     if (polish >= 0) {
       if (!(r.residual < best.residual)) return best;  // no further progress
       best = r;
-      if (r.residual <= floor + T(16) * std::numeric_limits<T>::epsilon() * std::abs(r.hit.t) ||
-          ++polish >= 1)
-        return best;
+      if (r.residual <= resolution || ++polish >= kFacePolishSteps) return best;
     }
     Vec2<T> step;
     const bool solved = solve2(glm::dot(ray.n1, p.J[a]), glm::dot(ray.n1, p.J[b]),
@@ -79,10 +82,9 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
       r.converged = true;
       best = r;
       polish = 0;
-      // Already at the resolution (Newton often overshoots into it): nothing to polish.
-      if (!solved || move <= floor + T(16) * std::numeric_limits<T>::epsilon() * std::abs(r.hit.t))
-        return best;
     }
+    // At the resolution (Newton often overshoots into it): nothing left to polish.
+    if (polish >= 0 && (!solved || move <= resolution)) return best;
     if (polish < 0 && (it >= maxIterations || !solved)) return r;
     if (!solved) return best;
     ++counters.newtonIterations;
@@ -90,6 +92,29 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
     if (len > T(0.5)) step *= T(0.5) / len;
     st -= step;
   }
+}
+
+// The ray's interval inside the bounding box of face f's control points, which holds
+// the face (convex-hull property), grown by `pad` (world units) and by a little more
+// than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
+template <class T>
+inline void rayFaceBounds(const CellView<T>& cell, int f, const Ray<T>& ray, T pad, T& t0, T& t1) {
+  const int a = faceAxisS(f), b = faceAxisT(f);
+  Vec3<T> lo(std::numeric_limits<T>::max()), hi(-std::numeric_limits<T>::max());
+  for (int j = 0; j <= cell.degree[b]; ++j)
+    for (int i = 0; i <= cell.degree[a]; ++i) {
+      int ijk[3];
+      faceControlPoint(cell.degree, f, i, j, ijk);
+      const T* q = cell.ctrl + 4 * controlIndex(cell, ijk[0], ijk[1], ijk[2]);
+      const Vec3<T> p = Vec3<T>(q[0], q[1], q[2]) / q[3];
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  pad += T(64) * std::numeric_limits<T>::epsilon() *
+         (glm::length(hi - lo) + glm::length(glm::abs(lo) + glm::abs(hi)));
+  lo -= Vec3<T>(pad);
+  hi += Vec3<T>(pad);
+  rayBoxInterval(ray.o, ray.d, &lo.x, &hi.x, t0, t1);
 }
 
 namespace detail {
@@ -145,7 +170,9 @@ inline RootSample<T> rootSample(const CellView<T>& cell, int f, const Ray<T>& ra
       cell, rayPoint(ray, t), guess, newtonTolerance(ray, t, opt.epsPx), opt.maxNewton, counters);
   ++counters.samples;
   s.u = inv.u;
-  s.ok = inv.status == InvertStatus::Converged;
+  // Far outside the cell the polynomial map has other preimages of the point: such a
+  // sample says nothing about this face.
+  s.ok = inv.status == InvertStatus::Converged && insideUnitCube(inv.u, T(1));
   const int d = faceDirection(f);
   s.g = inv.u[d] - T(faceSide(f));
   Vec3<T> du(T(0));
@@ -165,6 +192,27 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
                          Vec2<T> stIn, Vec2<T> stOut, const KernelOptions<T>& opt,
                          RayCounters& counters, Trace& trace, int surface, FaceHits<T>& hits) {
   hits.count = 0;
+  // Only where the ray is inside the face's control-point box can it meet the face: the
+  // candidate interval is clipped to it (a loose proxy's interval, a grid's box, would
+  // otherwise put samples far outside the cell, where the inversion is meaningless),
+  // with the guesses interpolated to the new ends for the sampling (the heuristic's
+  // Newton starts stay the front end's). The box is grown by the precision of the
+  // front end's float depths, as the interval is below.
+  const Vec2<T> startIn = stIn, startOut = stOut;
+  {
+    T b0, b1;
+    rayFaceBounds(cell, f, ray, T(1e-6) * std::abs(tOut) + T(0.01) * footprint(ray, tIn), b0, b1);
+    const T c0 = std::max(tIn, b0), c1 = std::min(tOut, b1);
+    if (c0 > c1) return;
+    const T len = tOut - tIn;
+    const Vec2<T> s0 = stIn, s1 = stOut;
+    if (len > T(0)) {
+      stIn = s0 + (s1 - s0) * ((c0 - tIn) / len);
+      stOut = s0 + (s1 - s0) * ((c1 - tIn) / len);
+    }
+    tIn = c0;
+    tOut = c1;
+  }
   // A face touches its hull at its corner control points, so a hit can sit exactly at
   // the interval's ends (and the front end stores them in float): sample a little
   // beyond both.
@@ -182,8 +230,10 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
                             counters, trace);
   };
   if (opt.faces == FaceMethod::Heuristic) {
-    detail::addFaceHit(hits, newton(stIn), tIn, tOut, slackT, dupT, opt, counters, trace, surface);
-    detail::addFaceHit(hits, newton(stOut), tIn, tOut, slackT, dupT, opt, counters, trace, surface);
+    detail::addFaceHit(hits, newton(startIn), tIn, tOut, slackT, dupT, opt, counters, trace,
+                       surface);
+    detail::addFaceHit(hits, newton(startOut), tIn, tOut, slackT, dupT, opt, counters, trace,
+                       surface);
     return;
   }
   // Flat-hull shortcut (a top view of a flat hull holds at most one hit): no sampling,
@@ -243,7 +293,9 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
     // projected pixel), unless that is behind us or further than the step limit.
     // The offset is one projected pixel, but at most half the step limit: on coarse
     // images a pixel can be longer than the whole hull interval.
-    T step = maxStep;
+    // After a failed inversion (no derivative to extrapolate with) a quarter of the
+    // limit: a pair of close roots must not hide between it and the next good sample.
+    T step = prev.ok ? maxStep : T(0.25) * maxStep;
     if (prev.ok && prev.dg != T(0)) {
       const T delta = -prev.g / prev.dg;
       if (delta >= T(0) && delta <= maxStep)

@@ -35,7 +35,12 @@ inline IsoSample<T> isoSample(const CellView<T>& cell, const Ray<T>& ray, T t, c
   ++counters.samples;
   r.u = inv.u;
   r.s = inv.point;
-  r.ok = inv.status == InvertStatus::Converged && solve3(r.s.J, ray.d, r.du);
+  // A polishing inversion that stalls just above the scalar's resolution still counts
+  // if it met the usual tolerance (where it stalls depends on the last bits of t).
+  const bool converged = inv.status == InvertStatus::Converged ||
+                         (epsPx == T(0) && inv.status == InvertStatus::NotConverged &&
+                          inv.residual <= newtonTolerance(ray, t, opt.epsPx));
+  r.ok = converged && solve3(r.s.J, ray.d, r.du);
   if (!r.ok) r.du = Vec3<T>(T(0));
   r.dPsi = glm::dot(r.du, r.s.da);
   if constexpr (Trace::enabled) {
@@ -112,8 +117,11 @@ inline bool searchIsosurface(const CellView<T>& cell, const Ray<T>& ray, T ta, T
     // depend on where the samples fell (front ends must give the same image).
     for (int k = 0; k < 3 && m.ok && m.dPsi != T(0); ++k) {
       const T tn = m.t - (m.s.a - rho) / m.dPsi;
-      const T width = b.t - a.t;  // the bracket's ends carry the looser tolerance
-      if (!(tn >= a.t - width && tn <= b.t + width)) break;
+      // The bracket's ends carry the looser tolerance: their values are off by the
+      // attribute's change over the Newton tolerance, which can put the root a little
+      // outside; a step of up to one pixel footprint beyond the bracket is allowed.
+      const T reach = std::max(b.t - a.t, footprint(ray, a.t));
+      if (!(tn >= a.t - reach && tn <= b.t + reach)) break;
       const IsoSample<T> next =
           isoSample(cell, ray, tn, m.u + m.du * (tn - m.t), opt, counters, silent, cellId, T(0));
       if (!next.ok || !(std::abs(next.s.a - rho) < std::abs(m.s.a - rho))) break;

@@ -98,6 +98,9 @@ class KernelCaster : public PixelCaster {
     fb_.at(kW, row, col) = static_cast<float>(r.uvw.z);
     fb_.at(kEvals, row, col) = static_cast<float>(n.pointEvaluations);
     fb_.at(kZiso, row, col) = static_cast<float>(r.ziso);
+    const size_t i = static_cast<size_t>(row) * fb_.width + col;
+    fb_.depth[i] = static_cast<double>(r.z);
+    fb_.depthIso[i] = static_cast<double>(r.ziso);
   }
   void merge(const RayCounters& n) const {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -14,6 +14,8 @@ void Framebuffer::resize(int w, int h) {
     if (c == kCell) fill = -1.0f;
     plane[c].assign(n, fill);
   }
+  depth.assign(n, std::numeric_limits<double>::infinity());
+  depthIso.assign(n, std::numeric_limits<double>::infinity());
 }
 
 int channelIndex(const std::string& name) {

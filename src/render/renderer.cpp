@@ -51,6 +51,7 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
   for (int i = 0; i < s.kernel.isoCount; ++i) setup.isovalues.push_back(s.kernel.iso[i].value);
   setup.boundary = s.kernel.boundary != BoundaryMode::Off;
   setup.options = s.frontEnd;
+  setup.options.hullGuesses = s.kernel.faces == FaceMethod::Heuristic;
   setup.progress = s.progress;
   std::unique_ptr<FrontEnd> fe = makeFrontEnd(s.accel);
   fe->build(model, setup, out.report);
