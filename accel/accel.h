@@ -34,9 +34,12 @@ struct FrontEndOptions {
   // grid: cells along the model's longest side; 0 chooses about one grid cell per
   // surface (autoGridResolution).
   int gridRes = 0;
-  // octree: maximum depth, and the box count at or below which a node stays a leaf.
-  int octreeDepth = 12;
-  int octreeLeaf = 8;
+  // octree: maximum depth, and the box count at or below which a node stays a leaf
+  // (8 and 32 were the fastest of depth 6..12 x leaf 4..64 on the bridge and turbine
+  // views; deeper trees with small leaves spend more in traversal and build than
+  // they save in box tests).
+  int octreeDepth = 8;
+  int octreeLeaf = 32;
   // grid, octree: face-parameter guesses from the ray's crossings of the face's convex
   // hull instead of the box fit. Set by the renderer for `--faces heuristic`, whose two
   // Newton starts are defined as the hull's entry and exit (DESIGN.md).

@@ -50,6 +50,28 @@ TEST_P(InversionRoundTrip, NewtonReturnsToTheParameters) {
 INSTANTIATE_TEST_SUITE_P(Models, InversionRoundTrip, ::testing::ValuesIn(test::allModels()),
                          test::ModelTestName());
 
+// evaluateFace contracts only the face's control points; the fixed parameter's
+// Bernstein values are exact unit vectors, so it must agree with the trivariate
+// evaluation bit for bit (the face Newton relies on it: hits do not change).
+TEST_P(InversionRoundTrip, FaceEvaluationEqualsCellEvaluationOnTheFace) {
+  const Model m = preprocess(GetParam().load());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-0.2, 1.2);
+  const size_t step = std::max<size_t>(1, m.cells.count() / 200);
+  for (size_t c = 0; c < m.cells.count(); c += step) {
+    const CellView<double> v = m.cells.view(c);
+    for (int f = 0; f < kFacesPerCell; ++f) {
+      const glm::dvec2 st(U(rng), U(rng));
+      const CellPoint<double> p = evaluateCell(v, faceToCell(f, st));
+      const FacePoint<double> q = evaluateFace(v, f, st);
+      ASSERT_EQ(p.x, q.x) << "cell " << c << " face " << f;
+      ASSERT_EQ(p.J[faceAxisS(f)], q.Cs) << "cell " << c << " face " << f;
+      ASSERT_EQ(p.J[faceAxisT(f)], q.Ct) << "cell " << c << " face " << f;
+      ASSERT_EQ(p.w, q.w);
+    }
+  }
+}
+
 // A block's faces are planes with affine parameters: the ray's hit has a closed form.
 TEST(FaceHits, PlanarFacesMatchTheAnalyticIntersection) {
   NurbsModel nm = generateModel("block", {{"cells_x", 1},

@@ -80,10 +80,10 @@ void addKernelOptions(CLI::App* app, KernelCliOptions& k) {
                   "grid: cells along the model's longest side (default 0: about one grid cell "
                   "per surface)")
       ->check(CLI::Range(0, 4096));
-  app->add_option("--octree-depth", k.frontEnd.octreeDepth, "octree: maximum depth (default 12)")
+  app->add_option("--octree-depth", k.frontEnd.octreeDepth, "octree: maximum depth (default 8)")
       ->check(CLI::Range(0, 24));
   app->add_option("--octree-leaf", k.frontEnd.octreeLeaf,
-                  "octree: a node with at most this many boxes is a leaf (default 8)")
+                  "octree: a node with at most this many boxes is a leaf (default 32)")
       ->check(CLI::Range(1, 1 << 20));
 }
 

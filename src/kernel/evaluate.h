@@ -8,6 +8,7 @@
 
 #include "kernel/bernstein.h"
 #include "kernel/cell.h"
+#include "kernel/face.h"
 
 namespace igacast {
 
@@ -31,9 +32,14 @@ namespace detail {
 
 // Homogeneous sums H = sum B w P (4 comps) and A = sum B w a with their three
 // parameter derivatives. withAttr selects whether the attribute is accumulated.
-template <class T, bool withAttr>
-inline void contractCell(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
-  const int n0 = cell.degree[0], n1 = cell.degree[1], n2 = cell.degree[2];
+// N0..N2 >= 0 fix the degrees at compile time (fully unrolled loops for the common
+// tri-quadratic and tri-cubic cells, same operations in the same order), -1 reads them
+// from the cell.
+template <class T, bool withAttr, int N0, int N1, int N2>
+inline void contractCellN(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
+  const int n0 = N0 >= 0 ? N0 : cell.degree[0];
+  const int n1 = N1 >= 0 ? N1 : cell.degree[1];
+  const int n2 = N2 >= 0 ? N2 : cell.degree[2];
   T bu[kMaxOrder], du[kMaxOrder], bv[kMaxOrder], dv[kMaxOrder], bw[kMaxOrder], dw[kMaxOrder];
   bernsteinBasis(n0, uvw.x, bu, du);
   bernsteinBasis(n1, uvw.y, bv, dv);
@@ -84,6 +90,46 @@ inline void contractCell(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[
   }
 }
 
+template <class T, bool withAttr>
+inline void contractCell(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
+  const int* n = cell.degree;
+  if (n[0] == 2 && n[1] == 2 && n[2] == 2)
+    contractCellN<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
+  else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
+    contractCellN<T, withAttr, 3, 3, 3>(cell, uvw, H, A);
+  else
+    contractCellN<T, withAttr, -1, -1, -1>(cell, uvw, H, A);
+}
+
+// The face's net contracted in s, then t (see evaluateFace); degrees as above.
+template <class T, int NA, int NB>
+inline void contractFace(const CellView<T>& cell, int f, const Vec2<T>& st, Vec4<T>& h,
+                         Vec4<T>& hs, Vec4<T>& ht) {
+  const int a = faceAxisS(f), b = faceAxisT(f), d = faceDirection(f);
+  const int na = NA >= 0 ? NA : cell.degree[a];
+  const int nb = NB >= 0 ? NB : cell.degree[b];
+  T bs[kMaxOrder], ds[kMaxOrder], bt[kMaxOrder], dt[kMaxOrder];
+  bernsteinBasis(na, st.x, bs, ds);
+  bernsteinBasis(nb, st.y, bt, dt);
+  // Index strides of the net along the cell's three local directions.
+  const int strides[3] = {1, cell.stride[0], cell.stride[1]};
+  const int sa = strides[a], sb = strides[b];
+  const T* P = cell.ctrl + 4 * (faceSide(f) * cell.degree[d] * strides[d]);
+  h = hs = ht = Vec4<T>(T(0));
+  for (int j = 0; j <= nb; ++j) {
+    Vec4<T> hj(T(0)), hsj(T(0));
+    for (int i = 0; i <= na; ++i) {
+      const T* q = P + 4 * (i * sa + j * sb);
+      const Vec4<T> p(q[0], q[1], q[2], q[3]);
+      hj += bs[i] * p;
+      hsj += ds[i] * p;
+    }
+    h += bt[j] * hj;
+    hs += bt[j] * hsj;
+    ht += dt[j] * hj;
+  }
+}
+
 }  // namespace detail
 
 // Position and Jacobian at local parameters uvw in [0,1]^3 (extrapolates outside).
@@ -116,6 +162,37 @@ inline CellSample<T> evaluateCellWithAttribute(const CellView<T>& cell, const Ve
     r.J[c] = (Vec3<T>(H[c + 1]) - r.x * H[c + 1].w) * inv;
     r.da[c] = (A[c + 1] - r.a * H[c + 1].w) * inv;
   }
+  return r;
+}
+
+// A point of face f (face.h) and its two tangents: the cell's net restricted to the
+// face's (n_s+1)(n_t+1) control points and contracted in s, then t, so O(n^2) instead
+// of the O(n^3) of evaluateCell at faceToCell(f, st). The Bernstein values of the fixed
+// parameter (0 or 1) are exact unit vectors, so both give bit-identical results.
+template <class T>
+struct FacePoint {
+  Vec3<T> x;   // C(s, t)
+  Vec3<T> Cs;  // d C / d s
+  Vec3<T> Ct;  // d C / d t
+  T w;
+};
+
+template <class T>
+inline FacePoint<T> evaluateFace(const CellView<T>& cell, int f, const Vec2<T>& st) {
+  const int na = cell.degree[faceAxisS(f)], nb = cell.degree[faceAxisT(f)];
+  Vec4<T> h, hs, ht;
+  if (na == 2 && nb == 2)
+    detail::contractFace<T, 2, 2>(cell, f, st, h, hs, ht);
+  else if (na == 3 && nb == 3)
+    detail::contractFace<T, 3, 3>(cell, f, st, h, hs, ht);
+  else
+    detail::contractFace<T, -1, -1>(cell, f, st, h, hs, ht);
+  FacePoint<T> r;
+  r.w = h.w;
+  const T inv = T(1) / r.w;
+  r.x = Vec3<T>(h) * inv;
+  r.Cs = (Vec3<T>(hs) - r.x * hs.w) * inv;
+  r.Ct = (Vec3<T>(ht) - r.x * ht.w) * inv;
   return r;
 }
 

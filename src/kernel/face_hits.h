@@ -43,7 +43,6 @@ template <class T, class Trace>
 inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, const Ray<T>& ray,
                                             Vec2<T> st, T eps, int maxIterations,
                                             RayCounters& counters, Trace& trace) {
-  const int a = faceAxisS(f), b = faceAxisT(f);
   FaceNewtonResult<T> r;
   r.converged = false;
   // Once within eps, further steps polish the root to the scalar's resolution (one
@@ -55,14 +54,14 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
   const T floor = T(16) * std::numeric_limits<T>::epsilon() *
                   (std::abs(ray.o.x) + std::abs(ray.o.y) + std::abs(ray.o.z));
   for (int it = 0;; ++it) {
-    const CellPoint<T> p = evaluateCell(cell, faceToCell(f, st));
+    const FacePoint<T> p = evaluateFace(cell, f, st);
     ++counters.pointEvaluations;
     const Vec3<T> q = p.x - ray.o;
     const T f1 = glm::dot(ray.n1, q), f2 = glm::dot(ray.n2, q);
     r.residual = std::sqrt(f1 * f1 + f2 * f2);
     r.hit.t = glm::dot(ray.d, q);
     r.hit.st = st;
-    r.hit.tangents = glm::cross(p.J[a], p.J[b]);
+    r.hit.tangents = glm::cross(p.Cs, p.Ct);
     if constexpr (Trace::enabled)
       trace(TraceEvent::Newton, r.residual, r.hit.t, it, 1, Vec3<T>(st, T(0)));
     const T resolution = floor + T(16) * std::numeric_limits<T>::epsilon() * std::abs(r.hit.t);
@@ -71,13 +70,13 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
       best = r;
       if (r.residual <= resolution || ++polish >= kFacePolishSteps) return best;
     }
-    Vec2<T> step;
-    const bool solved = solve2(glm::dot(ray.n1, p.J[a]), glm::dot(ray.n1, p.J[b]),
-                               glm::dot(ray.n2, p.J[a]), glm::dot(ray.n2, p.J[b]), f1, f2, step);
+    Vec2<T> step(T(0));
+    const bool solved = solve2(glm::dot(ray.n1, p.Cs), glm::dot(ray.n1, p.Ct),
+                               glm::dot(ray.n2, p.Cs), glm::dot(ray.n2, p.Ct), f1, f2, step);
     // Converged when the residual is below eps and so is the move the next Newton step
     // would make: near a tangential pair of roots a small residual alone can be far
     // from either root along the ray.
-    const T move = solved ? glm::length(p.J[a] * step.x + p.J[b] * step.y) : T(0);
+    const T move = solved ? glm::length(p.Cs * step.x + p.Ct * step.y) : T(0);
     if (polish < 0 && r.residual <= eps && move <= eps) {
       r.converged = true;
       best = r;
