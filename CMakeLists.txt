@@ -36,6 +36,7 @@ endif()
 add_subdirectory(src)
 add_subdirectory(scenes)
 add_subdirectory(src/cli)
+add_subdirectory(bench)
 
 if(IGACAST_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -60,6 +60,16 @@ struct TraceOptions {
 int runTrace(const TraceOptions& o);
 std::string formatTraceRecord(const TraceRecord& r);
 
+struct BenchOptions {
+  std::string matrix;      // bench/matrix.json
+  std::string out;         // results.json, results.csv, images/
+  std::string cache;       // truth renders (default OUT/truth-cache)
+  std::string root = ".";  // scene paths in the matrix are relative to it
+  std::string commit;      // recorded in results.json
+  bool quiet = false;
+};
+int runBench(const BenchOptions& o);  // bench/runner/runner.cpp
+
 // Shared by render, truth and bench: the resolved options as JSON, EXR header info.
 nlohmann::json optionsJson(const ResolvedView& v, const KernelCliOptions& k);
 std::map<std::string, std::string> exrInfo(const Input& in, const ResolvedView& v,

@@ -87,6 +87,20 @@ int main(int argc, char** argv) {
   addKernelOptions(cTrace, trace.kernel);
   cTrace->add_option("--pixel", trace.pixel, "COL,ROW (row 0 at the top)")->required();
 
+  igacast::cli::BenchOptions bench;
+  CLI::App* cBench = app.add_subcommand(
+      "bench", "the comparison runner: a matrix of scenes x views x configurations, timed, "
+               "with each configuration's error against the (cached) truth");
+  cBench->add_option("matrix", bench.matrix, "matrix JSON (bench/matrix.json)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cBench->add_option("--out", bench.out, "output folder: results.json, results.csv, images/")
+      ->required();
+  cBench->add_option("--cache", bench.cache, "truth render cache (default OUT/truth-cache)");
+  cBench->add_option("--root", bench.root, "folder the matrix's scene paths are relative to");
+  cBench->add_option("--commit", bench.commit, "commit recorded in results.json");
+  cBench->add_flag("--quiet,-q", bench.quiet, "no progress output on stderr");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (cInfo->parsed()) return igacast::cli::runInfo(info);
@@ -95,6 +109,7 @@ int main(int argc, char** argv) {
     if (cTruth->parsed()) return igacast::cli::runTruth(truth);
     if (cDiff->parsed()) return igacast::cli::runDiff(diff);
     if (cTrace->parsed()) return igacast::cli::runTrace(trace);
+    if (cBench->parsed()) return igacast::cli::runBench(bench);
   } catch (const igacast::ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return igacast::cli::kExitBadInput;

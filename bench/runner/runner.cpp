@@ -1,0 +1,329 @@
+// igacast bench MATRIX --out DIR: the comparison runner. Every job of the matrix
+// (matrix.h) is rendered `warmup` + `repeat` times at its size with the options of
+// its configuration, exactly as `igacast render` would (the same option parser, the
+// same renderFrame, the same stats JSON); medians of every pass are recorded with
+// the counters and memory. Then the job is rendered once more at its error size and
+// compared with the brute-force truth (igacast truth), which is cached on disk by
+// scene file content, view, size, attribute, isovalues and boundary mode, so a
+// second run does not redo it. Writes DIR/results.json and DIR/results.csv.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "matrix.h"
+#include "model/error.h"
+#include "render/compare.h"
+#include "render/image_io.h"
+#include "render/progress.h"
+#include "render/stats.h"
+#include "truth/truth.h"
+
+namespace igacast::cli {
+
+TruthSettings truthSettings(const ResolvedView& view, const Model& m, double stepPx);
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+using bench::Job;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// A file-name-safe rendering of any string.
+std::string safe(const std::string& s) {
+  std::string r;
+  for (char c : s) r += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
+  return r;
+}
+
+std::string cpuModel() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("model name", 0) == 0) {
+      const size_t c = line.find(':');
+      return c == std::string::npos ? line : line.substr(c + 2);
+    }
+  return "unknown";
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+// The options of one job, parsed by the same parser as `igacast render`.
+struct JobSettings {
+  ViewOptions view;
+  KernelCliOptions kernel;
+};
+
+JobSettings parseJob(const Job& j, const std::string& size, const std::string& matrixFile) {
+  JobSettings s;
+  CLI::App app;
+  addViewOptions(&app, s.view);
+  addKernelOptions(&app, s.kernel);
+  try {
+    app.parse(fmt::format("{} --view {} --size {}", j.args, j.view, size), false);
+  } catch (const CLI::ParseError& e) {
+    throw ModelError(matrixFile, -1, fmt::format("configs.{}", j.label),
+                     fmt::format("'{}': {}", j.args, e.what()));
+  }
+  return s;
+}
+
+void writeRaw(const fs::path& path, const std::vector<float>& v) {
+  std::ofstream f(path, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * 4));
+  if (!f) throw ModelError(path.string(), -1, "", "cannot be written");
+}
+
+struct TruthResult {
+  ExrImage image;
+  bool cached = false;
+  double ms = 0;
+  std::string file;
+};
+
+TruthResult truthFor(const Input& in, const Model& m, const ResolvedView& view,
+                     const std::string& sceneText, const std::string& sceneFile,
+                     const fs::path& cache) {
+  std::string iso;
+  for (const IsoSetting& i : view.iso) iso += fmt::format("{}{}", iso.empty() ? "" : ",", i.value);
+  const char* boundary = view.boundary == BoundaryMode::Opaque        ? "opaque"
+                         : view.boundary == BoundaryMode::Transparent ? "transparent"
+                                                                      : "off";
+  const std::string key = fmt::format(
+      "truth_{}_{:016x}_{}_{}x{}_{}_{}_{}_{}.exr", safe(fs::path(sceneFile).stem().string()),
+      std::hash<std::string>{}(sceneText), safe(view.viewName), view.camera.width,
+      view.camera.height, safe(view.attributeName), safe(iso), boundary, view.boundaryOpacity);
+  TruthResult r;
+  r.file = (cache / key).string();
+  if (fs::exists(r.file)) {
+    r.image = readExr(r.file);
+    r.cached = true;
+    return r;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const TruthRenderer truth(m.nurbs, truthSettings(view, m, 0.2));
+  const Framebuffer fb = truth.render(view.camera);
+  r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  fs::create_directories(cache);
+  const std::string tmp = r.file + ".part";
+  writeExr(tmp, fb, view.camera, exrInfo(in, view, KernelCliOptions{}, "truth"));
+  fs::rename(tmp, r.file);
+  r.image = readExr(r.file);
+  return r;
+}
+
+json errorJson(const DiffReport& d) {
+  const double px = double(d.pixels);
+  return {{"pixels", d.pixels},
+          {"kind_mismatch", d.kindMismatch},
+          {"kind_mismatch_fraction", px > 0 ? double(d.kindMismatch) / px : 0.0},
+          {"kind_mismatch_interior", d.kindMismatchInterior},
+          {"kind_mismatch_silhouette", d.kindMismatchSilhouette},
+          {"depth_median_px", d.depthPx.median},
+          {"depth_p99_px", d.depthPx.p99},
+          {"depth_max_px", d.depthPx.max},
+          {"depth_interior_max_px", d.depthInteriorPx.max},
+          {"iso_p99_px", d.isoPx.p99},
+          {"iso_max_px", d.isoPx.max},
+          {"iso_only_render", d.isoOnlyA},
+          {"iso_only_truth", d.isoOnlyB},
+          {"silhouette_depth_outliers", d.silhouetteDepthOutliers}};
+}
+
+// The CSV: one row per job, the fields a spreadsheet needs.
+void writeCsv(const fs::path& path, const json& results) {
+  std::ofstream f(path);
+  const char* cols[] = {"group", "scene", "view", "label", "args", "size", "threads",
+                        "total_ms", "build_ms", "generate_ms", "sort_ms", "cast_ms",
+                        "preprocess_ms", "point_evaluations", "fragments", "intervals",
+                        "error_size", "kind_mismatch", "kind_mismatch_interior",
+                        "depth_p99_px", "depth_max_px", "iso_p99_px", "iso_only_render",
+                        "iso_only_truth"};
+  for (size_t i = 0; i < std::size(cols); ++i) f << (i ? "," : "") << cols[i];
+  f << "\n";
+  auto num = [](const json& j, const char* k) -> std::string {
+    if (!j.is_object() || !j.contains(k)) return "";
+    return j[k].dump();
+  };
+  for (const json& r : results) {
+    const json& t = r["timings_ms"];
+    const json& c = r["stats"]["counters"];
+    const json e = r.contains("error") ? r["error"] : json::object();
+    std::string args = r["args"].get<std::string>();
+    std::replace(args.begin(), args.end(), ',', ';');
+    f << r["group"].get<std::string>() << "," << r["scene"].get<std::string>() << ","
+      << r["view"].get<std::string>() << "," << r["label"].get<std::string>() << "," << args
+      << "," << r["size"].get<std::string>() << "," << r["stats"]["threads"].dump() << ","
+      << num(t, "total") << "," << num(t, "build") << "," << num(t, "generate") << ","
+      << num(t, "sort") << "," << num(t, "cast") << "," << r["preprocess_ms"].dump() << ","
+      << num(c, "point_evaluations") << "," << num(c, "fragments") << "," << num(c, "intervals")
+      << "," << r.value("error_size", "") << "," << num(e, "kind_mismatch") << ","
+      << num(e, "kind_mismatch_interior") << "," << num(e, "depth_p99_px") << ","
+      << num(e, "depth_max_px") << "," << num(e, "iso_p99_px") << ","
+      << num(e, "iso_only_render") << "," << num(e, "iso_only_truth") << "\n";
+  }
+  if (!f) throw ModelError(path.string(), -1, "", "cannot be written");
+}
+
+}  // namespace
+
+int runBench(const BenchOptions& o) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const bench::Matrix matrix = bench::readMatrix(o.matrix, o.root, cores);
+  const fs::path out(o.out);
+  const fs::path cache = o.cache.empty() ? out / "truth-cache" : fs::path(o.cache);
+  fs::create_directories(out);
+  if (!fs::is_directory(out)) throw ModelError(o.out, -1, "--out", "is not a directory");
+  const fs::path images = out / "images";
+
+  json doc;
+  doc["matrix"] = matrix.name;
+  doc["matrix_file"] = o.matrix;
+  doc["machine"] = {{"cpu", cpuModel()}, {"cores", cores}};
+  doc["date"] = utcNow();
+  doc["commit"] = o.commit.empty() ? "unknown" : o.commit;
+  json results = json::array();
+
+  ProgressBar bar("bench", !o.quiet);
+  std::string loaded;
+  std::optional<Input> in;
+  std::optional<Model> model;
+  std::string sceneText;
+  const size_t n = matrix.jobs.size();
+  for (size_t k = 0; k < n; ++k) {
+    const Job& j = matrix.jobs[k];
+    bar.update(double(k) / double(n), fmt::format("bench {} {} {}", j.group, j.view, j.label));
+    if (j.scene != loaded) {
+      model.reset();
+      in.reset();
+      InputOptions io;
+      io.path = j.scene;
+      io.quiet = true;
+      in = readInput(io);
+      sceneText = fileText(j.scene);
+      model.emplace(preprocess(std::move(in->nurbs)));
+      loaded = j.scene;
+    }
+    Model& m = *model;
+    const JobSettings js = parseJob(j, j.size, o.matrix);
+    ThreadLimit threads(js.kernel.threads);
+    const ResolvedView view = resolveView(*in, m, js.view);
+    const RenderSettings settings = makeSettings(view, m, js.kernel);
+
+    std::map<std::string, std::vector<double>> reps;
+    std::optional<RenderOutput> last;
+    for (int r = 0; r < j.warmup + j.repeat; ++r) {
+      RenderOutput ro = renderFrame(m, view.camera, settings);
+      if (r >= j.warmup) {
+        reps["total"].push_back(ro.totalMs);
+        reps["build"].push_back(ro.report.buildMs);
+        reps["generate"].push_back(ro.report.generateMs);
+        reps["sort"].push_back(ro.report.sortMs);
+        reps["cast"].push_back(ro.report.castMs);
+      }
+      last = std::move(ro);
+    }
+    StatsContext ctx;
+    ctx.scene = in->scene ? in->scene->name : fs::path(j.scene).stem().string();
+    ctx.input = j.scene;
+    ctx.view = view.viewName;
+    ctx.threads = threads.threads();
+    ctx.preprocessMs = m.preprocessMs();
+    ctx.options = optionsJson(view, js.kernel);
+    json r;
+    r["id"] = fmt::format("{:04d}_{}_{}_{}_{}", k, safe(j.group), safe(ctx.scene), safe(j.view),
+                          safe(j.label));
+    r["group"] = j.group;
+    r["scene"] = ctx.scene;
+    r["scene_file"] = j.scene;
+    r["view"] = j.view;
+    r["label"] = j.label;
+    r["args"] = j.args;
+    r["size"] = j.size;
+    r["warmup"] = j.warmup;
+    r["repeat"] = j.repeat;
+    r["preprocess_ms"] = m.preprocessMs();
+    r["timings_ms"] = json::object();
+    for (const auto& [pass, v] : reps) r["timings_ms"][pass] = median(v);
+    r["timings_ms_reps"] = reps;
+    r["stats"] = renderStats(ctx, m, view.camera, settings, *last);
+    if (j.images) {
+      fs::create_directories(images);
+      const std::string id = r["id"];
+      writeRaw(images / (id + "_evals.f32"), last->fb.plane[kEvals]);
+      r["images"] = {{"width", last->fb.width},
+                     {"height", last->fb.height},
+                     {"evals", (fs::path("images") / (id + "_evals.f32")).string()}};
+    }
+    last.reset();
+
+    if (!j.errorSize.empty()) {
+      bar.update(double(k) / double(n), fmt::format("bench {} {} {} (error)", j.group, j.view,
+                                                    j.label));
+      const JobSettings es = parseJob(j, j.errorSize, o.matrix);
+      const ResolvedView ev = resolveView(*in, m, es.view);
+      const RenderSettings esettings = makeSettings(ev, m, es.kernel);
+      const RenderOutput eo = renderFrame(m, ev.camera, esettings);
+      const TruthResult truth = truthFor(*in, m, ev, sceneText, j.scene, cache);
+      const DiffReport d = compareImages(toImage(eo.fb), truth.image, ev.camera);
+      r["error_size"] = j.errorSize;
+      r["error"] = errorJson(d);
+      r["error"]["point_evaluations"] = eo.counters.pointEvaluations;
+      r["error"]["truth_file"] = truth.file;
+      r["error"]["truth_cached"] = truth.cached;
+      r["error"]["truth_ms"] = truth.ms;
+      if (j.images) {
+        const std::string id = r["id"];
+        writeRaw(images / (id + "_kind.f32"), eo.fb.plane[kKind]);
+        writeRaw(images / (id + "_truth_kind.f32"), *truth.image.channel("kind"));
+        r["images"]["error_width"] = eo.fb.width;
+        r["images"]["error_height"] = eo.fb.height;
+        r["images"]["kind"] = (fs::path("images") / (id + "_kind.f32")).string();
+        r["images"]["truth_kind"] = (fs::path("images") / (id + "_truth_kind.f32")).string();
+      }
+    }
+    results.push_back(std::move(r));
+  }
+  bar.finish();
+  doc["results"] = results;
+  {
+    std::ofstream f(out / "results.json");
+    f << doc.dump(1) << "\n";
+    if (!f) throw ModelError((out / "results.json").string(), -1, "", "cannot be written");
+  }
+  writeCsv(out / "results.csv", results);
+  if (!o.quiet)
+    std::fprintf(stderr, "bench: %zu jobs, wrote %s and %s\n", n,
+                 (out / "results.json").string().c_str(), (out / "results.csv").string().c_str());
+  return 0;
+}
+
+}  // namespace igacast::cli

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The benchmark report in one command: set-up (packages, matplotlib), release build,
+# the micro benchmarks (Google Benchmark JSON), the comparison matrix (`igacast
+# bench`: every configuration timed and compared with the cached truth), and the
+# Markdown report with its PNG plots (scripts/bench_report.py).
+#
+#   scripts/bench.sh            full matrix (bench/matrix.json) -> bench/results/
+#   scripts/bench.sh --quick    reduced matrix, under 5 minutes -> build/bench-quick/
+#   options: --out DIR, --matrix FILE, --report-only (redo the report from DIR)
+# Truth renders are cached in build/bench-truth-cache/ (by scene content, view, size,
+# attribute, isovalues, boundary), so a second run does not redo them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=full
+out=""
+matrix=""
+report_only=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) mode=quick ;;
+    --out) out="$2"; shift ;;
+    --matrix) matrix="$2"; shift ;;
+    --report-only) report_only=1 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    *) echo "bench.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+if [ "$mode" = quick ]; then
+  out="${out:-build/bench-quick}"; matrix="${matrix:-bench/matrix_quick.json}"
+  micro_args=(--benchmark_min_time=0.02)
+else
+  out="${out:-bench/results}"; matrix="${matrix:-bench/matrix.json}"
+  micro_args=(--benchmark_min_time=0.3 --benchmark_repetitions=3
+              --benchmark_report_aggregates_only=true)
+fi
+
+start=$(date +%s)
+if [ "$report_only" = 0 ]; then
+  scripts/setup.sh
+  scripts/build.sh release
+  mkdir -p "$out"
+  commit="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  git diff --quiet HEAD 2>/dev/null || commit="$commit-dirty"
+  echo "bench: micro benchmarks -> $out/micro.json" >&2
+  build/release/bench/igacast_micro "${micro_args[@]}" --benchmark_out="$out/micro.json" \
+    --benchmark_out_format=json > "$out/micro.txt"
+  echo "bench: matrix $matrix -> $out" >&2
+  build/release/src/cli/igacast bench "$matrix" --out "$out" --cache build/bench-truth-cache \
+    --commit "$commit"
+fi
+python3 scripts/bench_report.py "$out"
+echo "bench: done in $(( $(date +%s) - start )) s: $out/report.md" >&2
