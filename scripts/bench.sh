@@ -50,5 +50,7 @@ if [ "$report_only" = 0 ]; then
   build/release/src/cli/igacast bench "$matrix" --out "$out" --cache build/bench-truth-cache \
     --commit "$commit"
 fi
-python3 scripts/bench_report.py "$out"
+# Debian's interpreter, where apt puts matplotlib (a pyenv or venv python3 may come first).
+py=/usr/bin/python3; [ -x "$py" ] || py=python3
+"$py" scripts/bench_report.py "$out"
 echo "bench: done in $(( $(date +%s) - start )) s: $out/report.md" >&2

@@ -8,6 +8,7 @@
 // second run does not redo it. Writes DIR/results.json and DIR/results.csv.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -304,6 +305,17 @@ int runBench(const BenchOptions& o) {
         const std::string id = r["id"];
         writeRaw(images / (id + "_kind.f32"), eo.fb.plane[kKind]);
         writeRaw(images / (id + "_truth_kind.f32"), *truth.image.channel("kind"));
+        // Per pixel: |Z - Z_truth| in footprints where both hit (Fig. 13 shows hits on
+        // the wrong sheet of a face, which keep their kind), else 0.
+        const std::vector<float>& za = eo.fb.plane[kZ];
+        const std::vector<float>& zb = *truth.image.channel("Z");
+        const CameraFrame cf = cameraFrame(ev.camera);
+        std::vector<float> dz(za.size(), 0.0f);
+        for (size_t p = 0; p < za.size(); ++p)
+          if (std::isfinite(za[p]) && std::isfinite(zb[p]))
+            dz[p] = float(std::abs(double(za[p]) - zb[p]) / pixelFootprint(cf, zb[p]));
+        writeRaw(images / (id + "_depth_err_px.f32"), dz);
+        r["images"]["depth_err_px"] = (fs::path("images") / (id + "_depth_err_px.f32")).string();
         r["images"]["error_width"] = eo.fb.width;
         r["images"]["error_height"] = eo.fb.height;
         r["images"]["kind"] = (fs::path("images") / (id + "_kind.f32")).string();

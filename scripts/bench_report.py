@@ -1,0 +1,499 @@
+#!/usr/bin/env python3
+"""The benchmark report: reads DIR/results.json (igacast bench) and DIR/micro.json
+(igacast_micro) and writes DIR/report.md with PNG plots in DIR/plots/.
+
+    python3 scripts/bench_report.py DIR
+
+Figures (the paper's numbering): Fig. 15 frame time per view and front end, Table 2
+passes per view, Fig. 16 point evaluations adaptive vs equidistant (totals and heat
+maps), Fig. 12 tmax_scale against error and time, Fig. 13 rootiso vs heuristic
+(mismatch images), Fig. 8 list memory overhead, speed against error with the Pareto
+front, thread scaling, point evaluation against the FMA peak. Every figure carries
+the machine, the date and the commit. Groups missing from the results are skipped.
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+FRONT_ENDS = ["grid", "octree", "lists-rootiso", "lists-heuristic", "embree"]
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+class Report:
+    def __init__(self, out):
+        self.out = out
+        self.doc = load(os.path.join(out, "results.json"))
+        self.results = self.doc["results"]
+        micro = os.path.join(out, "micro.json")
+        self.micro = load(micro) if os.path.exists(micro) else None
+        self.plots = os.path.join(out, "plots")
+        os.makedirs(self.plots, exist_ok=True)
+        m = self.doc["machine"]
+        self.footer = "{} ({} cores) | {} | commit {}".format(
+            m["cpu"], m["cores"], self.doc["date"], self.doc["commit"])
+        self.md = []
+
+    # ---- helpers ----------------------------------------------------------------
+    def group(self, name):
+        return [r for r in self.results if r["group"] == name]
+
+    def save(self, fig, name, title):
+        fig.text(0.01, 0.005, self.footer, fontsize=6, color="0.4", ha="left", va="bottom")
+        fig.tight_layout(rect=(0, 0.03, 1, 1))
+        fig.savefig(os.path.join(self.plots, name), dpi=110)
+        plt.close(fig)
+        self.md.append("![{}](plots/{})\n".format(title, name))
+
+    def h(self, text):
+        self.md.append("\n## {}\n".format(text))
+
+    def p(self, text):
+        self.md.append(text + "\n")
+
+    def table(self, header, rows):
+        self.md.append("| " + " | ".join(header) + " |")
+        self.md.append("|" + "---|" * len(header))
+        for r in rows:
+            self.md.append("| " + " | ".join(str(x) for x in r) + " |")
+        self.md.append("")
+
+    @staticmethod
+    def view_key(r):
+        return "{} {}".format(r["scene"], r["view"])
+
+    @staticmethod
+    def counter(r, name, default=0.0):
+        return r["stats"]["counters"].get(name, default)
+
+    @staticmethod
+    def err(r):
+        """Depth error of a configuration: the larger p99 of Z and Ziso, in pixels."""
+        e = r.get("error")
+        if not e:
+            return None
+        return max(e["depth_p99_px"], e["iso_p99_px"])
+
+    # ---- sections ---------------------------------------------------------------
+    def header(self):
+        d = self.doc
+        self.md.append("# igacast benchmark report\n")
+        self.p("Machine: **{}**, {} cores. Date: {}. Commit: `{}`. Matrix: `{}` ({} jobs)."
+               .format(d["machine"]["cpu"], d["machine"]["cores"], d["date"], d["commit"],
+                       d["matrix_file"], len(self.results)))
+        self.p("Times are medians over the repetitions of each job (warm-up excluded), in ms, "
+               "of the frame (`total` = generate + sort + cast; a single-pass front end "
+               "reports its interleaved work as `cast`); `build` is the front end's "
+               "structure, built once per frame and not in `total`. Errors are against "
+               "the brute-force truth (`igacast truth`) at each job's error size: "
+               "wrong-kind pixels, and the 99th percentile of the depth errors of the first "
+               "hit (Z) and of the first isosurface hit (Ziso) in pixel footprints. "
+               "Regenerate with `scripts/bench.sh` (full) or `scripts/bench.sh --quick`.")
+
+    def frontends(self):
+        rs = self.group("frontends")
+        if not rs:
+            return
+        self.h("Front ends: frame time per view (Fig. 15 analogue)")
+        views = []
+        for r in rs:
+            if self.view_key(r) not in views:
+                views.append(self.view_key(r))
+        by = {(self.view_key(r), r["label"]): r for r in rs}
+        labels = [f for f in FRONT_ENDS if any((v, f) in by for v in views)]
+        fig, ax = plt.subplots(figsize=(max(6, 1.6 * len(views)), 4))
+        w = 0.8 / max(1, len(labels))
+        for i, f in enumerate(labels):
+            ys = [by[(v, f)]["timings_ms"]["total"] if (v, f) in by else 0 for v in views]
+            ax.bar(np.arange(len(views)) + (i - (len(labels) - 1) / 2) * w, ys, w, label=f)
+        ax.set_xticks(np.arange(len(views)))
+        ax.set_xticklabels(views)
+        ax.set_ylabel("frame time [ms] (median)")
+        ax.set_yscale("log")
+        ax.legend(fontsize=8)
+        ax.set_title("Frame time per view, {}".format(rs[0]["size"]))
+        self.save(fig, "fig15_frontends.png", "frame time per view and front end")
+        rows = []
+        for v in views:
+            base = by.get((v, "lists-rootiso"))
+            row = [v]
+            for f in labels:
+                r = by.get((v, f))
+                row.append("{:.0f}".format(r["timings_ms"]["total"]) if r else "")
+            for f in ["grid", "octree", "embree"]:
+                r = by.get((v, f))
+                row.append("{:.2f}".format(r["timings_ms"]["total"] / base["timings_ms"]["total"])
+                           if r and base else "")
+            rows.append(row)
+        self.table(["view"] + ["{} ms".format(f) for f in labels] +
+                   ["grid / lists", "octree / lists", "embree / lists"], rows)
+        rows = []
+        for v in views:
+            for f in labels:
+                r = by.get((v, f))
+                if not r:
+                    continue
+                e = r.get("error", {})
+                rows.append([v, f, "{:.0f}".format(r["timings_ms"]["build"]),
+                             "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
+                             "{:.2f}".format(self.counter(r, "intervals") / 1e6),
+                             e.get("kind_mismatch", ""),
+                             "{:.3f}".format(self.err(r)) if e else ""])
+        self.p("Per front end: build time, point evaluations and intervals handed to the "
+               "kernel, and error against the truth:")
+        self.table(["view", "front end", "build ms", "evaluations (M)", "intervals (M)",
+                    "wrong-kind px", "p99 depth err (px)"], rows)
+
+    def passes(self):
+        rs = [r for r in self.group("frontends") if r["label"] in ("lists-rootiso", "embree")]
+        if not rs:
+            return
+        self.h("Passes per view (Table 2 analogue)")
+        rows = []
+        for r in rs:
+            t = r["timings_ms"]
+            rows.append([self.view_key(r), r["label"],
+                         "{:.2f}".format(self.counter(r, "fragments") / 1e6),
+                         "{:.1f}".format(t["generate"]), "{:.1f}".format(t["sort"]),
+                         "{:.1f}".format(t["cast"]), "{:.1f}".format(t["total"]),
+                         self.counter(r, "max_fragments_per_pixel", "")])
+        self.table(["view", "front end", "fragments (M)", "generate ms", "sort ms", "cast ms",
+                    "total ms", "max fragments / px"], rows)
+
+    def sampling(self):
+        rs = self.group("sampling")
+        if not rs:
+            return
+        self.h("Point evaluations: adaptive vs equidistant sampling (Fig. 16 analogue)")
+        fig, ax = plt.subplots(figsize=(6.5, 3.8))
+        labels = [r["label"] for r in rs]
+        ev = [self.counter(r, "point_evaluations") / 1e6 for r in rs]
+        ax.bar(labels, ev, color=["C1" if l == "adaptive" else "C0" for l in labels])
+        ax.set_ylabel("point evaluations [M]")
+        ax.set_title("{} {} {}".format(self.view_key(rs[0]), rs[0]["size"], "evaluations"))
+        for i, r in enumerate(rs):
+            e = self.err(r)
+            if e is not None:
+                ax.annotate("p99 {:.2f} px\n{} wrong".format(e, r["error"]["kind_mismatch"]),
+                            (i, ev[i]), ha="center", va="bottom", fontsize=7)
+        self.save(fig, "fig16_evaluations.png", "point evaluations per sampling method")
+        rows = [[r["label"], "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
+                 "{:.0f}".format(r["timings_ms"]["total"]),
+                 r.get("error", {}).get("kind_mismatch", ""),
+                 "{:.3f}".format(self.err(r)) if r.get("error") else ""] for r in rs]
+        self.table(["sampling", "evaluations (M)", "total ms", "wrong-kind px",
+                    "p99 depth err (px)"], rows)
+        imgs = [r for r in rs if "images" in r]
+        if imgs:
+            maps = []
+            for r in imgs:
+                im = r["images"]
+                a = np.fromfile(os.path.join(self.out, im["evals"]), dtype="<f4")
+                maps.append(a.reshape(im["height"], im["width"]))
+            vmax = max(float(np.percentile(m, 99.5)) for m in maps) or 1.0
+            fig, axes = plt.subplots(1, len(maps), figsize=(3.2 * len(maps), 3.4))
+            axes = np.atleast_1d(axes)
+            for ax, r, m in zip(axes, imgs, maps):
+                h = ax.imshow(m, cmap="inferno", vmin=0, vmax=vmax)
+                ax.set_title("{}: {:.1f} M".format(r["label"], m.sum() / 1e6), fontsize=8)
+                ax.axis("off")
+            fig.colorbar(h, ax=list(axes), shrink=0.8, label="evaluations per pixel")
+            fig.text(0.01, 0.005, self.footer, fontsize=6, color="0.4")
+            fig.savefig(os.path.join(self.plots, "fig16_heatmaps.png"), dpi=90)
+            plt.close(fig)
+            self.md.append("![per-pixel point evaluations](plots/fig16_heatmaps.png)\n")
+        ad = [r for r in rs if r["label"] == "adaptive"]
+        eq = [r for r in rs if r["label"] != "adaptive" and r.get("error")]
+        if ad and ad[0].get("error") and eq:
+            a = ad[0]
+            # The cheapest equidistant step with an error no worse than adaptive's.
+            ok = [r for r in eq if self.err(r) <= self.err(a) + 1e-9 and
+                  r["error"]["kind_mismatch"] <= a["error"]["kind_mismatch"]]
+            if ok:
+                b = min(ok, key=lambda r: self.counter(r, "point_evaluations"))
+                self.p("At equal or smaller error, `{}` needs {:.2f}x the evaluations of "
+                       "adaptive sampling.".format(
+                           b["label"], self.counter(b, "point_evaluations") /
+                           self.counter(a, "point_evaluations")))
+            else:
+                self.p("No equidistant step of the matrix reaches the error of adaptive "
+                       "sampling.")
+
+    def tmax(self):
+        rs = self.group("tmax")
+        if not rs:
+            return
+        self.h("t_max scale against error and time (Fig. 12 analogue)")
+        xs = [float(r["stats"]["options"]["tmax_scale"]) for r in rs]
+        fig, ax = plt.subplots(figsize=(6, 3.8))
+        ax.plot(xs, [r["timings_ms"]["total"] for r in rs], "o-", color="C0")
+        ax.set_xscale("log", base=2)
+        ax.set_xlabel("tmax_scale (t_max = scale x S / n)")
+        ax.set_ylabel("frame time [ms]", color="C0")
+        ax2 = ax.twinx()
+        ax2.plot(xs, [r["error"]["kind_mismatch"] if r.get("error") else np.nan for r in rs],
+                 "s--", color="C3", label="wrong-kind px")
+        ax2.plot(xs, [r["error"]["iso_only_truth"] if r.get("error") else np.nan for r in rs],
+                 "^:", color="C2", label="isosurface missed")
+        ax2.set_ylabel("pixels vs truth", color="C3")
+        ax2.legend(fontsize=7, loc="upper left")
+        ax.set_title("{} {}".format(self.view_key(rs[0]), rs[0]["size"]))
+        self.save(fig, "fig12_tmax.png", "tmax_scale against error and time")
+        self.table(["tmax_scale", "total ms", "evaluations (M)", "wrong-kind px",
+                    "isosurface missed px", "p99 depth err (px)"],
+                   [[x, "{:.0f}".format(r["timings_ms"]["total"]),
+                     "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
+                     r.get("error", {}).get("kind_mismatch", ""),
+                     r.get("error", {}).get("iso_only_truth", ""),
+                     "{:.3f}".format(self.err(r)) if r.get("error") else ""]
+                    for x, r in zip(xs, rs)])
+
+    def faces(self):
+        rs = [r for r in self.group("faces") if "images" in r and "kind" in r["images"]]
+        if not rs:
+            return
+        self.h("Face intersection: rootiso vs heuristic (Fig. 13 analogue)")
+        fig, axes = plt.subplots(1, len(rs), figsize=(3.0 * len(rs), 3.3))
+        axes = np.atleast_1d(axes)
+        rows = []
+        for ax, r in zip(axes, rs):
+            im = r["images"]
+            shape = (im["error_height"], im["error_width"])
+            k = np.fromfile(os.path.join(self.out, im["kind"]), dtype="<f4").reshape(shape)
+            t = np.fromfile(os.path.join(self.out, im["truth_kind"]), dtype="<f4").reshape(shape)
+            rgb = np.stack([0.85 * (t > 0)] * 3, axis=-1) + 0.1
+            wrong = k != t
+            deep = np.zeros(shape, dtype=bool)
+            if "depth_err_px" in im:
+                dz = np.fromfile(os.path.join(self.out, im["depth_err_px"]),
+                                 dtype="<f4").reshape(shape)
+                deep = (dz > 1.0) & ~wrong
+                rgb[deep] = [1.0, 0.6, 0.0]
+            rgb[wrong] = [0.9, 0.1, 0.1]
+            ax.imshow(np.clip(rgb, 0, 1), interpolation="nearest")
+            ax.set_title("{} {}: {} wrong kind, {} depth > 1 px".format(
+                r["view"], r["label"], int(wrong.sum()), int(deep.sum())), fontsize=7)
+            ax.axis("off")
+            rows.append([self.view_key(r), r["label"], int(wrong.sum()), int(deep.sum()),
+                         r["error"]["kind_mismatch_interior"],
+                         "{:.3f}".format(self.err(r)),
+                         "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
+                         "{:.0f}".format(r["timings_ms"]["total"])])
+        self.save(fig, "fig13_faces.png", "rootiso vs heuristic: wrong-kind pixels in red")
+        self.p("Red: pixels whose kind (miss / boundary / isosurface) differs from the truth; "
+               "orange: same kind, depth more than one footprint off (a hit on another "
+               "sheet of the face); grey: the truth's model; at the error size.")
+        self.table(["view", "faces", "wrong-kind px", "depth > 1 px", "wrong kind interior", "p99 depth err (px)",
+                    "evaluations (M)", "total ms"], rows)
+
+    def memory(self):
+        rs = self.group("memory")
+        if not rs:
+            return
+        self.h("Fragment list memory against allocation grid and page size (Fig. 8 analogue)")
+        pts = {}
+        for r in rs:
+            o = r["stats"]["options"]
+            pts.setdefault(o["page_size"], []).append(
+                (o["alloc_grid"], self.counter(r, "list_memory_overhead"),
+                 r["timings_ms"]["generate"], r["stats"]["memory_bytes"].get("list_extent", 0)))
+        fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 3.6))
+        for page, v in sorted(pts.items()):
+            v.sort()
+            ax.plot([a for a, *_ in v], [100 * o for _, o, *_ in v], "o-",
+                    label="page {}".format(page))
+            bx.plot([a for a, *_ in v], [g for _, _, g, _ in v], "o-", label="page {}".format(page))
+        for a in (ax, bx):
+            a.set_xscale("log", base=2)
+            a.set_xlabel("allocation grid (counters per side)")
+            a.legend(fontsize=7)
+        ax.set_ylabel("memory overhead [%] (unused pages)")
+        bx.set_ylabel("generate [ms]")
+        ax.set_title(self.view_key(rs[0]), fontsize=9)
+        self.save(fig, "fig8_memory.png", "list memory overhead")
+        self.table(["page size", "alloc grid", "overhead %", "list extent MB", "generate ms"],
+                   [[p, a, "{:.1f}".format(100 * o), "{:.1f}".format(e / 2**20),
+                     "{:.1f}".format(g)] for p, v in sorted(pts.items()) for a, o, g, e in v])
+
+    def speed_vs_error(self):
+        rs = [r for r in self.results if r.get("error")]
+        if not rs:
+            return
+        self.h("Speed against error (every configuration; Pareto front marked)")
+        views = []
+        for r in rs:
+            if self.view_key(r) not in views:
+                views.append(self.view_key(r))
+        views = [v for v in views if sum(self.view_key(r) == v for r in rs) >= 4]
+        if not views:
+            return
+        fig, axes = plt.subplots(1, len(views), figsize=(4.2 * len(views), 3.8), squeeze=False)
+        rows = []
+        for ax, v in zip(axes[0], views):
+            pts = [r for r in rs if self.view_key(r) == v]
+            x = np.array([r["timings_ms"]["total"] for r in pts])
+            y = np.array([self.err(r) for r in pts])
+            k = np.array([r["error"]["kind_mismatch"] for r in pts])
+            # Pareto: no other configuration is at least as fast and at least as exact
+            # (depth p99 and wrong-kind pixels), better in one.
+            front = []
+            for i in range(len(pts)):
+                dom = any((x[j] <= x[i] and y[j] <= y[i] and k[j] <= k[i]) and
+                          (x[j] < x[i] or y[j] < y[i] or k[j] < k[i]) for j in range(len(pts)))
+                front.append(not dom)
+            front = np.array(front)
+            sc = ax.scatter(x, y + 1e-4, c=k, cmap="viridis", s=28, zorder=3)
+            ax.scatter(x[front], y[front] + 1e-4, facecolors="none", edgecolors="red", s=90,
+                       zorder=4, label="Pareto front")
+            for i, r in enumerate(pts):
+                ax.annotate("{}:{}".format(r["group"][:4], r["label"]), (x[i], y[i] + 1e-4),
+                            fontsize=5, xytext=(3, 2), textcoords="offset points")
+                rows.append([v, r["group"], r["label"], "{:.0f}".format(x[i]),
+                             "{:.3f}".format(y[i]), int(k[i]), "yes" if front[i] else ""])
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel("frame time [ms]")
+            ax.set_ylabel("p99 depth error [px] (+1e-4)")
+            ax.set_title(v, fontsize=9)
+            ax.legend(fontsize=6)
+            fig.colorbar(sc, ax=ax, label="wrong-kind pixels")
+        self.save(fig, "speed_vs_error.png", "speed against error")
+        self.table(["view", "group", "configuration", "total ms", "p99 depth err (px)",
+                    "wrong-kind px", "Pareto"], rows)
+
+    def threads(self):
+        rs = self.group("threads")
+        if not rs:
+            return
+        self.h("Thread scaling")
+        series = {}
+        for r in rs:
+            base = r["label"].rsplit("-t", 1)[0]
+            series.setdefault(base, []).append((r["stats"]["threads"], r["timings_ms"]["total"]))
+        fig, ax = plt.subplots(figsize=(5, 3.6))
+        rows = []
+        for name, v in series.items():
+            v.sort()
+            t1 = v[0][1]
+            ax.plot([t for t, _ in v], [t1 / ms for _, ms in v], "o-", label=name)
+            rows += [[name, t, "{:.0f}".format(ms), "{:.2f}".format(t1 / ms)] for t, ms in v]
+        top = max(t for v in series.values() for t, _ in v)
+        ax.plot([1, top], [1, top], "k:", label="linear")
+        ax.set_xlabel("threads")
+        ax.set_ylabel("speed-up over 1 thread")
+        ax.legend(fontsize=7)
+        ax.set_title(self.view_key(rs[0]), fontsize=9)
+        self.save(fig, "threads.png", "thread scaling")
+        self.table(["front end", "threads", "total ms", "speed-up"], rows)
+
+    def precision(self):
+        rs = self.group("precision")
+        if not rs:
+            return
+        self.h("Float against double")
+        self.table(["view", "precision", "total ms", "evaluations (M)", "wrong-kind px",
+                    "p99 depth err (px)"],
+                   [[self.view_key(r), r["label"], "{:.0f}".format(r["timings_ms"]["total"]),
+                     "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
+                     r.get("error", {}).get("kind_mismatch", ""),
+                     "{:.3f}".format(self.err(r)) if r.get("error") else ""] for r in rs])
+
+    def micro_section(self):
+        if not self.micro:
+            return
+        bms = self.micro["benchmarks"]
+        # With repetitions the medians; otherwise the single runs.
+        med = [b for b in bms if b.get("aggregate_name") == "median"]
+        runs = med if med else [b for b in bms if b.get("run_type", "iteration") == "iteration"]
+
+        def name(b):
+            n = b.get("run_name", b["name"])
+            return n[:-len("_median")] if n.endswith("_median") else n
+
+        by = {name(b): b for b in runs}
+        self.h("Micro benchmarks (Google Benchmark, one thread)")
+        ctx = self.micro.get("context", {})
+        self.p("{} CPUs at {} MHz, library build: {}. Full JSON in `micro.json`."
+               .format(ctx.get("num_cpus", "?"), ctx.get("mhz_per_cpu", "?"),
+                       ctx.get("library_build_type", "?")))
+        keys = ["evals_per_s", "flops_per_s", "inversions_per_s", "newton_per_inversion",
+                "calls_per_s", "evals_per_call", "hits_per_call", "segments_per_s",
+                "evals_per_segment", "triangles_per_s", "ns_per_triangle", "fragments_per_s",
+                "entries_per_s"]
+        rows = []
+        for n, b in by.items():
+            c = ", ".join("{}={:.4g}".format(k, b[k]) for k in keys if k in b)
+            rows.append([n, "{:.4g} {}".format(b["real_time"], b["time_unit"]), c])
+        self.table(["benchmark", "time", "counters"], rows)
+        for T in ("double", "float"):
+            peak = by.get("BM_FmaPeak<{}>".format(T))
+            base = by.get("BM_MulAddBaseline<{}>".format(T))
+            ev = [(d, by.get("BM_EvaluateCell<{}>/degree:{}".format(T, d))) for d in range(1, 5)]
+            ev = [(d, b) for d, b in ev if b]
+            if not peak or not ev:
+                continue
+            if T == "double":
+                self.h("Point evaluation against the FMA peak")
+                self.p("Peak: {} fused multiply-adds ({} bit vectors), one core; baseline: the "
+                       "same loop as the rest of the binary is compiled (x86-64 baseline, "
+                       "SSE2, no FMA). Evaluation FLOP are an estimate (a multiply-add counts "
+                       "2; see bench/micro/micro_common.h).".format(
+                           peak.get("label", ""), int(peak.get("vector_bits", 0))))
+                fig, ax = plt.subplots(figsize=(5.5, 3.5))
+                self._fig = (fig, ax)
+            fig, ax = self._fig
+            pct = [100 * b["flops_per_s"] / peak["flops_per_s"] for _, b in ev]
+            ax.plot([d for d, _ in ev], pct, "o-", label="{} (of FMA peak)".format(T))
+            if base:
+                ax.plot([d for d, _ in ev],
+                        [100 * b["flops_per_s"] / base["flops_per_s"] for _, b in ev], "s--",
+                        label="{} (of baseline mul+add)".format(T))
+            self.table(["precision", "degree", "evaluations/s (M)", "GFLOP/s (est.)",
+                        "% of FMA peak", "% of baseline peak"],
+                       [[T, d, "{:.2f}".format(b["evals_per_s"] / 1e6),
+                         "{:.2f}".format(b["flops_per_s"] / 1e9),
+                         "{:.1f}".format(100 * b["flops_per_s"] / peak["flops_per_s"]),
+                         "{:.1f}".format(100 * b["flops_per_s"] / base["flops_per_s"])
+                         if base else ""] for d, b in ev])
+            self.p("FMA peak ({}): {:.1f} GFLOP/s; baseline: {:.1f} GFLOP/s.".format(
+                T, peak["flops_per_s"] / 1e9, base["flops_per_s"] / 1e9 if base else 0))
+        if hasattr(self, "_fig"):
+            fig, ax = self._fig
+            ax.set_xlabel("degree (all three directions)")
+            ax.set_ylabel("% of peak")
+            ax.set_xticks([1, 2, 3, 4])
+            ax.legend(fontsize=7)
+            ax.set_title("evaluateCellWithAttribute, one core", fontsize=9)
+            self.save(fig, "peak.png", "point evaluation as a fraction of peak")
+
+    def write(self):
+        self.header()
+        for s in (self.frontends, self.passes, self.sampling, self.tmax, self.faces,
+                  self.memory, self.speed_vs_error, self.threads, self.precision,
+                  self.micro_section):
+            s()
+        with open(os.path.join(self.out, "report.md"), "w") as f:
+            f.write("\n".join(self.md) + "\n")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: bench_report.py DIR (with DIR/results.json)")
+    out = sys.argv[1]
+    if not os.path.exists(os.path.join(out, "results.json")):
+        sys.exit("bench_report.py: {} has no results.json".format(out))
+    Report(out).write()
+    print("bench_report: wrote {}".format(os.path.join(out, "report.md")), file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
