@@ -96,7 +96,9 @@ class Report:
                "structure, built once per frame and not in `total`. Errors are against "
                "the brute-force truth (`igacast truth`) at each job's error size: "
                "wrong-kind pixels, and the 99th percentile of the depth errors of the first "
-               "hit (Z) and of the first isosurface hit (Ziso) in pixel footprints. "
+               "hit (Z) and of the first isosurface hit (Ziso) in pixel footprints, "
+               "measured on the float32 depths of the EXR channels (a resolution of about "
+               "1e-5 footprints at 128x128: 0 means equal in float32). "
                "Regenerate with `scripts/bench.sh` (full) or `scripts/bench.sh --quick`.")
 
     def frontends(self):
@@ -147,7 +149,7 @@ class Report:
                              "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
                              "{:.2f}".format(self.counter(r, "intervals") / 1e6),
                              e.get("kind_mismatch", ""),
-                             "{:.3f}".format(self.err(r)) if e else ""])
+                             "{:.3g}".format(self.err(r)) if e else ""])
         self.p("Per front end: build time, point evaluations and intervals handed to the "
                "kernel, and error against the truth:")
         self.table(["view", "front end", "build ms", "evaluations (M)", "intervals (M)",
@@ -189,7 +191,7 @@ class Report:
         rows = [[r["label"], "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
                  "{:.0f}".format(r["timings_ms"]["total"]),
                  r.get("error", {}).get("kind_mismatch", ""),
-                 "{:.3f}".format(self.err(r)) if r.get("error") else ""] for r in rs]
+                 "{:.3g}".format(self.err(r)) if r.get("error") else ""] for r in rs]
         self.table(["sampling", "evaluations (M)", "total ms", "wrong-kind px",
                     "p99 depth err (px)"], rows)
         imgs = [r for r in rs if "images" in r]
@@ -254,7 +256,7 @@ class Report:
                      "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
                      r.get("error", {}).get("kind_mismatch", ""),
                      r.get("error", {}).get("iso_only_truth", ""),
-                     "{:.3f}".format(self.err(r)) if r.get("error") else ""]
+                     "{:.3g}".format(self.err(r)) if r.get("error") else ""]
                     for x, r in zip(xs, rs)])
 
     def faces(self):
@@ -285,7 +287,7 @@ class Report:
             ax.axis("off")
             rows.append([self.view_key(r), r["label"], int(wrong.sum()), int(deep.sum()),
                          r["error"]["kind_mismatch_interior"],
-                         "{:.3f}".format(self.err(r)),
+                         "{:.3g}".format(self.err(r)),
                          "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
                          "{:.0f}".format(r["timings_ms"]["total"])])
         self.save(fig, "fig13_faces.png", "rootiso vs heuristic: wrong-kind pixels in red")
@@ -358,7 +360,7 @@ class Report:
                 ax.annotate("{}:{}".format(r["group"][:4], r["label"]), (x[i], y[i] + 1e-4),
                             fontsize=5, xytext=(3, 2), textcoords="offset points")
                 rows.append([v, r["group"], r["label"], "{:.0f}".format(x[i]),
-                             "{:.3f}".format(y[i]), int(k[i]), "yes" if front[i] else ""])
+                             "{:.3g}".format(y[i]), int(k[i]), "yes" if front[i] else ""])
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_xlabel("frame time [ms]")
@@ -405,7 +407,7 @@ class Report:
                    [[self.view_key(r), r["label"], "{:.0f}".format(r["timings_ms"]["total"]),
                      "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
                      r.get("error", {}).get("kind_mismatch", ""),
-                     "{:.3f}".format(self.err(r)) if r.get("error") else ""] for r in rs])
+                     "{:.3g}".format(self.err(r)) if r.get("error") else ""] for r in rs])
 
     def micro_section(self):
         if not self.micro:
@@ -427,7 +429,7 @@ class Report:
                        ctx.get("library_build_type", "?")))
         keys = ["evals_per_s", "flops_per_s", "inversions_per_s", "newton_per_inversion",
                 "calls_per_s", "evals_per_call", "hits_per_call", "segments_per_s",
-                "evals_per_segment", "triangles_per_s", "ns_per_triangle", "fragments_per_s",
+                "evals_per_segment", "triangles_per_s", "seconds_per_triangle", "fragments_per_s",
                 "entries_per_s"]
         rows = []
         for n, b in by.items():

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -183,6 +184,109 @@ TEST(Cli, UnknownFrontEndListsTheValidOnes) {
                           test::tempPath("x.exr"));
   EXPECT_EQ(v.code, 2);
   EXPECT_NE(v.out.find("no view 'nope' (views: default, side)"), std::string::npos) << v.out;
+}
+
+// igacast bench: the numbers in results.json are those of single renders made by hand
+// (counters of `render --stats`, errors of `diff` against `truth`), the truth is cached
+// (the second run does not redo it and gives the same errors), and the CSV has a row
+// per job.
+TEST(Bench, ResultsAgreeWithSingleRendersAndTheTruthIsCached) {
+  const std::string dir = test::tempPath("bench");
+  std::filesystem::create_directories(dir);
+  const std::string matrix = dir + "/m.json";
+  {
+    std::ofstream f(matrix);
+    f << R"({"size": "48x48", "error_size": "24x24", "warmup": 0, "repeat": 2, "groups": [
+          {"name": "g", "views": {"scenes/ring.json": ["default"]},
+           "configs": {"lists": "--accel lists", "grid-float": "--accel grid --precision float"}},
+          {"name": "t", "threads": "scaling", "error_size": "",
+           "views": {"scenes/ring.json": ["side"]}, "configs": {"lists": ""}}]})";
+  }
+  const std::string root = test::sourcePath("");
+  const std::string args = "bench -q " + matrix + " --root " + root + " --cache " + dir + "/cache";
+  const CliResult a = run(args + " --out " + dir + "/a");
+  ASSERT_EQ(a.code, 0) << a.out;
+  const CliResult b = run(args + " --out " + dir + "/b");
+  ASSERT_EQ(b.code, 0) << b.out;
+  const auto ra = nlohmann::json::parse(readTextFile(dir + "/a/results.json"));
+  const auto rb = nlohmann::json::parse(readTextFile(dir + "/b/results.json"));
+  const size_t threadJobs = std::thread::hardware_concurrency() <= 1   ? 1
+                            : std::thread::hardware_concurrency() == 2 ? 2
+                                                                       : 3;
+  ASSERT_GE(ra["results"].size(), 2 + std::min<size_t>(threadJobs, 2));
+  ASSERT_EQ(ra["results"].size(), rb["results"].size());
+  const auto& j0 = ra["results"][0];
+  EXPECT_EQ(j0["label"], "lists");  // configurations in file order
+  EXPECT_FALSE(j0["error"]["truth_cached"].get<bool>());
+  EXPECT_TRUE(rb["results"][0]["error"]["truth_cached"].get<bool>());
+  for (int k = 0; k < 2; ++k) {
+    const auto& x = ra["results"][k];
+    const auto& y = rb["results"][k];
+    EXPECT_EQ(x["error"]["kind_mismatch"], y["error"]["kind_mismatch"]);
+    EXPECT_EQ(x["error"]["depth_p99_px"], y["error"]["depth_p99_px"]);
+    EXPECT_EQ(x["timings_ms_reps"]["total"].size(), 2u);
+    EXPECT_GT(x["timings_ms"]["total"].get<double>(), 0.0);
+  }
+  // By hand: the same configurations as renders with --stats, and diff against truth.
+  const std::string scene = test::sourcePath("scenes/ring.json");
+  const char* configs[] = {"--accel lists", "--accel grid --precision float"};
+  const std::string t = dir + "/truth.exr";
+  ASSERT_EQ(run("truth -q " + scene + " --view default --size 24x24 -o " + t).code, 0);
+  for (int k = 0; k < 2; ++k) {
+    const auto& job = ra["results"][k];
+    const std::string st = dir + "/s.json", img = dir + "/r.exr", small = dir + "/small.exr";
+    ASSERT_EQ(run("render -q " + scene + " --view default --size 48x48 " + configs[k] + " -o " +
+                  img + " --stats " + st)
+                  .code,
+              0);
+    const auto stats = nlohmann::json::parse(readTextFile(st));
+    for (const char* c : {"point_evaluations", "intervals", "newton_iterations", "rays"})
+      EXPECT_EQ(job["stats"]["counters"][c], stats["counters"][c]) << c;
+    EXPECT_EQ(job["stats"]["options"], stats["options"]);
+    ASSERT_EQ(
+        run("render -q " + scene + " --view default --size 24x24 " + configs[k] + " -o " + small)
+            .code,
+        0);
+    const std::string dj = dir + "/d.json";
+    run("diff " + small + " " + t + " --json " + dj);
+    const auto d = nlohmann::json::parse(readTextFile(dj));
+    EXPECT_EQ(job["error"]["kind_mismatch"], d["kind_mismatch"]["total"]);
+    EXPECT_DOUBLE_EQ(job["error"]["depth_p99_px"].get<double>(),
+                     d["depth_px"]["p99"].get<double>());
+  }
+  // Thread scaling jobs: one per thread count, labelled and run with it.
+  const auto& tj = ra["results"][2];
+  EXPECT_EQ(tj["label"], "lists-t1");
+  EXPECT_EQ(tj["stats"]["threads"], 1);
+  EXPECT_FALSE(tj.contains("error"));
+  // CSV: a header and one row per job.
+  std::ifstream csv(dir + "/a/results.csv");
+  size_t lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 1 + ra["results"].size());
+}
+
+TEST(Bench, BadMatrixNamesTheFileAndTheField) {
+  const std::string m = test::tempPath("bad_matrix.json");
+  {
+    std::ofstream f(m);
+    f << R"({"groups": [{"name": "g", "views": {"scenes/ring.json": ["default"]},
+                         "configs": {"x": "--accel nope"}}]})";
+  }
+  const CliResult r = run("bench -q " + m + " --root " + test::sourcePath("") + " --out " +
+                          test::tempPath("bad_out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown front end 'nope'"), std::string::npos) << r.out;
+  {
+    std::ofstream f(m);
+    f << R"({"groups": [{"name": "g", "views": {"scenes/ring.json": ["default"]},
+                         "configs": {"x": 3}}]})";
+  }
+  const CliResult s = run("bench -q " + m + " --root " + test::sourcePath("") + " --out " +
+                          test::tempPath("bad_out"));
+  EXPECT_EQ(s.code, 2);
+  EXPECT_NE(s.out.find(m), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("groups[0].configs.x"), std::string::npos) << s.out;
 }
 
 }  // namespace

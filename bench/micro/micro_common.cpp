@@ -14,7 +14,8 @@ std::string sourceDir() {
 const Model& sceneModel(const std::string& scene) {
   static std::map<std::string, std::unique_ptr<Model>> models;
   auto& m = models[scene];
-  if (!m) m = std::make_unique<Model>(preprocess(loadSceneModel(loadScene(sourceDir() + "/" + scene))));
+  if (!m)
+    m = std::make_unique<Model>(preprocess(loadSceneModel(loadScene(sourceDir() + "/" + scene))));
   return *m;
 }
 

@@ -49,7 +49,7 @@ void BM_RasterizeHulls(benchmark::State& state) {
       benchmark::Counter(frames * double(triangles), benchmark::Counter::kIsRate);
   state.counters["fragments_per_s"] =
       benchmark::Counter(frames * double(fragments), benchmark::Counter::kIsRate);
-  state.counters["ns_per_triangle"] = benchmark::Counter(
+  state.counters["seconds_per_triangle"] = benchmark::Counter(
       frames * double(triangles), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_RasterizeHulls)->Unit(benchmark::kMillisecond);

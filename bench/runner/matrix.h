@@ -14,9 +14,9 @@ struct Job {
   std::string group;  // the figure or table it belongs to (frontends, sampling, ...)
   std::string scene;  // scene file
   std::string view;
-  std::string label;  // the configuration's name within its group
-  std::string args;   // `igacast render` options of the configuration
-  std::string size;   // WxH of the timed renders
+  std::string label;      // the configuration's name within its group
+  std::string args;       // `igacast render` options of the configuration
+  std::string size;       // WxH of the timed renders
   std::string errorSize;  // WxH of the render compared against the truth ("" = none)
   int warmup = 1, repeat = 5;
   bool images = false;  // keep per-pixel evaluations and kinds for the report's images

@@ -55,7 +55,8 @@ std::string fileText(const std::string& path) {
 // A file-name-safe rendering of any string.
 std::string safe(const std::string& s) {
   std::string r;
-  for (char c : s) r += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
+  for (char c : s)
+    r += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
   return r;
 }
 
@@ -162,11 +163,29 @@ json errorJson(const DiffReport& d) {
 // The CSV: one row per job, the fields a spreadsheet needs.
 void writeCsv(const fs::path& path, const json& results) {
   std::ofstream f(path);
-  const char* cols[] = {"group", "scene", "view", "label", "args", "size", "threads",
-                        "total_ms", "build_ms", "generate_ms", "sort_ms", "cast_ms",
-                        "preprocess_ms", "point_evaluations", "fragments", "intervals",
-                        "error_size", "kind_mismatch", "kind_mismatch_interior",
-                        "depth_p99_px", "depth_max_px", "iso_p99_px", "iso_only_render",
+  const char* cols[] = {"group",
+                        "scene",
+                        "view",
+                        "label",
+                        "args",
+                        "size",
+                        "threads",
+                        "total_ms",
+                        "build_ms",
+                        "generate_ms",
+                        "sort_ms",
+                        "cast_ms",
+                        "preprocess_ms",
+                        "point_evaluations",
+                        "fragments",
+                        "intervals",
+                        "error_size",
+                        "kind_mismatch",
+                        "kind_mismatch_interior",
+                        "depth_p99_px",
+                        "depth_max_px",
+                        "iso_p99_px",
+                        "iso_only_render",
                         "iso_only_truth"};
   for (size_t i = 0; i < std::size(cols); ++i) f << (i ? "," : "") << cols[i];
   f << "\n";
@@ -181,15 +200,15 @@ void writeCsv(const fs::path& path, const json& results) {
     std::string args = r["args"].get<std::string>();
     std::replace(args.begin(), args.end(), ',', ';');
     f << r["group"].get<std::string>() << "," << r["scene"].get<std::string>() << ","
-      << r["view"].get<std::string>() << "," << r["label"].get<std::string>() << "," << args
-      << "," << r["size"].get<std::string>() << "," << r["stats"]["threads"].dump() << ","
+      << r["view"].get<std::string>() << "," << r["label"].get<std::string>() << "," << args << ","
+      << r["size"].get<std::string>() << "," << r["stats"]["threads"].dump() << ","
       << num(t, "total") << "," << num(t, "build") << "," << num(t, "generate") << ","
       << num(t, "sort") << "," << num(t, "cast") << "," << r["preprocess_ms"].dump() << ","
       << num(c, "point_evaluations") << "," << num(c, "fragments") << "," << num(c, "intervals")
       << "," << r.value("error_size", "") << "," << num(e, "kind_mismatch") << ","
       << num(e, "kind_mismatch_interior") << "," << num(e, "depth_p99_px") << ","
-      << num(e, "depth_max_px") << "," << num(e, "iso_p99_px") << ","
-      << num(e, "iso_only_render") << "," << num(e, "iso_only_truth") << "\n";
+      << num(e, "depth_max_px") << "," << num(e, "iso_p99_px") << "," << num(e, "iso_only_render")
+      << "," << num(e, "iso_only_truth") << "\n";
   }
   if (!f) throw ModelError(path.string(), -1, "", "cannot be written");
 }
@@ -236,8 +255,16 @@ int runBench(const BenchOptions& o) {
     Model& m = *model;
     const JobSettings js = parseJob(j, j.size, o.matrix);
     ThreadLimit threads(js.kernel.threads);
-    const ResolvedView view = resolveView(*in, m, js.view);
-    const RenderSettings settings = makeSettings(view, m, js.kernel);
+    ResolvedView view;
+    RenderSettings settings;
+    try {
+      view = resolveView(*in, m, js.view);
+      settings = makeSettings(view, m, js.kernel);
+    } catch (const ModelError& e) {
+      // The option's own message, under the matrix's file and configuration.
+      throw ModelError(o.matrix, -1, fmt::format("configs.{}", j.label),
+                       fmt::format("'{}': {}", j.args, e.what()));
+    }
 
     std::map<std::string, std::vector<double>> reps;
     std::optional<RenderOutput> last;
@@ -287,8 +314,8 @@ int runBench(const BenchOptions& o) {
     last.reset();
 
     if (!j.errorSize.empty()) {
-      bar.update(double(k) / double(n), fmt::format("bench {} {} {} (error)", j.group, j.view,
-                                                    j.label));
+      bar.update(double(k) / double(n),
+                 fmt::format("bench {} {} {} (error)", j.group, j.view, j.label));
       const JobSettings es = parseJob(j, j.errorSize, o.matrix);
       const ResolvedView ev = resolveView(*in, m, es.view);
       const RenderSettings esettings = makeSettings(ev, m, es.kernel);

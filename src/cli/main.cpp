@@ -89,8 +89,9 @@ int main(int argc, char** argv) {
 
   igacast::cli::BenchOptions bench;
   CLI::App* cBench = app.add_subcommand(
-      "bench", "the comparison runner: a matrix of scenes x views x configurations, timed, "
-               "with each configuration's error against the (cached) truth");
+      "bench",
+      "the comparison runner: a matrix of scenes x views x configurations, timed, "
+      "with each configuration's error against the (cached) truth");
   cBench->add_option("matrix", bench.matrix, "matrix JSON (bench/matrix.json)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -103,8 +103,8 @@ inline void contractCell(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[
 
 // The face's net contracted in s, then t (see evaluateFace); degrees as above.
 template <class T, int NA, int NB>
-inline void contractFace(const CellView<T>& cell, int f, const Vec2<T>& st, Vec4<T>& h,
-                         Vec4<T>& hs, Vec4<T>& ht) {
+inline void contractFace(const CellView<T>& cell, int f, const Vec2<T>& st, Vec4<T>& h, Vec4<T>& hs,
+                         Vec4<T>& ht) {
   const int a = faceAxisS(f), b = faceAxisT(f), d = faceDirection(f);
   const int na = NA >= 0 ? NA : cell.degree[a];
   const int nb = NB >= 0 ? NB : cell.degree[b];
