@@ -202,14 +202,15 @@ class Report:
                 a = np.fromfile(os.path.join(self.out, im["evals"]), dtype="<f4")
                 maps.append(a.reshape(im["height"], im["width"]))
             vmax = max(float(np.percentile(m, 99.5)) for m in maps) or 1.0
-            fig, axes = plt.subplots(1, len(maps), figsize=(3.2 * len(maps), 3.4))
+            fig, axes = plt.subplots(1, len(maps), figsize=(2.9 * len(maps) + 1, 3.3),
+                                     constrained_layout=True)
             axes = np.atleast_1d(axes)
             for ax, r, m in zip(axes, imgs, maps):
                 h = ax.imshow(m, cmap="inferno", vmin=0, vmax=vmax)
                 ax.set_title("{}: {:.1f} M".format(r["label"], m.sum() / 1e6), fontsize=8)
                 ax.axis("off")
             fig.colorbar(h, ax=list(axes), shrink=0.8, label="evaluations per pixel")
-            fig.text(0.01, 0.005, self.footer, fontsize=6, color="0.4")
+            fig.suptitle(self.footer, fontsize=6, color="0.4", y=0.02, va="bottom")
             fig.savefig(os.path.join(self.plots, "fig16_heatmaps.png"), dpi=90)
             plt.close(fig)
             self.md.append("![per-pixel point evaluations](plots/fig16_heatmaps.png)\n")
