@@ -77,10 +77,13 @@ class Report:
 
     @staticmethod
     def err(r):
-        """Depth error of a configuration: the larger p99 of Z and Ziso, in pixels."""
+        """Depth error of a configuration: the larger p99 of Z and Ziso, in pixel
+        footprints, from the double depths where the results have them."""
         e = r.get("error")
         if not e:
             return None
+        if "depth_p99_px_f64" in e:
+            return max(e["depth_p99_px_f64"], e["iso_p99_px_f64"])
         return max(e["depth_p99_px"], e["iso_p99_px"])
 
     # ---- sections ---------------------------------------------------------------
@@ -96,9 +99,10 @@ class Report:
                "structure, built once per frame and not in `total`. Errors are against "
                "the brute-force truth (`igacast truth`) at each job's error size: "
                "wrong-kind pixels, and the 99th percentile of the depth errors of the first "
-               "hit (Z) and of the first isosurface hit (Ziso) in pixel footprints, "
-               "measured on the float32 depths of the EXR channels (a resolution of about "
-               "1e-5 footprints at 128x128: 0 means equal in float32). "
+               "hit (Z, where both have the same kind) and of the first isosurface hit "
+               "(Ziso) in pixel footprints, the larger of the two, computed from the "
+               "double-precision depths of render and truth (the EXR's float32 depths "
+               "resolve only about 1e-5 footprints at 128x128). "
                "Regenerate with `scripts/bench.sh` (full) or `scripts/bench.sh --quick`.")
 
     def frontends(self):
@@ -354,18 +358,18 @@ class Report:
                           (x[j] < x[i] or y[j] < y[i] or k[j] < k[i]) for j in range(len(pts)))
                 front.append(not dom)
             front = np.array(front)
-            sc = ax.scatter(x, y + 1e-4, c=k, cmap="viridis", s=28, zorder=3)
-            ax.scatter(x[front], y[front] + 1e-4, facecolors="none", edgecolors="red", s=90,
+            sc = ax.scatter(x, y + 1e-9, c=k, cmap="viridis", s=28, zorder=3)
+            ax.scatter(x[front], y[front] + 1e-9, facecolors="none", edgecolors="red", s=90,
                        zorder=4, label="Pareto front")
             for i, r in enumerate(pts):
-                ax.annotate("{}:{}".format(r["group"][:4], r["label"]), (x[i], y[i] + 1e-4),
+                ax.annotate("{}:{}".format(r["group"][:4], r["label"]), (x[i], y[i] + 1e-9),
                             fontsize=5, xytext=(3, 2), textcoords="offset points")
                 rows.append([v, r["group"], r["label"], "{:.0f}".format(x[i]),
                              "{:.3g}".format(y[i]), int(k[i]), "yes" if front[i] else ""])
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_xlabel("frame time [ms]")
-            ax.set_ylabel("p99 depth error [px] (+1e-4)")
+            ax.set_ylabel("p99 depth error [px] (+1e-9)")
             ax.set_title(v, fontsize=9)
             ax.legend(fontsize=6)
             fig.colorbar(sc, ax=ax, label="wrong-kind pixels")

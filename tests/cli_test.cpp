@@ -224,6 +224,12 @@ TEST(Bench, ResultsAgreeWithSingleRendersAndTheTruthIsCached) {
     const auto& y = rb["results"][k];
     EXPECT_EQ(x["error"]["kind_mismatch"], y["error"]["kind_mismatch"]);
     EXPECT_EQ(x["error"]["depth_p99_px"], y["error"]["depth_p99_px"]);
+    // In double, from the cached .f64 depths on the second run: the same, and below
+    // the tolerance of the render-vs-truth tests (0.1 footprint p99).
+    EXPECT_EQ(x["error"]["depth_p99_px_f64"], y["error"]["depth_p99_px_f64"]);
+    EXPECT_EQ(x["error"]["iso_p99_px_f64"], y["error"]["iso_p99_px_f64"]);
+    EXPECT_LE(x["error"]["depth_p99_px_f64"].get<double>(), 0.1);
+    EXPECT_LE(x["error"]["iso_p99_px_f64"].get<double>(), 0.1);
     EXPECT_EQ(x["timings_ms_reps"]["total"].size(), 2u);
     EXPECT_GT(x["timings_ms"]["total"].get<double>(), 0.0);
   }

@@ -79,7 +79,7 @@ TEST_P(FrontEndAgreement, FourFrontEndsGiveTheSameImage) {
   const ExrImage refImage = toImage(ref.fb);
   const double tol = 1e-9 * m.size;
   size_t hits = 0;
-  for (const std::string& fe : {"grid", "octree", "embree"}) {
+  for (const std::string fe : {"grid", "octree", "embree"}) {
     SCOPED_TRACE(fe);
     settings.accel = fe;
     const RenderOutput out = renderFrame(m, cam, settings);

@@ -106,6 +106,7 @@ void writeRaw(const fs::path& path, const std::vector<float>& v) {
 
 struct TruthResult {
   ExrImage image;
+  std::vector<double> depth, depthIso;  // in double, from the .f64 file beside the EXR
   bool cached = false;
   double ms = 0;
   std::string file;
@@ -125,8 +126,16 @@ TruthResult truthFor(const Input& in, const Model& m, const ResolvedView& view,
       view.camera.height, safe(view.attributeName), safe(iso), boundary, view.boundaryOpacity);
   TruthResult r;
   r.file = (cache / key).string();
-  if (fs::exists(r.file)) {
+  const std::string f64 = r.file + ".depth.f64";  // Z then Ziso, little-endian doubles
+  const size_t n = static_cast<size_t>(view.camera.width) * view.camera.height;
+  if (fs::exists(r.file) && fs::exists(f64) && fs::file_size(f64) == 2 * n * sizeof(double)) {
     r.image = readExr(r.file);
+    std::ifstream f(f64, std::ios::binary);
+    r.depth.resize(n);
+    r.depthIso.resize(n);
+    f.read(reinterpret_cast<char*>(r.depth.data()), std::streamsize(n * sizeof(double)));
+    f.read(reinterpret_cast<char*>(r.depthIso.data()), std::streamsize(n * sizeof(double)));
+    if (!f) throw ModelError(f64, -1, "", "cannot be read");
     r.cached = true;
     return r;
   }
@@ -137,8 +146,17 @@ TruthResult truthFor(const Input& in, const Model& m, const ResolvedView& view,
   fs::create_directories(cache);
   const std::string tmp = r.file + ".part";
   writeExr(tmp, fb, view.camera, exrInfo(in, view, KernelCliOptions{}, "truth"));
+  {
+    std::ofstream f(f64 + ".part", std::ios::binary);
+    f.write(reinterpret_cast<const char*>(fb.depth.data()), std::streamsize(n * sizeof(double)));
+    f.write(reinterpret_cast<const char*>(fb.depthIso.data()), std::streamsize(n * sizeof(double)));
+    if (!f) throw ModelError(f64, -1, "", "cannot be written");
+  }
+  fs::rename(f64 + ".part", f64);
   fs::rename(tmp, r.file);
   r.image = readExr(r.file);
+  r.depth = fb.depth;
+  r.depthIso = fb.depthIso;
   return r;
 }
 
@@ -158,6 +176,30 @@ json errorJson(const DiffReport& d) {
           {"iso_only_render", d.isoOnlyA},
           {"iso_only_truth", d.isoOnlyB},
           {"silhouette_depth_outliers", d.silhouetteDepthOutliers}};
+}
+
+// Depth errors in double (the EXR's float32 depths resolve about 1e-5 footprints at
+// 128x128, below which every configuration looks exact): |t - t_truth| / footprint for
+// the first hit where both images have the same kind, and for the first isosurface hit
+// where both have one; p99 and max.
+void addDoubleErrors(json& e, const Framebuffer& fb, const TruthResult& t, const Camera& camera) {
+  const CameraFrame k = cameraFrame(camera);
+  const std::vector<float>& ka = fb.plane[kKind];
+  const std::vector<float>& kb = *t.image.channel("kind");
+  std::vector<double> dz, di;
+  for (size_t p = 0; p < fb.depth.size(); ++p) {
+    if (ka[p] == kb[p] && std::isfinite(fb.depth[p]) && std::isfinite(t.depth[p]))
+      dz.push_back(std::abs(fb.depth[p] - t.depth[p]) / pixelFootprint(k, t.depth[p]));
+    if (std::isfinite(fb.depthIso[p]) && std::isfinite(t.depthIso[p]))
+      di.push_back(std::abs(fb.depthIso[p] - t.depthIso[p]) / pixelFootprint(k, t.depthIso[p]));
+  }
+  auto put = [&](std::vector<double>& v, const char* p99, const char* max) {
+    std::sort(v.begin(), v.end());
+    e[p99] = v.empty() ? 0.0 : v[std::min(v.size() - 1, size_t(0.99 * double(v.size())))];
+    e[max] = v.empty() ? 0.0 : v.back();
+  };
+  put(dz, "depth_p99_px_f64", "depth_max_px_f64");
+  put(di, "iso_p99_px_f64", "iso_max_px_f64");
 }
 
 // The CSV: one row per job, the fields a spreadsheet needs.
@@ -185,6 +227,8 @@ void writeCsv(const fs::path& path, const json& results) {
                         "depth_p99_px",
                         "depth_max_px",
                         "iso_p99_px",
+                        "depth_p99_px_f64",
+                        "iso_p99_px_f64",
                         "iso_only_render",
                         "iso_only_truth"};
   for (size_t i = 0; i < std::size(cols); ++i) f << (i ? "," : "") << cols[i];
@@ -207,8 +251,9 @@ void writeCsv(const fs::path& path, const json& results) {
       << num(c, "point_evaluations") << "," << num(c, "fragments") << "," << num(c, "intervals")
       << "," << r.value("error_size", "") << "," << num(e, "kind_mismatch") << ","
       << num(e, "kind_mismatch_interior") << "," << num(e, "depth_p99_px") << ","
-      << num(e, "depth_max_px") << "," << num(e, "iso_p99_px") << "," << num(e, "iso_only_render")
-      << "," << num(e, "iso_only_truth") << "\n";
+      << num(e, "depth_max_px") << "," << num(e, "iso_p99_px") << "," << num(e, "depth_p99_px_f64")
+      << "," << num(e, "iso_p99_px_f64") << "," << num(e, "iso_only_render") << ","
+      << num(e, "iso_only_truth") << "\n";
   }
   if (!f) throw ModelError(path.string(), -1, "", "cannot be written");
 }
@@ -324,6 +369,7 @@ int runBench(const BenchOptions& o) {
       const DiffReport d = compareImages(toImage(eo.fb), truth.image, ev.camera);
       r["error_size"] = j.errorSize;
       r["error"] = errorJson(d);
+      addDoubleErrors(r["error"], eo.fb, truth, ev.camera);
       r["error"]["point_evaluations"] = eo.counters.pointEvaluations;
       r["error"]["truth_file"] = truth.file;
       r["error"]["truth_cached"] = truth.cached;

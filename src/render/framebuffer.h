@@ -34,8 +34,8 @@ inline constexpr std::array<const char*, kChannelCount> kChannelNames = {
 struct Framebuffer {
   int width = 0, height = 0;
   std::array<std::vector<float>, kChannelCount> plane;
-  // Z and Ziso at the kernel's precision (not written to EXR: float32 cannot hold the
-  // agreement between front ends that the tests check).
+  // Z and Ziso at the kernel's precision, or in double from the truth (not written to
+  // EXR: float32 cannot hold the agreement between front ends that the tests check).
   std::vector<double> depth, depthIso;
 
   void resize(int w, int h);  // misses everywhere: Z and Ziso +inf, cell -1

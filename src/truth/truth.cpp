@@ -460,7 +460,10 @@ Framebuffer TruthRenderer::render(const Camera& camera) const {
           n = glm::inverse(glm::transpose(pt.J)) * pt.da;
           base = s_.iso[e.isoIndex].color;
           alpha = s_.iso[e.isoIndex].opacity;
-          if (!(fb.at(kZiso, row, col) <= e.t)) fb.at(kZiso, row, col) = static_cast<float>(e.t);
+          if (!(fb.at(kZiso, row, col) <= e.t)) {
+            fb.at(kZiso, row, col) = static_cast<float>(e.t);
+            fb.depthIso[static_cast<size_t>(row) * fb.width + col] = e.t;
+          }
         } else {
           const int dir = e.face / 2;
           const int a = dir == 0 ? 1 : 0, b = dir == 2 ? 1 : 2;
@@ -477,6 +480,7 @@ Framebuffer TruthRenderer::render(const Camera& camera) const {
           glm::dvec3 local;
           cellOf(e.patch, e.u, cell, local);
           fb.at(kZ, row, col) = static_cast<float>(e.t);
+          fb.depth[static_cast<size_t>(row) * fb.width + col] = e.t;
           fb.at(kKind, row, col) = static_cast<float>(kind);
           fb.at(kNX, row, col) = static_cast<float>(n.x);
           fb.at(kNY, row, col) = static_cast<float>(n.y);
