@@ -343,12 +343,17 @@ class Report:
         views = [v for v in views if sum(self.view_key(r) == v for r in rs) >= 4]
         if not views:
             return
-        fig, axes = plt.subplots(1, len(views), figsize=(4.2 * len(views), 3.8), squeeze=False)
+        cols = min(3, len(views))
+        rows_n = (len(views) + cols - 1) // cols
+        fig, axes = plt.subplots(rows_n, cols, figsize=(5.2 * cols, 4.2 * rows_n),
+                                 squeeze=False)
+        for ax in axes.flat[len(views):]:
+            ax.axis("off")
         rows = []
-        for ax, v in zip(axes[0], views):
+        for ax, v in zip(axes.flat, views):
             pts = [r for r in rs if self.view_key(r) == v]
             x = np.array([r["timings_ms"]["total"] for r in pts])
-            y = np.array([self.err(r) for r in pts])
+            y = np.array([self.err(r) for r in pts]) + 1e-12
             k = np.array([r["error"]["kind_mismatch"] for r in pts])
             # Pareto: no other configuration is at least as fast and at least as exact
             # (depth p99 and wrong-kind pixels), better in one.
@@ -358,21 +363,25 @@ class Report:
                           (x[j] < x[i] or y[j] < y[i] or k[j] < k[i]) for j in range(len(pts)))
                 front.append(not dom)
             front = np.array(front)
-            sc = ax.scatter(x, y + 1e-9, c=k, cmap="viridis", s=28, zorder=3)
-            ax.scatter(x[front], y[front] + 1e-9, facecolors="none", edgecolors="red", s=90,
+            ax.scatter(x, y, c=["C3" if kk > 0 else "C0" for kk in k], s=24, zorder=3)
+            ax.scatter(x[front], y[front], facecolors="none", edgecolors="red", s=110,
                        zorder=4, label="Pareto front")
             for i, r in enumerate(pts):
-                ax.annotate("{}:{}".format(r["group"][:4], r["label"]), (x[i], y[i] + 1e-9),
-                            fontsize=5, xytext=(3, 2), textcoords="offset points")
+                text = "{}:{}".format(r["group"][:4], r["label"])
+                if k[i]:
+                    text += " ({} wrong)".format(int(k[i]))
+                ax.annotate(text, (x[i], y[i]), fontsize=5.5, xytext=(3, 2),
+                            textcoords="offset points", rotation=20)
                 rows.append([v, r["group"], r["label"], "{:.0f}".format(x[i]),
-                             "{:.3g}".format(y[i]), int(k[i]), "yes" if front[i] else ""])
+                             "{:.3g}".format(y[i] - 1e-12), int(k[i]), "yes" if front[i] else ""])
             ax.set_xscale("log")
             ax.set_yscale("log")
+            ax.set_ylim(y.min() / 10, y.max() * 10)
+            ax.set_xlim(x.min() / 1.15, x.max() * 1.6)
             ax.set_xlabel("frame time [ms]")
-            ax.set_ylabel("p99 depth error [px] (+1e-9)")
-            ax.set_title(v, fontsize=9)
-            ax.legend(fontsize=6)
-            fig.colorbar(sc, ax=ax, label="wrong-kind pixels")
+            ax.set_ylabel("p99 depth error [px]")
+            ax.set_title(v + "  (red: some wrong-kind pixels)", fontsize=8)
+            ax.legend(fontsize=6, loc="lower right")
         self.save(fig, "speed_vs_error.png", "speed against error")
         self.table(["view", "group", "configuration", "total ms", "p99 depth err (px)",
                     "wrong-kind px", "Pareto"], rows)
