@@ -234,7 +234,7 @@ TEST(Traversal, GridLeavesNoBoxOutOfAGridCellItOverlaps) {
   const double eps = 1e-9 * m.size;
   Grid g;
   buildGrid(m.boxes, m.lo - glm::dvec3(eps), m.hi + glm::dvec3(eps), 40, eps, g);
-  const GridOccupancy occ = gridOccupancy(g);
+  const Occupancy occ = gridOccupancy(g);
   EXPECT_EQ(occ.mean * double(g.cellCount()), double(g.items.size()));
   for (uint32_t b = 0; b < m.boxes.size(); b += 7) {
     const Parallelepiped& p = m.boxes[b];

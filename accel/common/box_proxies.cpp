@@ -5,6 +5,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "accel/common/report.h"
+
 namespace igacast {
 
 namespace {
@@ -59,10 +61,8 @@ bool hullCrossings(const HullSet& hulls, uint32_t surface, const glm::dvec3& o, 
 }  // namespace
 
 std::vector<uint8_t> neededSurfaceMask(const Model& model, const FrameSetup& setup) {
-  std::vector<uint8_t> mask(model.faces.surfaces.size(), setup.options.cull ? 0 : 1);
-  if (setup.options.cull)
-    for (uint32_t s : neededSurfaces(model, setup.attribute, setup.isovalues, setup.boundary))
-      mask[s] = 1;
+  std::vector<uint8_t> mask(model.faces.surfaces.size(), 0);
+  for (uint32_t s : renderedSurfaces(model, setup)) mask[s] = 1;
   return mask;
 }
 

@@ -26,6 +26,7 @@
 
 #include "accel/accel.h"
 #include "accel/common/box_proxies.h"
+#include "accel/common/report.h"
 #include "render/camera.h"
 
 namespace igacast {
@@ -152,8 +153,7 @@ void renderSinglePass(const FrameSetup& setup, const PixelCaster& caster, const 
     sum.boxTests += x.boxTests;
     sum.intervals += x.intervals;
   }
-  report.castMs +=
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  report.castMs += msSince(t0);
   report.counters["intervals"] = static_cast<double>(sum.intervals);
   report.counters["box_tests"] = static_cast<double>(sum.boxTests);
   report.counters[prefix + "_visited"] = static_cast<double>(sum.nodes);

@@ -7,16 +7,13 @@
 #include <tbb/parallel_for.h>
 
 #include "accel/common/intervals.h"
+#include "accel/common/report.h"
 #include "accel/embree/embree_trace.h"
 #include "render/camera.h"
 
 namespace igacast {
 
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 struct Tile {
   int row0, row1, col0, col1;
@@ -30,19 +27,12 @@ struct Tile {
 void EmbreeFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
   // The same surfaces and hulls as the lists front end.
-  if (setup.options.cull) {
-    surfaces_ = neededSurfaces(model, setup.attribute, setup.isovalues, setup.boundary);
-  } else {
-    surfaces_.resize(model.faces.surfaces.size());
-    for (size_t s = 0; s < surfaces_.size(); ++s) surfaces_[s] = static_cast<uint32_t>(s);
-  }
+  surfaces_ = renderedSurfaces(model, setup);
   const double hullMs = ensureHulls(model, surfaces_);
   scene_ = std::make_unique<EmbreeScene>();
   scene_->build(model, surfaces_, &embreeCollectFilter);
   report.buildMs += msSince(t0);
-  report.counters["surfaces_rendered"] = static_cast<double>(surfaces_.size());
-  report.counters["surfaces_culled"] =
-      static_cast<double>(model.faces.surfaces.size() - surfaces_.size());
+  reportSurfaces(surfaces_.size(), model, report);
   report.counters["hull_ms"] = hullMs;
   report.counters["embree_triangles"] = static_cast<double>(scene_->triangles().size());
   report.memory["embree_bvh"] = static_cast<double>(scene_->bytes());
@@ -57,7 +47,7 @@ void EmbreeFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   const PixelWindow& win = setup.window;
   const SortMethod sort = sortMethod(setup.options.sort);
   // The lists front end's near plane (camera depth zNear), as a depth along each ray.
-  const double zNear = 1e-6 * std::max(m.size, glm::length(cam.eye - 0.5 * (m.lo + m.hi)));
+  const double zNear = hullNearPlane(m, cam);
   const int ts = std::max(1, setup.options.tileSize);
   std::vector<Tile> tiles;
   for (int r = win.row0; r < win.row1; r += ts)

@@ -80,18 +80,10 @@ void buildGrid(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo, c
   });
 }
 
-GridOccupancy gridOccupancy(const Grid& g) {
-  GridOccupancy o;
-  const size_t n = g.cellCount();
-  for (size_t c = 0; c < n; ++c) {
-    const uint64_t k = g.begin[c + 1] - g.begin[c];
-    o.max = std::max(o.max, k);
-    size_t bucket = 0;
-    while ((uint64_t(1) << bucket) <= k) ++bucket;  // k in [2^(bucket-1), 2^bucket)
-    if (o.histogram.size() <= bucket) o.histogram.resize(bucket + 1, 0);
-    ++o.histogram[bucket];
-  }
-  o.mean = n ? double(g.items.size()) / double(n) : 0.0;
+Occupancy gridOccupancy(const Grid& g) {
+  Occupancy o;
+  for (size_t c = 0; c < g.cellCount(); ++c) o.add(g.begin[c + 1] - g.begin[c]);
+  o.finish(g.items.size());
   return o;
 }
 

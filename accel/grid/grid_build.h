@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "accel/common/occupancy.h"
 #include "model/proxies.h"
 
 namespace igacast {
@@ -38,13 +39,7 @@ int autoGridResolution(const glm::dvec3& lo, const glm::dvec3& hi, size_t boxes)
 void buildGrid(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo, const glm::dvec3& hi,
                int longest, double eps, Grid& grid);
 
-// Faces per grid cell: max, mean, and a histogram in powers of two (bucket k counts
-// the grid cells with [2^(k-1), 2^k) boxes, bucket 0 the empty ones).
-struct GridOccupancy {
-  uint64_t max = 0;
-  double mean = 0;
-  std::vector<uint64_t> histogram;
-};
-GridOccupancy gridOccupancy(const Grid& grid);
+// Faces per grid cell (accel/common/occupancy.h).
+Occupancy gridOccupancy(const Grid& grid);
 
 }  // namespace igacast

@@ -9,16 +9,13 @@
 #include <tbb/parallel_for.h>
 
 #include "accel/common/intervals.h"
+#include "accel/common/report.h"
 #include "accel/lists/fragment_lists.h"
 #include "accel/lists/raster.h"
 
 namespace igacast {
 
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 struct Tile {
   int row0, row1, col0, col1;
@@ -32,19 +29,10 @@ struct Tile {
 
 void ListsFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (setup.options.cull) {
-    // 6.1.1: outer surfaces, and the surfaces of cells whose attribute bounds hold an
-    // isovalue (found through the attribute bins).
-    surfaces_ = neededSurfaces(model, setup.attribute, setup.isovalues, setup.boundary);
-  } else {
-    surfaces_.resize(model.faces.surfaces.size());
-    for (size_t s = 0; s < surfaces_.size(); ++s) surfaces_[s] = static_cast<uint32_t>(s);
-  }
+  surfaces_ = renderedSurfaces(model, setup);  // 6.1.1
   const double hullMs = ensureHulls(model, surfaces_);
   report.buildMs += msSince(t0);
-  report.counters["surfaces_rendered"] = static_cast<double>(surfaces_.size());
-  report.counters["surfaces_culled"] =
-      static_cast<double>(model.faces.surfaces.size() - surfaces_.size());
+  reportSurfaces(surfaces_.size(), model, report);
   report.counters["hull_ms"] = hullMs;
 }
 
@@ -55,7 +43,7 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   const FrontEndOptions& opt = setup.options;
   const SortMethod sort = sortMethod(opt.sort);
   const PixelWindow& win = setup.window;
-  const double zNear = 1e-6 * std::max(m.size, glm::length(cam.eye - 0.5 * (m.lo + m.hi)));
+  const double zNear = hullNearPlane(m, cam);
 
   // Generate, part 1: the hulls in screen space, binned to tiles.
   auto t0 = std::chrono::steady_clock::now();

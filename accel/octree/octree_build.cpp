@@ -89,18 +89,11 @@ void buildOctree(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo,
   }
 }
 
-OctreeOccupancy octreeOccupancy(const Octree& tree) {
-  OctreeOccupancy o;
-  for (const OctreeNode& n : tree.nodes) {
-    if (!n.leaf) continue;
-    ++o.leaves;
-    o.max = std::max<uint64_t>(o.max, n.count);
-    size_t bucket = 0;
-    while ((uint64_t(1) << bucket) <= n.count) ++bucket;
-    if (o.histogram.size() <= bucket) o.histogram.resize(bucket + 1, 0);
-    ++o.histogram[bucket];
-  }
-  o.mean = o.leaves ? double(tree.items.size()) / double(o.leaves) : 0.0;
+Occupancy octreeOccupancy(const Octree& tree) {
+  Occupancy o;
+  for (const OctreeNode& n : tree.nodes)
+    if (n.leaf) o.add(n.count);
+  o.finish(tree.items.size());
   return o;
 }
 

@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "accel/common/occupancy.h"
 #include "model/proxies.h"
 
 namespace igacast {
@@ -37,12 +38,7 @@ struct Octree {
 void buildOctree(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo,
                  const glm::dvec3& hi, int maxDepth, int leafSize, double eps, Octree& tree);
 
-// Boxes per leaf: max, mean, and a histogram in powers of two as for the grid.
-struct OctreeOccupancy {
-  uint64_t leaves = 0, max = 0;
-  double mean = 0;
-  std::vector<uint64_t> histogram;
-};
-OctreeOccupancy octreeOccupancy(const Octree& tree);
+// Boxes per leaf (accel/common/occupancy.h; buckets = leaves).
+Occupancy octreeOccupancy(const Octree& tree);
 
 }  // namespace igacast

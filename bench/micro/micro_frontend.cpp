@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "accel/common/intervals.h"
+#include "accel/common/report.h"
 #include "accel/lists/raster.h"
 #include "micro_common.h"
 #include "scene.h"
@@ -26,7 +27,7 @@ void BM_RasterizeHulls(benchmark::State& state) {
   const std::vector<uint32_t> surfaces = neededSurfaces(m, rs.attribute, iso, true);
   ensureHulls(m, surfaces);
   const CameraFrame k = cameraFrame(cam);
-  const double zNear = 1e-6 * std::max(m.size, glm::length(k.eye - 0.5 * (m.lo + m.hi)));
+  const double zNear = hullNearPlane(m, k);
   HullProjection proj;
   proj.project(m, k, surfaces, zNear);
   size_t triangles = 0;

@@ -14,6 +14,7 @@ add_library(igacast_render STATIC
   ${PROJECT_SOURCE_DIR}/accel/lists/fragment_lists.cpp
   ${PROJECT_SOURCE_DIR}/accel/lists/raster.cpp
   ${PROJECT_SOURCE_DIR}/accel/common/intervals.cpp
+  ${PROJECT_SOURCE_DIR}/accel/common/report.cpp
   ${PROJECT_SOURCE_DIR}/accel/common/box_proxies.cpp
   ${PROJECT_SOURCE_DIR}/accel/grid/grid_build.cpp
   ${PROJECT_SOURCE_DIR}/accel/grid/grid.cpp

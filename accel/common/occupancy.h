@@ -1,0 +1,29 @@
+// Boxes per bucket of a spatial structure (grid cell, octree leaf): max, mean, and a
+// histogram in powers of two (bucket k counts the buckets with [2^(k-1), 2^k) boxes,
+// bucket 0 the empty ones). Reported by reportOccupancy (report.h).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace igacast {
+
+struct Occupancy {
+  uint64_t buckets = 0, max = 0;
+  double mean = 0;
+  std::vector<uint64_t> histogram;
+
+  void add(uint64_t boxes) {
+    ++buckets;
+    max = std::max(max, boxes);
+    size_t k = 0;
+    while ((uint64_t(1) << k) <= boxes) ++k;  // boxes in [2^(k-1), 2^k)
+    if (histogram.size() <= k) histogram.resize(k + 1, 0);
+    ++histogram[k];
+  }
+  // The mean over the buckets added, of `entries` boxes in all.
+  void finish(uint64_t entries) { mean = buckets ? double(entries) / double(buckets) : 0.0; }
+};
+
+}  // namespace igacast
