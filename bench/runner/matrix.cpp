@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/render_setup.h"
 #include "model/error.h"
 
 namespace igacast::bench {
@@ -34,11 +35,11 @@ int positive(const json& j, const std::string& file, const std::string& field, i
   return j.get<int>();
 }
 
+// The same check as `igacast render --size`, before any job runs.
 void checkSize(const std::string& s, const std::string& file, const std::string& field) {
   int w = 0, h = 0;
-  char x = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 1 || h < 1)
-    throw ModelError(file, -1, field, fmt::format("'{}' is not WxH", s));
+  if (!cli::parseImageSize(s, w, h))
+    throw ModelError(file, -1, field, fmt::format("'{}' is not WxH (1..16384)", s));
 }
 
 }  // namespace

@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -43,13 +42,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string fileText(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // A file-name-safe rendering of any string.
@@ -115,15 +107,11 @@ struct TruthResult {
 TruthResult truthFor(const Input& in, const Model& m, const ResolvedView& view,
                      const std::string& sceneText, const std::string& sceneFile,
                      const fs::path& cache) {
-  std::string iso;
-  for (const IsoSetting& i : view.iso) iso += fmt::format("{}{}", iso.empty() ? "" : ",", i.value);
-  const char* boundary = view.boundary == BoundaryMode::Opaque        ? "opaque"
-                         : view.boundary == BoundaryMode::Transparent ? "transparent"
-                                                                      : "off";
   const std::string key = fmt::format(
       "truth_{}_{:016x}_{}_{}x{}_{}_{}_{}_{}.exr", safe(fs::path(sceneFile).stem().string()),
       std::hash<std::string>{}(sceneText), safe(view.viewName), view.camera.width,
-      view.camera.height, safe(view.attributeName), safe(iso), boundary, view.boundaryOpacity);
+      view.camera.height, safe(view.attributeName), safe(isoValuesText(view)),
+      boundaryName(view.boundary), view.boundaryOpacity);
   TruthResult r;
   r.file = (cache / key).string();
   const std::string f64 = r.file + ".depth.f64";  // Z then Ziso, little-endian doubles
@@ -293,7 +281,7 @@ int runBench(const BenchOptions& o) {
       io.path = j.scene;
       io.quiet = true;
       in = readInput(io);
-      sceneText = fileText(j.scene);
+      sceneText = readTextFile(j.scene);
       model.emplace(preprocess(std::move(in->nurbs)));
       loaded = j.scene;
     }

@@ -25,9 +25,7 @@ nlohmann::json optionsJson(const ResolvedView& v, const KernelCliOptions& k) {
           {"bisect_px", k.bisectPx},
           {"max_newton", k.maxNewton},
           {"precision", k.precision},
-          {"boundary", v.boundary == BoundaryMode::Opaque        ? "opaque"
-                       : v.boundary == BoundaryMode::Transparent ? "transparent"
-                                                                 : "off"},
+          {"boundary", boundaryName(v.boundary)},
           {"boundary_opacity", v.boundaryOpacity},
           {"attribute", v.attributeName},
           {"iso", iso},
@@ -44,14 +42,12 @@ nlohmann::json optionsJson(const ResolvedView& v, const KernelCliOptions& k) {
 
 std::map<std::string, std::string> exrInfo(const Input& in, const ResolvedView& v,
                                            const KernelCliOptions& k, const std::string& kind) {
-  std::string iso;
-  for (const auto& i : v.iso) iso += (iso.empty() ? "" : ",") + fmt::format("{}", i.value);
   return {{"producer", kind},
           {"scene", in.scene ? in.scene->name : in.nurbs.name},
           {"view", v.viewName},
           {"accel", kind == "truth" ? "truth" : k.accel},
           {"attribute", v.attributeName},
-          {"isovalues", iso},
+          {"isovalues", isoValuesText(v)},
           {"precision", kind == "truth" ? "double" : k.precision}};
 }
 

@@ -120,10 +120,7 @@ ResolvedView resolveView(const Input& in, const Model& m, const ViewOptions& v) 
   if (v.fov > 0) r.camera.fovYDeg = v.fov;
   if (!v.size.empty()) {
     int w = 0, h = 0;
-    char x = 0;
-    std::istringstream ss(v.size);
-    if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || !ss.eof() || w < 1 || h < 1 ||
-        w > 16384 || h > 16384)
+    if (!parseImageSize(v.size, w, h))
       throw ModelError("command line", -1, "--size",
                        fmt::format("'{}' is not WxH (1..16384)", v.size));
     r.camera.width = w;
@@ -167,6 +164,25 @@ ResolvedView resolveView(const Input& in, const Model& m, const ViewOptions& v) 
                      fmt::format("'{}' is not opaque, transparent or off", b));
   r.boundaryOpacity = v.boundaryOpacity;
   return r;
+}
+
+bool parseImageSize(const std::string& s, int& w, int& h) {
+  char x = 0;
+  std::istringstream ss(s);
+  return (ss >> w >> x >> h) && (x == 'x' || x == 'X') && ss.eof() && w >= 1 && h >= 1 &&
+         w <= 16384 && h <= 16384;
+}
+
+const char* boundaryName(BoundaryMode b) {
+  return b == BoundaryMode::Opaque        ? "opaque"
+         : b == BoundaryMode::Transparent ? "transparent"
+                                          : "off";
+}
+
+std::string isoValuesText(const ResolvedView& v) {
+  std::string iso;
+  for (const IsoSetting& i : v.iso) iso += (iso.empty() ? "" : ",") + fmt::format("{}", i.value);
+  return iso;
 }
 
 RenderSettings makeSettings(const ResolvedView& view, const Model& m, const KernelCliOptions& k) {

@@ -52,8 +52,17 @@ struct ResolvedView {
   double boundaryOpacity = 0.35;
 };
 
+// "WxH" (or "WXH") with 1 <= W, H <= 16384.
+bool parseImageSize(const std::string& s, int& width, int& height);
+
 // Scene defaults, then the command line. Throws ModelError for bad values.
 ResolvedView resolveView(const Input& in, const Model& model, const ViewOptions& v);
+
+// opaque | transparent | off, as on the command line.
+const char* boundaryName(BoundaryMode b);
+
+// The view's isovalues, comma-separated ("0.5,0.8").
+std::string isoValuesText(const ResolvedView& v);
 
 RenderSettings makeSettings(const ResolvedView& view, const Model& model,
                             const KernelCliOptions& k);
