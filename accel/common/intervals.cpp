@@ -100,4 +100,20 @@ void fragmentsToIntervals(std::vector<Fragment>& f, float tNear, SortMethod sort
   sortIntervals(out.data() + first, out.size() - first, sort);
 }
 
+void castTile(PixelWalker& w, int row0, int row1, int col0, int col1,
+              const std::vector<uint32_t>& begin, const std::vector<Interval>& intervals) {
+  size_t p = 0;
+  for (int r = row0; r < row1; ++r)
+    for (int c = col0; c < col1; ++c, ++p) {
+      const uint32_t b = begin[p], e = begin[p + 1];
+      if (b == e) continue;  // no candidate: the pixel stays a miss
+      w.begin(r, c);
+      for (uint32_t i = b; i < e && !w.done(); ++i) {
+        w.flush(intervals[i].tIn);
+        w.add(intervals[i]);
+      }
+      w.end();
+    }
+}
+
 }  // namespace igacast

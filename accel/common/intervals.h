@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "accel/accel.h"
 #include "accel/common/fragment.h"
 #include "kernel/scene.h"
 
@@ -23,5 +24,11 @@ void fragmentsToIntervals(std::vector<Fragment>& scratch, float tNear, SortMetho
 
 // Sorts by entry depth, ties by surface (deterministic).
 void sortIntervals(Interval* iv, size_t n, SortMethod method);
+
+// The cast pass of a multi-pass front end over one tile [row0, row1) x [col0, col1):
+// pixel p (row-major in the tile) has the sorted intervals [begin[p], begin[p + 1]),
+// handed to the walker front to back until it is done; pixels without any stay misses.
+void castTile(PixelWalker& w, int row0, int row1, int col0, int col1,
+              const std::vector<uint32_t>& begin, const std::vector<Interval>& intervals);
 
 }  // namespace igacast

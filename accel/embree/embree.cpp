@@ -100,19 +100,7 @@ void EmbreeFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   std::atomic<size_t> done{0};
   tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
     Tile& t = tiles[k];
-    std::unique_ptr<PixelWalker> w = caster.walker();
-    size_t p = 0;
-    for (int r = t.row0; r < t.row1; ++r)
-      for (int c = t.col0; c < t.col1; ++c, ++p) {
-        const uint32_t b = t.begin[p], e = t.begin[p + 1];
-        if (b == e) continue;
-        w->begin(r, c);
-        for (uint32_t i = b; i < e && !w->done(); ++i) {
-          w->flush(t.intervals[i].tIn);
-          w->add(t.intervals[i]);
-        }
-        w->end();
-      }
+    castTile(*caster.walker(), t.row0, t.row1, t.col0, t.col1, t.begin, t.intervals);
     std::vector<Interval>().swap(t.intervals);
     if (setup.progress) setup.progress(double(++done) / double(tiles.size()));
   });
