@@ -269,7 +269,7 @@ int runBench(const BenchOptions& o) {
   std::string loaded;
   std::optional<Input> in;
   std::optional<Model> model;
-  std::string sceneText;
+  std::string sceneText, sceneName;
   const size_t n = matrix.jobs.size();
   for (size_t k = 0; k < n; ++k) {
     const Job& j = matrix.jobs[k];
@@ -282,6 +282,7 @@ int runBench(const BenchOptions& o) {
       io.quiet = true;
       in = readInput(io);
       sceneText = readTextFile(j.scene);
+      sceneName = in->scene ? in->scene->name : in->nurbs.name;  // as `igacast render`
       model.emplace(preprocess(std::move(in->nurbs)));
       loaded = j.scene;
     }
@@ -312,13 +313,8 @@ int runBench(const BenchOptions& o) {
       }
       last = std::move(ro);
     }
-    StatsContext ctx;
-    ctx.scene = in->scene ? in->scene->name : fs::path(j.scene).stem().string();
-    ctx.input = j.scene;
-    ctx.view = view.viewName;
-    ctx.threads = threads.threads();
-    ctx.preprocessMs = m.preprocessMs();
-    ctx.options = optionsJson(view, js.kernel);
+    const StatsContext ctx =
+        statsContext(sceneName, j.scene, view, js.kernel, m, threads.threads());
     json r;
     r["id"] = fmt::format("{:04d}_{}_{}_{}_{}", k, safe(j.group), safe(ctx.scene), safe(j.view),
                           safe(j.label));

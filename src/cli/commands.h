@@ -9,6 +9,7 @@
 
 #include "cli/common.h"
 #include "cli/render_setup.h"
+#include "render/stats.h"
 
 namespace igacast::cli {
 
@@ -72,6 +73,9 @@ int runBench(const BenchOptions& o);  // bench/runner/runner.cpp
 
 // Shared by render, truth and bench: the resolved options as JSON, EXR header info.
 nlohmann::json optionsJson(const ResolvedView& v, const KernelCliOptions& k);
+// The stats JSON's context of a render of `scene` (its name) from `input` (the file).
+StatsContext statsContext(const std::string& scene, const std::string& input, const ResolvedView& v,
+                          const KernelCliOptions& k, const Model& m, int threads);
 std::map<std::string, std::string> exrInfo(const Input& in, const ResolvedView& v,
                                            const KernelCliOptions& k, const std::string& kind);
 

@@ -51,6 +51,18 @@ std::map<std::string, std::string> exrInfo(const Input& in, const ResolvedView& 
           {"precision", kind == "truth" ? "double" : k.precision}};
 }
 
+StatsContext statsContext(const std::string& scene, const std::string& input, const ResolvedView& v,
+                          const KernelCliOptions& k, const Model& m, int threads) {
+  StatsContext ctx;
+  ctx.scene = scene;
+  ctx.input = input;
+  ctx.view = v.viewName;
+  ctx.threads = threads;
+  ctx.preprocessMs = m.preprocessMs();
+  ctx.options = optionsJson(v, k);
+  return ctx;
+}
+
 int runRender(const RenderOptions& o) {
   ThreadLimit threads(o.kernel.threads);
   Input in = readInput(o.input);
@@ -66,13 +78,8 @@ int runRender(const RenderOptions& o) {
   writeExr(o.output, out.fb, view.camera, exrInfo(in, view, o.kernel, "render"));
   if (!o.png.empty()) writePng(o.png, out.fb);
   if (!o.stats.empty()) {
-    StatsContext ctx;
-    ctx.scene = sceneName;
-    ctx.input = o.input.path;
-    ctx.view = view.viewName;
-    ctx.threads = threads.threads();
-    ctx.preprocessMs = m.preprocessMs();
-    ctx.options = optionsJson(view, o.kernel);
+    const StatsContext ctx =
+        statsContext(sceneName, o.input.path, view, o.kernel, m, threads.threads());
     std::ofstream f(o.stats);
     if (!f) throw ModelError(o.stats, -1, "--stats", "cannot be opened for writing");
     f << renderStats(ctx, m, view.camera, s, out).dump(2) << "\n";
