@@ -13,15 +13,9 @@
 
 #include "kernel/scene.h"
 #include "model/model.h"
-#include "render/camera.h"
+#include "kernel/camera.h"
 
 namespace igacast {
-
-// A pixel rectangle [row0, row1) x [col0, col1).
-struct PixelWindow {
-  int row0 = 0, row1 = 0, col0 = 0, col1 = 0;
-  bool contains(int r, int c) const { return r >= row0 && r < row1 && c >= col0 && c < col1; }
-};
 
 struct FrontEndOptions {
   int tileSize = 32;
@@ -49,7 +43,7 @@ struct FrontEndOptions {
 // Everything a front end needs for one frame.
 struct FrameSetup {
   const Model* model = nullptr;
-  CameraFrame camera;
+  CameraFrame<double> camera;
   PixelWindow window;  // pixels to render (the whole image, or one pixel for trace)
   int attribute = -1;
   std::vector<double> isovalues;

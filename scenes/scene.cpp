@@ -6,6 +6,7 @@
 
 #include "generators/generators.h"
 #include "model/error.h"
+#include "render/camera.h"
 
 namespace igacast {
 

@@ -22,7 +22,7 @@
 #include "model/io/model_io.h"
 #include "model/model.h"
 #include "model/nurbs.h"
-#include "render/camera.h"
+#include "kernel/camera.h"
 #include "render/renderer.h"
 
 namespace igacast {

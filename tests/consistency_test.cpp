@@ -14,6 +14,7 @@
 #include "scene.h"
 #include "test_util.h"
 #include "truth/truth.h"
+#include "render/camera.h"
 
 namespace igacast {
 namespace {
@@ -173,13 +174,13 @@ TEST(FaceHits, RootIsolationFindsEveryCrossingTheHeuristicMisses) {
   ts.boundary = BoundaryMode::Transparent;
   ts.stepPx = 0.1;
   const TruthRenderer truth(l.model.nurbs, ts);
-  const CameraFrame k = cameraFrame(l.camera);
-  const double pixelPerT = 2.0 * k.tanHalf / k.height;
+  const CameraFrame<double> k = cameraFrame(l.camera);
+  const double footprintPerT = pixelPerT(k);
   size_t truthCrossings = 0, triple = 0;
   size_t missed[2] = {0, 0};
   for (int row = 0; row < l.camera.height; ++row)
     for (int col = 0; col < l.camera.width; ++col) {
-      const auto events = truth.traceRay(k.eye, rayDirection(k, row, col), pixelPerT, false);
+      const auto events = truth.traceRay(k.eye, rayDirection(k, row, col), footprintPerT, false);
       std::vector<double> tb;
       for (const TruthEvent& e : events)
         if (!e.iso) tb.push_back(e.t);
@@ -194,7 +195,7 @@ TEST(FaceHits, RootIsolationFindsEveryCrossingTheHeuristicMisses) {
         });
         for (double t : tb) {
           bool found = false;
-          for (double r : roots) found = found || std::abs(r - t) <= 0.05 * pixelPerT * t;
+          for (double r : roots) found = found || std::abs(r - t) <= 0.05 * footprintPerT * t;
           if (!found) ++missed[method];
         }
       }

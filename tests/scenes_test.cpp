@@ -7,6 +7,7 @@
 #include "model/model.h"
 #include "scene.h"
 #include "test_util.h"
+#include "render/camera.h"
 
 namespace igacast {
 namespace {
@@ -57,7 +58,7 @@ TEST(Scenes, ThinFeatureIsBelowOnePixelInTheDefaultView) {
   const double x0 = s.generatorParams.value("x0", 0.0);
   ASSERT_EQ(s.iso.size(), 1u);
   const double half = std::sqrt(s.iso[0].value);
-  const CameraFrame k = cameraFrame(*s.view(s.defaultView));
+  const CameraFrame<double> k = cameraFrame(*s.view(s.defaultView));
   int rays = 0;
   for (int row = 0; row < k.height; row += 37)
     for (int col = 0; col < k.width; col += 37) {

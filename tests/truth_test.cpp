@@ -7,6 +7,7 @@
 #include "model/model.h"
 #include "test_util.h"
 #include "truth/truth.h"
+#include "render/camera.h"
 
 namespace igacast {
 namespace {
@@ -29,7 +30,7 @@ TEST(Truth, MatchesTheSharedQuarterRingReference) {
   cam.fovYDeg = c["fov_y_deg"];
   cam.width = c["width"];
   cam.height = c["height"];
-  const CameraFrame k = cameraFrame(cam);
+  const CameraFrame<double> k = cameraFrame(cam);
   TruthSettings s;
   s.attribute = m.nurbs.attributeIndex(ref["attribute"].get<std::string>());
   s.iso.push_back({ref["isovalue"].get<double>(), glm::dvec3(1.0), 1.0});
@@ -43,7 +44,7 @@ TEST(Truth, MatchesTheSharedQuarterRingReference) {
   for (int row = 0; row < cam.height; ++row)
     for (int col = 0; col < cam.width; ++col) {
       const auto ev =
-          truth.traceRay(k.eye, rayDirection(k, row, col), 2.0 * k.tanHalf / k.height, false);
+          truth.traceRay(k.eye, rayDirection(k, row, col), pixelPerT(k), false);
       double tb = NAN, ti = NAN;
       for (const TruthEvent& e : ev) {
         if (!e.iso && e.entering && std::isnan(tb)) tb = e.t;

@@ -10,10 +10,6 @@ namespace igacast {
 
 namespace {
 
-bool intervalLess(const Interval& a, const Interval& b) {
-  return a.tIn < b.tIn || (a.tIn == b.tIn && a.surface < b.surface);
-}
-
 bool fragmentLess(const Fragment& a, const Fragment& b) {
   return a.surface() < b.surface() || (a.surface() == b.surface() && a.t < b.t);
 }
@@ -68,7 +64,7 @@ SortMethod sortMethod(const std::string& name) {
 }
 
 void sortIntervals(Interval* iv, size_t n, SortMethod method) {
-  sortWith(iv, n, method, intervalLess);
+  sortWith(iv, n, method, intervalBefore);
 }
 
 void fragmentsToIntervals(std::vector<Fragment>& f, float tNear, SortMethod sort,

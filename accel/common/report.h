@@ -11,7 +11,7 @@
 #include "accel/accel.h"
 #include "accel/common/occupancy.h"
 #include "model/model.h"
-#include "render/camera.h"
+#include "kernel/camera.h"
 
 namespace igacast {
 
@@ -29,8 +29,8 @@ void reportSurfaces(size_t rendered, const Model& model, FrontEndReport& report)
 
 // Camera depth of the near plane of the hull front ends (lists rasterizes at it,
 // embree starts its rays there).
-inline double hullNearPlane(const Model& m, const CameraFrame& cam) {
-  return 1e-6 * std::max(m.size, glm::length(cam.eye - 0.5 * (m.lo + m.hi)));
+inline double hullNearPlane(const Model& m, const CameraFrame<double>& cam) {
+  return nearPlaneDepth(cam, m.size, 0.5 * (m.lo + m.hi));
 }
 
 // <per>_max, <per>_mean, and <with>_0_faces, <with>_1_to_1_faces, ... per bucket,

@@ -27,7 +27,7 @@
 #include "accel/accel.h"
 #include "accel/common/box_proxies.h"
 #include "accel/common/report.h"
-#include "render/camera.h"
+#include "kernel/camera.h"
 
 namespace igacast {
 
@@ -49,10 +49,6 @@ struct SinglePassRay {
     queue.clear();
   }
 };
-
-inline bool intervalBefore(const Interval& a, const Interval& b) {
-  return a.tIn < b.tIn || (a.tIn == b.tIn && a.surface < b.surface);
-}
 
 // Walks one ray. `emit(const Interval&)` takes the next interval, `safe(double t)` says
 // that no later interval starts before t; both return false to stop (the pixel is done).
@@ -104,7 +100,7 @@ void renderSinglePass(const FrameSetup& setup, const PixelCaster& caster, const 
                       const BoxProxies& proxies, const std::vector<uint8_t>& needed,
                       const std::string& prefix, FrontEndReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
-  const CameraFrame& cam = setup.camera;
+  const CameraFrame<double>& cam = setup.camera;
   const PixelWindow& win = setup.window;
   const int ts = std::max(1, setup.options.tileSize);
   const int tilesY = (win.row1 - win.row0 + ts - 1) / ts,

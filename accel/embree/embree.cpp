@@ -9,7 +9,7 @@
 #include "accel/common/intervals.h"
 #include "accel/common/report.h"
 #include "accel/embree/embree_trace.h"
-#include "render/camera.h"
+#include "kernel/camera.h"
 
 namespace igacast {
 
@@ -43,7 +43,7 @@ void EmbreeFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport
 void EmbreeFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
                             FrontEndReport& report) {
   const Model& m = *setup.model;
-  const CameraFrame& cam = setup.camera;
+  const CameraFrame<double>& cam = setup.camera;
   const PixelWindow& win = setup.window;
   const SortMethod sort = sortMethod(setup.options.sort);
   // The lists front end's near plane (camera depth zNear), as a depth along each ray.

@@ -39,7 +39,7 @@ void ListsFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport&
 void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
                            FrontEndReport& report) {
   const Model& m = *setup.model;
-  const CameraFrame& cam = setup.camera;
+  const CameraFrame<double>& cam = setup.camera;
   const FrontEndOptions& opt = setup.options;
   const SortMethod sort = sortMethod(opt.sort);
   const PixelWindow& win = setup.window;

@@ -8,7 +8,7 @@
 
 namespace igacast {
 
-ScreenVertex toScreen(const CameraFrame& cam, const glm::dvec3& world, const glm::dvec2& uv) {
+ScreenVertex toScreen(const CameraFrame<double>& cam, const glm::dvec3& world, const glm::dvec2& uv) {
   ScreenVertex v;
   v.world = world;
   v.uv = uv;
@@ -24,7 +24,7 @@ ScreenVertex toScreen(const CameraFrame& cam, const glm::dvec3& world, const glm
 namespace {
 
 // Sutherland-Hodgman against z >= zNear in world space (exact interpolation).
-int clipNear(const CameraFrame& cam, double zNear, const ScreenVertex in[3], ScreenVertex out[4]) {
+int clipNear(const CameraFrame<double>& cam, double zNear, const ScreenVertex in[3], ScreenVertex out[4]) {
   int n = 0;
   for (int i = 0; i < 3; ++i) {
     const ScreenVertex& a = in[i];
@@ -86,7 +86,7 @@ bool topLeft(const ScreenVertex& a, const ScreenVertex& b) {
 
 }  // namespace
 
-void HullProjection::project(const Model& m, const CameraFrame& cam,
+void HullProjection::project(const Model& m, const CameraFrame<double>& cam,
                              const std::vector<uint32_t>& surfaces, double zNear) {
   cam_ = cam;
   zNear_ = zNear;
@@ -124,7 +124,7 @@ void HullProjection::project(const Model& m, const CameraFrame& cam,
 
 bool rasterizeHull(const Model& m, const HullProjection& proj, const ScreenHull& h, int row0,
                    int row1, int col0, int col1, FragmentLists& lists, uint64_t& fragments) {
-  const CameraFrame& cam = proj.camera();
+  const CameraFrame<double>& cam = proj.camera();
   bool ok = true;
   forEachTriangle(m, proj, h, [&](const ScreenVertex* v, const uint32_t* id, bool back) {
     if (!ok) return;

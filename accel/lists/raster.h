@@ -13,7 +13,7 @@
 
 #include "accel/lists/fragment_lists.h"
 #include "model/model.h"
-#include "render/camera.h"
+#include "kernel/camera.h"
 
 namespace igacast {
 
@@ -35,7 +35,7 @@ struct ScreenHull {
 // The hulls of one frame in screen space.
 class HullProjection {
  public:
-  void project(const Model& m, const CameraFrame& cam, const std::vector<uint32_t>& surfaces,
+  void project(const Model& m, const CameraFrame<double>& cam, const std::vector<uint32_t>& surfaces,
                double zNear);
 
   const std::vector<ScreenHull>& hulls() const { return hulls_; }
@@ -43,17 +43,17 @@ class HullProjection {
     return &verts_[vertexBegin_[&h - hulls_.data()]];
   }
   double zNear() const { return zNear_; }
-  const CameraFrame& camera() const { return cam_; }
+  const CameraFrame<double>& camera() const { return cam_; }
 
  private:
-  CameraFrame cam_;
+  CameraFrame<double> cam_;
   double zNear_ = 0;
   std::vector<ScreenHull> hulls_;
   std::vector<size_t> vertexBegin_;
   std::vector<ScreenVertex> verts_;
 };
 
-ScreenVertex toScreen(const CameraFrame& cam, const glm::dvec3& world, const glm::dvec2& uv);
+ScreenVertex toScreen(const CameraFrame<double>& cam, const glm::dvec3& world, const glm::dvec2& uv);
 
 // Rasterizes one hull into the pixels of [row0, row1) x [col0, col1). Returns false
 // as soon as a fragment does not fit (the caller re-renders the tile later).

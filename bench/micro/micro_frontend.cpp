@@ -10,6 +10,7 @@
 #include "accel/lists/raster.h"
 #include "micro_common.h"
 #include "scene.h"
+#include "render/camera.h"
 
 namespace igacast::micro {
 namespace {
@@ -26,7 +27,7 @@ void BM_RasterizeHulls(benchmark::State& state) {
   for (int i = 0; i < rs.kernel.isoCount; ++i) iso.push_back(rs.kernel.iso[i].value);
   const std::vector<uint32_t> surfaces = neededSurfaces(m, rs.attribute, iso, true);
   ensureHulls(m, surfaces);
-  const CameraFrame k = cameraFrame(cam);
+  const CameraFrame<double> k = cameraFrame(cam);
   const double zNear = hullNearPlane(m, k);
   HullProjection proj;
   proj.project(m, k, surfaces, zNear);

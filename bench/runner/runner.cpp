@@ -26,6 +26,7 @@
 #include "render/progress.h"
 #include "render/stats.h"
 #include "truth/truth.h"
+#include "render/camera.h"
 
 namespace igacast::cli {
 
@@ -171,7 +172,7 @@ json errorJson(const DiffReport& d) {
 // the first hit where both images have the same kind, and for the first isosurface hit
 // where both have one; p99 and max.
 void addDoubleErrors(json& e, const Framebuffer& fb, const TruthResult& t, const Camera& camera) {
-  const CameraFrame k = cameraFrame(camera);
+  const CameraFrame<double> k = cameraFrame(camera);
   const std::vector<float>& ka = fb.plane[kKind];
   const std::vector<float>& kb = *t.image.channel("kind");
   std::vector<double> dz, di;
@@ -366,11 +367,11 @@ int runBench(const BenchOptions& o) {
         // the wrong sheet of a face, which keep their kind), else 0.
         const std::vector<float>& za = eo.fb.plane[kZ];
         const std::vector<float>& zb = *truth.image.channel("Z");
-        const CameraFrame cf = cameraFrame(ev.camera);
+        const CameraFrame<double> cf = cameraFrame(ev.camera);
         std::vector<float> dz(za.size(), 0.0f);
         for (size_t p = 0; p < za.size(); ++p)
           if (std::isfinite(za[p]) && std::isfinite(zb[p]))
-            dz[p] = float(std::abs(double(za[p]) - zb[p]) / pixelFootprint(cf, zb[p]));
+            dz[p] = float(std::abs(double(za[p]) - zb[p]) / pixelFootprint(cf, double(zb[p])));
         writeRaw(images / (id + "_depth_err_px.f32"), dz);
         r["images"]["depth_err_px"] = (fs::path("images") / (id + "_depth_err_px.f32")).string();
         r["images"]["error_width"] = eo.fb.width;

@@ -8,6 +8,7 @@
 
 #include "accel/common/intervals.h"
 #include "model/error.h"
+#include "render/camera.h"
 
 namespace igacast::cli {
 

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "model/error.h"
+#include "render/camera.h"
 
 namespace igacast::cli {
 
@@ -73,13 +74,13 @@ int runTrace(const TraceOptions& o) {
                                  view.camera.height));
   KernelCliOptions k = o.kernel;
   const RenderSettings s = makeSettings(view, m, k);
-  const CameraFrame cf = cameraFrame(view.camera);
+  const CameraFrame<double> cf = cameraFrame(view.camera);
   const glm::dvec3 d = rayDirection(cf, row, col);
   std::printf(
       "pixel col %d row %d of %dx%d, view %s: ray origin (%.9g, %.9g, %.9g) direction "
       "(%.9g, %.9g, %.9g), footprint %.4g per unit depth\n",
       col, row, view.camera.width, view.camera.height, view.viewName.c_str(), cf.eye.x, cf.eye.y,
-      cf.eye.z, d.x, d.y, d.z, 2.0 * cf.tanHalf / cf.height);
+      cf.eye.z, d.x, d.y, d.z, pixelPerT(cf));
   const RenderOutput out = traceFrame(m, view.camera, s, row, col, [](const TraceRecord& r) {
     std::printf("%s\n", formatTraceRecord(r).c_str());
   });

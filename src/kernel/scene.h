@@ -19,6 +19,13 @@ struct Interval {
   float stIn[2], stOut[2];
 };
 
+// The order in which every front end hands a ray's intervals to the kernel: by entry
+// depth, ties by surface, so that the walk is deterministic whatever order the
+// intervals were found in (GPU fragment lists included).
+inline bool intervalBefore(const Interval& a, const Interval& b) {
+  return a.tIn < b.tIn || (a.tIn == b.tIn && a.surface < b.surface);
+}
+
 inline constexpr uint8_t kKindOuter = 0, kKindInner = 1, kKindDegenerate = 2;
 
 template <class T>

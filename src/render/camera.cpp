@@ -7,7 +7,7 @@
 
 namespace igacast {
 
-CameraFrame cameraFrame(const Camera& c) {
+CameraFrame<double> cameraFrame(const Camera& c) {
   const auto finite = [](const glm::dvec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
   };
@@ -22,7 +22,7 @@ CameraFrame cameraFrame(const Camera& c) {
   const glm::dvec3 d = c.target - c.eye;
   const double len = glm::length(d);
   if (!(len > 0.0)) throw std::invalid_argument("camera: eye and target coincide");
-  CameraFrame k;
+  CameraFrame<double> k;
   k.eye = c.eye;
   k.f = d / len;
   const glm::dvec3 r = glm::cross(k.f, c.up);

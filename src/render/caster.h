@@ -26,10 +26,10 @@ class KernelWalker : public PixelWalker {
     col_ = col;
     active_ = c_.window().contains(row, col);
     if (!active_) return;
-    const CameraFrame& k = c_.camera();
+    const CameraFrame<double>& k = c_.camera();
     const glm::dvec3 d = rayDirection(k, row, col);
     walkBegin(state_,
-              makeRay<T>(Vec3<T>(k.eye), Vec3<T>(d), T(2.0 * k.tanHalf / k.height), c_.tNear()));
+              makeRay<T>(Vec3<T>(k.eye), Vec3<T>(d), T(pixelPerT(k)), c_.tNear()));
   }
   void add(const Interval& iv) override {
     if (active_) walkAdd(state_, c_.scene(), c_.options(), c_.trace(), iv);
@@ -57,7 +57,7 @@ class KernelWalker : public PixelWalker {
 template <class T, class Trace>
 class KernelCaster : public PixelCaster {
  public:
-  KernelCaster(const KernelScene<T>& scene, const KernelOptions<T>& opt, const CameraFrame& cam,
+  KernelCaster(const KernelScene<T>& scene, const KernelOptions<T>& opt, const CameraFrame<double>& cam,
                T tNear, const PixelWindow& window, Framebuffer& fb, Trace& trace)
       : scene_(scene),
         opt_(opt),
@@ -73,7 +73,7 @@ class KernelCaster : public PixelCaster {
 
   const KernelScene<T>& scene() const { return scene_; }
   const KernelOptions<T>& options() const { return opt_; }
-  const CameraFrame& camera() const { return cam_; }
+  const CameraFrame<double>& camera() const { return cam_; }
   const PixelWindow& window() const { return window_; }
   T tNear() const { return tNear_; }
   Trace& trace() const { return trace_; }
@@ -110,7 +110,7 @@ class KernelCaster : public PixelCaster {
  private:
   const KernelScene<T>& scene_;
   const KernelOptions<T>& opt_;
-  CameraFrame cam_;
+  CameraFrame<double> cam_;
   T tNear_;
   PixelWindow window_;
   Framebuffer& fb_;

@@ -1,4 +1,5 @@
 #include "render/compare.h"
+#include "render/camera.h"
 
 #include <algorithm>
 #include <cmath>
@@ -74,8 +75,8 @@ DiffReport compareImages(const ExrImage& a, const ExrImage& b, const Camera& cam
   r.width = a.width;
   r.height = a.height;
   r.pixels = static_cast<size_t>(a.width) * a.height;
-  const CameraFrame k = cameraFrame(camera);
-  const double pixelPerT = 2.0 * k.tanHalf / a.height;
+  const CameraFrame<double> k = cameraFrame(camera);
+  const double footprintPerT = pixelPerT(k);
   const auto& ka = need(a, "kind");
   const auto& kb = need(b, "kind");
   const auto& za = need(a, "Z");
@@ -103,7 +104,7 @@ DiffReport compareImages(const ExrImage& a, const ExrImage& b, const Camera& cam
         const int r2 = row + dr, c2 = col + dc;
         if (r2 < 0 || c2 < 0 || r2 >= a.height || c2 >= a.width) continue;
         const double z1 = z[static_cast<size_t>(r2) * a.width + c2];
-        if (!(std::abs(z1 - z0) <= 4.0 * pixelPerT * z0)) return true;  // also inf vs finite
+        if (!(std::abs(z1 - z0) <= 4.0 * footprintPerT * z0)) return true;  // also inf vs finite
       }
     return false;
   };
@@ -128,7 +129,7 @@ DiffReport compareImages(const ExrImage& a, const ExrImage& b, const Camera& cam
       } else if (ka[p] != 0) {
         const double e = std::abs(double(za[p]) - double(zb[p]));
         dz.push_back(e);
-        dzPx.push_back(e / (pixelPerT * double(zb[p])));
+        dzPx.push_back(e / (footprintPerT * double(zb[p])));
         r.worst.push_back({row, col, dzPx.back(), false});
         if (!nearChange(row, col) && !nearJump(zb, row, col))
           dzIn.push_back(dzPx.back());
@@ -145,7 +146,7 @@ DiffReport compareImages(const ExrImage& a, const ExrImage& b, const Camera& cam
       if (std::isfinite(ia[p]) && std::isfinite(ib[p])) {
         const double e = std::abs(double(ia[p]) - double(ib[p]));
         di.push_back(e);
-        diPx.push_back(e / (pixelPerT * double(ib[p])));
+        diPx.push_back(e / (footprintPerT * double(ib[p])));
         r.worst.push_back({row, col, diPx.back(), true});
         if (!nearJump(ib, row, col))
           diIn.push_back(diPx.back());

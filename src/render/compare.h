@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "render/camera.h"
+#include "kernel/camera.h"
 #include "render/image_io.h"
 
 namespace igacast {

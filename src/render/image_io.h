@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/camera.h"
+#include "kernel/camera.h"
 #include "render/framebuffer.h"
 
 namespace igacast {

@@ -6,6 +6,7 @@
 
 #include "render/caster.h"
 #include "render/kernel_data.h"
+#include "render/camera.h"
 
 namespace igacast {
 
@@ -46,7 +47,7 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
   FrameSetup setup;
   setup.model = &model;
   setup.camera = cameraFrame(camera);
-  setup.window = s.window.value_or(PixelWindow{0, camera.height, 0, camera.width});
+  setup.window = s.window.value_or(PixelWindow::image(camera.width, camera.height));
   setup.attribute = s.attribute;
   for (int i = 0; i < s.kernel.isoCount; ++i) setup.isovalues.push_back(s.kernel.iso[i].value);
   setup.boundary = s.kernel.boundary != BoundaryMode::Off;
@@ -60,8 +61,7 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
   makeKernelData(model, s.attribute, data);
   const KernelOptions<T> opt = convertOptions<T>(s.kernel);
   out.fb.resize(camera.width, camera.height);
-  const T tNear =
-      T(1e-6 * std::max(model.size, glm::length(camera.eye - 0.5 * (model.lo + model.hi))));
+  const T tNear = T(nearPlaneDepth(setup.camera, model.size, 0.5 * (model.lo + model.hi)));
   KernelCaster<T, Trace> caster(data.scene, opt, setup.camera, tNear, setup.window, out.fb, trace);
   const auto t0 = std::chrono::steady_clock::now();
   fe->render(setup, caster, out.report);
@@ -85,7 +85,7 @@ RenderOutput traceFrame(Model& model, const Camera& camera, const RenderSettings
                         int col, const TraceSink& sink) {
   SinkTrace trace{sink};
   RenderSettings s = settings;
-  s.window = PixelWindow{row, row + 1, col, col + 1};
+  s.window = PixelWindow::pixel(row, col);
   s.progress = nullptr;
   if (s.precision == Precision::Float) return run<float>(model, camera, s, trace);
   return run<double>(model, camera, s, trace);

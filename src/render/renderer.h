@@ -9,7 +9,7 @@
 #include "accel/accel.h"
 #include "kernel/options.h"
 #include "kernel/trace.h"
-#include "render/camera.h"
+#include "kernel/camera.h"
 #include "render/framebuffer.h"
 
 namespace igacast {

@@ -9,6 +9,7 @@
 
 #include "kernel/shade.h"
 #include "model/deboor.h"
+#include "render/camera.h"
 
 namespace igacast {
 
@@ -435,18 +436,18 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
 }
 
 Framebuffer TruthRenderer::render(const Camera& camera) const {
-  const CameraFrame k = cameraFrame(camera);
+  const CameraFrame<double> k = cameraFrame(camera);
   Framebuffer fb;
   fb.resize(camera.width, camera.height);
-  const PixelWindow w = s_.window.value_or(PixelWindow{0, camera.height, 0, camera.width});
-  const double pixelPerT = 2.0 * k.tanHalf / k.height;
+  const PixelWindow w = s_.window.value_or(PixelWindow::image(camera.width, camera.height));
+  const double footprintPerT = pixelPerT(k);
   std::atomic<int> rowsDone{0};
   tbb::parallel_for(w.row0, w.row1, [&](int row) {
     for (int col = w.col0; col < w.col1; ++col) {
       const glm::dvec3 d = rayDirection(k, row, col);
       uint64_t evals = 0;
       const std::vector<TruthEvent> ev =
-          traceRay(k.eye, d, pixelPerT, s_.boundary == BoundaryMode::Opaque, &evals);
+          traceRay(k.eye, d, footprintPerT, s_.boundary == BoundaryMode::Opaque, &evals);
       // Composite front to back exactly as the render does (kernel/shade.h).
       glm::dvec4 acc(0.0);
       int kind = 0;

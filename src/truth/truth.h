@@ -16,7 +16,7 @@
 #include "accel/accel.h"
 #include "kernel/options.h"
 #include "model/nurbs.h"
-#include "render/camera.h"
+#include "kernel/camera.h"
 #include "render/framebuffer.h"
 
 namespace igacast {
