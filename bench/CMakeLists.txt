@@ -1,9 +1,14 @@
 # Google Benchmark micro benchmarks (bench/micro) -> igacast_micro. The comparison
-# runner (bench/runner) is part of the igacast executable (`igacast bench`).
+# runner (bench/runner) is a library over the setup layer that the igacast executable
+# runs as `igacast bench`.
+add_library(igacast_bench_runner STATIC runner/matrix.cpp runner/runner.cpp)
+target_include_directories(igacast_bench_runner PUBLIC ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(igacast_bench_runner PUBLIC igacast_setup PRIVATE fmt::fmt igacast_warnings)
+
 find_package(benchmark REQUIRED)
 add_executable(igacast_micro micro/micro_common.cpp micro/micro_kernel.cpp
                micro/micro_frontend.cpp micro/micro_peak.cpp)
 target_include_directories(igacast_micro PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(igacast_micro PRIVATE igacast_model igacast_render igacast_scenes
+target_link_libraries(igacast_micro PRIVATE igacast_model igacast_render igacast_scenes igacast_setup
                       benchmark::benchmark igacast_warnings)
 target_compile_definitions(igacast_micro PRIVATE IGACAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 #include "generators/generators.h"
 #include "model/error.h"
 #include "render/camera.h"
+#include "render/names.h"
 
 namespace igacast {
 
@@ -75,13 +76,13 @@ Scene loadScene(const std::string& path) {
     for (size_t i = 0; i < doc["iso"].size(); ++i) {
       const json& e = doc["iso"][i];
       const std::string f = fmt::format("iso[{}]", i);
-      IsoSetting iso;
+      IsoStyle<double> iso;
       if (e.is_number()) {
         iso.value = e.get<double>();
       } else if (e.is_object() && e.contains("value") && e["value"].is_number()) {
         iso.value = e["value"].get<double>();
         if (e.contains("color")) iso.color = vec3(e["color"], path, f + ".color");
-        iso.opacity = e.value("opacity", 1.0);
+        iso.opacity = e.value("opacity", iso.opacity);
         if (!(iso.opacity >= 0.0 && iso.opacity <= 1.0))
           throw ModelError(path, -1, f + ".opacity", "must be in [0, 1]");
       } else {
@@ -89,10 +90,17 @@ Scene loadScene(const std::string& path) {
       }
       s.iso.push_back(iso);
     }
+    if (s.iso.size() > static_cast<size_t>(kMaxIsovalues))
+      throw ModelError(path, -1, "iso",
+                       fmt::format("{} isovalues; at most {}", s.iso.size(), kMaxIsovalues));
   }
-  s.boundary = doc.value("boundary", "opaque");
-  if (s.boundary != "opaque" && s.boundary != "transparent" && s.boundary != "off")
-    throw ModelError(path, -1, "boundary", "expected opaque, transparent or off");
+  if (doc.contains("boundary")) {
+    const int b = doc["boundary"].is_string()
+                      ? valueOf(kBoundaryModeNames, doc["boundary"].get<std::string>())
+                      : -1;
+    if (b < 0) throw ModelError(path, -1, "boundary", "expected " + nameList(kBoundaryModeNames));
+    s.boundary = static_cast<BoundaryMode>(b);
+  }
   if (doc.contains("size")) {
     const json& sz = doc["size"];
     if (!sz.is_array() || sz.size() != 2 || !sz[0].is_number_integer() ||
@@ -141,25 +149,6 @@ NurbsModel loadSceneModel(const Scene& s) {
   validateModel(m);
   addCoordinateAttributes(m);
   return m;
-}
-
-RenderSettings sceneRenderSettings(const Scene& s, const Model& m) {
-  RenderSettings r;
-  r.attribute = m.nurbs.attributeIndex(s.attribute);
-  KernelOptions<double>& o = r.kernel;
-  o.isoCount = static_cast<int>(std::min<size_t>(s.iso.size(), kMaxIsovalues));
-  for (int i = 0; i < o.isoCount; ++i)
-    o.iso[i] = {s.iso[i].value, s.iso[i].color, s.iso[i].opacity};
-  o.boundary = s.boundary == "opaque" ? BoundaryMode::Opaque
-               : s.boundary == "off"  ? BoundaryMode::Off
-                                      : BoundaryMode::Transparent;
-  o.boundaryOpacity = 0.35;
-  o.haveAttribute = r.attribute >= 0;
-  if (r.attribute >= 0) {
-    o.legendLo = m.attributeRange[r.attribute].x;
-    o.legendHi = m.attributeRange[r.attribute].y;
-  }
-  return r;
 }
 
 }  // namespace igacast

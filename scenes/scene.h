@@ -19,19 +19,13 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "kernel/camera.h"
+#include "kernel/options.h"
 #include "model/io/model_io.h"
 #include "model/model.h"
 #include "model/nurbs.h"
-#include "kernel/camera.h"
-#include "render/renderer.h"
 
 namespace igacast {
-
-struct IsoSetting {
-  double value = 0.0;
-  glm::dvec3 color{0.9, 0.6, 0.2};
-  double opacity = 1.0;
-};
 
 struct Scene {
   std::string name;
@@ -41,8 +35,8 @@ struct Scene {
   std::string generator;
   nlohmann::json generatorParams;
   std::string attribute;
-  std::vector<IsoSetting> iso;
-  std::string boundary = "opaque";
+  std::vector<IsoStyle<double>> iso;  // at most kMaxIsovalues
+  BoundaryMode boundary = BoundaryMode::Opaque;
   std::vector<std::pair<std::string, Camera>> views;  // in file order
   std::string defaultView;
   int width = 512, height = 512;
@@ -57,9 +51,5 @@ Scene loadScene(const std::string& path);
 
 // The scene's model (generated or read, validated, with the coordinate attributes).
 NurbsModel loadSceneModel(const Scene& scene);
-
-// The render settings of the scene's defaults (attribute, isovalues, boundary, the
-// colour map's range), the kernel's and front end's defaults otherwise.
-RenderSettings sceneRenderSettings(const Scene& scene, const Model& model);
 
 }  // namespace igacast

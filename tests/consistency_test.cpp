@@ -29,9 +29,9 @@ struct Loaded {
 Loaded load(const std::string& rel, const std::string& view, int size) {
   Loaded l{loadScene(test::sourcePath(rel)), {}, {}, {}};
   l.model = preprocess(loadSceneModel(l.scene));
-  l.camera = *l.scene.view(view.empty() ? l.scene.defaultView : view);
-  l.camera.width = l.camera.height = size;
-  l.settings = sceneRenderSettings(l.scene, l.model);
+  const setup::ResolvedRender r = test::sceneRender(l.scene, l.model, view, size, size);
+  l.camera = r.camera;
+  l.settings = r.settings;
   return l;
 }
 

@@ -70,9 +70,9 @@ TEST_P(FrontEndAgreement, FourFrontEndsGiveTheSameImage) {
   const Case& c = GetParam();
   const Scene s = loadScene(test::sourcePath(c.scene));
   Model m = preprocess(loadSceneModel(s));
-  Camera cam = *s.view(c.view);
-  cam.width = cam.height = 128;
-  RenderSettings settings = sceneRenderSettings(s, m);
+  const setup::ResolvedRender rr = test::sceneRender(s, m, c.view, 128, 128);
+  const Camera cam = rr.camera;
+  RenderSettings settings = rr.settings;
   settings.kernel.faces = c.faces;
   settings.accel = "lists";
   const RenderOutput ref = renderFrame(m, cam, settings);

@@ -16,23 +16,11 @@ namespace {
 struct Case {
   std::string scene;  // relative to the project root
   std::string view;   // empty: the default view
-  double truthStepPx = 0.2;
+  double truthStepPx = TruthSettings().stepPx;
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
   *os << c.scene << " " << c.view;
-}
-
-TruthSettings truthFor(const RenderSettings& r, double stepPx) {
-  TruthSettings t;
-  t.attribute = r.attribute;
-  for (int i = 0; i < r.kernel.isoCount; ++i) t.iso.push_back(r.kernel.iso[i]);
-  t.boundary = r.kernel.boundary;
-  t.boundaryOpacity = r.kernel.boundaryOpacity;
-  t.legendLo = r.kernel.legendLo;
-  t.legendHi = r.kernel.legendHi;
-  t.stepPx = stepPx;
-  return t;
 }
 
 class RenderVsTruth : public ::testing::TestWithParam<Case> {};
@@ -46,11 +34,11 @@ TEST_P(RenderVsTruth, LowResolutionRenderMatchesTheTruth) {
   const Case& c = GetParam();
   const Scene s = loadScene(test::sourcePath(c.scene));
   Model m = preprocess(loadSceneModel(s));
-  Camera cam = *s.view(c.view.empty() ? s.defaultView : c.view);
-  cam.width = cam.height = 96;
-  const RenderSettings settings = sceneRenderSettings(s, m);
+  const setup::ResolvedRender r = test::sceneRender(s, m, c.view, 96, 96);
+  const Camera& cam = r.camera;
+  const RenderSettings& settings = r.settings;
   const RenderOutput out = renderFrame(m, cam, settings);
-  const TruthRenderer truth(m.nurbs, truthFor(settings, c.truthStepPx));
+  const TruthRenderer truth(m.nurbs, setup::truthSettings(settings, c.truthStepPx));
   const Framebuffer ref = truth.render(cam);
   const DiffReport d = compareImages(toImage(out.fb), toImage(ref), cam);
   const double budget = 0.001 * d.pixels;

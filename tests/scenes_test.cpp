@@ -34,7 +34,7 @@ TEST(Scenes, EverySceneFileLoadsAndPreprocesses) {
     if (!s.attribute.empty()) {
       const int a = m.nurbs.attributeIndex(s.attribute);
       ASSERT_GE(a, 0) << "scene attribute " << s.attribute;
-      for (const IsoSetting& iso : s.iso) {
+      for (const IsoStyle<double>& iso : s.iso) {
         EXPECT_GE(iso.value, m.attributeRange[a].x) << "isovalue outside the attribute range";
         EXPECT_LE(iso.value, m.attributeRange[a].y) << "isovalue outside the attribute range";
       }

@@ -4,6 +4,14 @@
 
 namespace igacast::test {
 
+setup::ResolvedRender sceneRender(const Scene& scene, const Model& model, const std::string& view,
+                                  int width, int height) {
+  setup::ViewOptions v;
+  v.view = view;
+  if (width > 0) v.size = std::to_string(width) + "x" + std::to_string(height);
+  return setup::resolveRender(&scene, model, v, setup::KernelCliOptions{});
+}
+
 std::vector<NamedModel> allModels() {
   std::vector<NamedModel> out;
   for (const std::string& g : generatorNames()) {

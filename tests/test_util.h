@@ -44,8 +44,15 @@ inline std::string sourcePath(const std::string& rel) {
 
 #include "model/io/model_io.h"
 #include "model/nurbs.h"
+#include "setup/settings.h"
 
 namespace igacast::test {
+
+// What `igacast render SCENE [--view VIEW] [--size WxH]` renders, through the same
+// path (setup::resolveRender) with the command line's defaults otherwise. An empty
+// view is the scene's default view; size 0 keeps the scene's size.
+setup::ResolvedRender sceneRender(const Scene& scene, const Model& model,
+                                  const std::string& view = "", int width = 0, int height = 0);
 
 // Every model the project knows: the generators with their default parameters (the
 // turbine small) and every file in ../shared/data.

@@ -1,6 +1,7 @@
 #include "accel/common/intervals.h"
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -56,11 +57,12 @@ void sortWith(T* v, size_t n, SortMethod m, Less less) {
 }  // namespace
 
 SortMethod sortMethod(const std::string& name) {
-  if (name == "insertion") return SortMethod::Insertion;
-  if (name == "std") return SortMethod::Std;
-  if (name == "bubble") return SortMethod::Bubble;
-  throw std::invalid_argument(
-      fmt::format("unknown sort '{}' (valid: insertion, std, bubble)", name));
+  std::string valid;
+  for (size_t i = 0; i < std::size(kSortMethodNames); ++i) {
+    if (name == kSortMethodNames[i]) return static_cast<SortMethod>(i);
+    valid += (i ? ", " : "") + std::string(kSortMethodNames[i]);
+  }
+  throw std::invalid_argument(fmt::format("unknown sort '{}' (valid: {})", name, valid));
 }
 
 void sortIntervals(Interval* iv, size_t n, SortMethod method) {

@@ -11,7 +11,8 @@
 
 namespace igacast {
 
-enum class SortMethod { Insertion, Std, Bubble };
+enum class SortMethod { Insertion = 0, Std = 1, Bubble = 2 };
+inline constexpr const char* kSortMethodNames[] = {"insertion", "std", "bubble"};
 SortMethod sortMethod(const std::string& name);  // throws std::invalid_argument
 
 // Pairs fragments of one hull into an interval: the nearest front fragment and the

@@ -10,6 +10,7 @@
 #include "accel/lists/raster.h"
 #include "micro_common.h"
 #include "scene.h"
+#include "setup/settings.h"
 #include "render/camera.h"
 
 namespace igacast::micro {
@@ -22,7 +23,7 @@ void BM_RasterizeHulls(benchmark::State& state) {
   const Scene scene = loadScene(sourceDir() + "/scenes/bridge.json");
   Camera cam = *scene.view("total");
   cam.width = cam.height = 1024;
-  const RenderSettings rs = sceneRenderSettings(scene, m);
+  const RenderSettings rs = setup::resolveRender(&scene, m, {}, {}).settings;
   std::vector<double> iso;
   for (int i = 0; i < rs.kernel.isoCount; ++i) iso.push_back(rs.kernel.iso[i].value);
   const std::vector<uint32_t> surfaces = neededSurfaces(m, rs.attribute, iso, true);

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/render_setup.h"
+#include "setup/settings.h"
 #include "model/error.h"
 
 namespace igacast::bench {
@@ -38,7 +38,7 @@ int positive(const json& j, const std::string& file, const std::string& field, i
 // The same check as `igacast render --size`, before any job runs.
 void checkSize(const std::string& s, const std::string& file, const std::string& field) {
   int w = 0, h = 0;
-  if (!cli::parseImageSize(s, w, h))
+  if (!setup::parseImageSize(s, w, h))
     throw ModelError(file, -1, field, fmt::format("'{}' is not WxH (1..16384)", s));
 }
 

@@ -18,25 +18,29 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.h"
 #include "matrix.h"
 #include "model/error.h"
+#include "render/camera.h"
 #include "render/compare.h"
 #include "render/image_io.h"
+#include "render/names.h"
 #include "render/progress.h"
 #include "render/stats.h"
+#include "runner.h"
+#include "setup/input.h"
+#include "setup/settings.h"
 #include "truth/truth.h"
-#include "render/camera.h"
 
-namespace igacast::cli {
-
-TruthSettings truthSettings(const ResolvedView& view, const Model& m, double stepPx);
+namespace igacast::bench {
 
 namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-using bench::Job;
+using setup::Input;
+using setup::KernelCliOptions;
+using setup::ResolvedRender;
+using setup::ViewOptions;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -80,8 +84,8 @@ struct JobSettings {
 JobSettings parseJob(const Job& j, const std::string& size, const std::string& matrixFile) {
   JobSettings s;
   CLI::App app;
-  addViewOptions(&app, s.view);
-  addKernelOptions(&app, s.kernel);
+  setup::addViewOptions(&app, s.view);
+  setup::addKernelOptions(&app, s.kernel);
   try {
     app.parse(fmt::format("{} --view {} --size {}", j.args, j.view, size), false);
   } catch (const CLI::ParseError& e) {
@@ -105,14 +109,14 @@ struct TruthResult {
   std::string file;
 };
 
-TruthResult truthFor(const Input& in, const Model& m, const ResolvedView& view,
+TruthResult truthFor(const std::string& sceneName, const Model& m, const ResolvedRender& view,
                      const std::string& sceneText, const std::string& sceneFile,
                      const fs::path& cache) {
   const std::string key = fmt::format(
       "truth_{}_{:016x}_{}_{}x{}_{}_{}_{}_{}.exr", safe(fs::path(sceneFile).stem().string()),
       std::hash<std::string>{}(sceneText), safe(view.viewName), view.camera.width,
-      view.camera.height, safe(view.attributeName), safe(isoValuesText(view)),
-      boundaryName(view.boundary), view.boundaryOpacity);
+      view.camera.height, safe(view.attributeName), safe(setup::isoValuesText(view.settings)),
+      boundaryName(view.settings.kernel.boundary), view.settings.kernel.boundaryOpacity);
   TruthResult r;
   r.file = (cache / key).string();
   const std::string f64 = r.file + ".depth.f64";  // Z then Ziso, little-endian doubles
@@ -129,12 +133,12 @@ TruthResult truthFor(const Input& in, const Model& m, const ResolvedView& view,
     return r;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const TruthRenderer truth(m.nurbs, truthSettings(view, m, 0.2));
+  const TruthRenderer truth(m.nurbs, setup::truthSettings(view.settings));
   const Framebuffer fb = truth.render(view.camera);
   r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   fs::create_directories(cache);
   const std::string tmp = r.file + ".part";
-  writeExr(tmp, fb, view.camera, exrInfo(in, view, KernelCliOptions{}, "truth"));
+  writeExr(tmp, fb, view.camera, setup::exrInfo(sceneName, view, "truth"));
   {
     std::ofstream f(f64 + ".part", std::ios::binary);
     f.write(reinterpret_cast<const char*>(fb.depth.data()), std::streamsize(n * sizeof(double)));
@@ -278,23 +282,21 @@ int runBench(const BenchOptions& o) {
     if (j.scene != loaded) {
       model.reset();
       in.reset();
-      InputOptions io;
+      setup::InputOptions io;
       io.path = j.scene;
       io.quiet = true;
-      in = readInput(io);
+      in = setup::readInput(io);
       sceneText = readTextFile(j.scene);
-      sceneName = in->scene ? in->scene->name : in->nurbs.name;  // as `igacast render`
+      sceneName = in->name;  // as `igacast render`
       model.emplace(preprocess(std::move(in->nurbs)));
       loaded = j.scene;
     }
     Model& m = *model;
     const JobSettings js = parseJob(j, j.size, o.matrix);
-    ThreadLimit threads(js.kernel.threads);
-    ResolvedView view;
-    RenderSettings settings;
+    setup::ThreadLimit threads(js.kernel.threads);
+    ResolvedRender view;
     try {
-      view = resolveView(*in, m, js.view);
-      settings = makeSettings(view, m, js.kernel);
+      view = setup::resolveRender(in->scene ? &*in->scene : nullptr, m, js.view, js.kernel);
     } catch (const ModelError& e) {
       // The option's own message, under the matrix's file and configuration.
       throw ModelError(o.matrix, -1, fmt::format("configs.{}", j.label),
@@ -304,7 +306,7 @@ int runBench(const BenchOptions& o) {
     std::map<std::string, std::vector<double>> reps;
     std::optional<RenderOutput> last;
     for (int r = 0; r < j.warmup + j.repeat; ++r) {
-      RenderOutput ro = renderFrame(m, view.camera, settings);
+      RenderOutput ro = renderFrame(m, view.camera, view.settings);
       if (r >= j.warmup) {
         reps["total"].push_back(ro.totalMs);
         reps["build"].push_back(ro.report.buildMs);
@@ -315,7 +317,7 @@ int runBench(const BenchOptions& o) {
       last = std::move(ro);
     }
     const StatsContext ctx =
-        statsContext(sceneName, j.scene, view, js.kernel, m, threads.threads());
+        setup::statsContext(sceneName, j.scene, view, js.kernel, m, threads.threads());
     json r;
     r["id"] = fmt::format("{:04d}_{}_{}_{}_{}", k, safe(j.group), safe(ctx.scene), safe(j.view),
                           safe(j.label));
@@ -332,7 +334,7 @@ int runBench(const BenchOptions& o) {
     r["timings_ms"] = json::object();
     for (const auto& [pass, v] : reps) r["timings_ms"][pass] = median(v);
     r["timings_ms_reps"] = reps;
-    r["stats"] = renderStats(ctx, m, view.camera, settings, *last);
+    r["stats"] = renderStats(ctx, m, view.camera, view.settings, *last);
     if (j.images) {
       fs::create_directories(images);
       const std::string id = r["id"];
@@ -347,10 +349,10 @@ int runBench(const BenchOptions& o) {
       bar.update(double(k) / double(n),
                  fmt::format("bench {} {} {} (error)", j.group, j.view, j.label));
       const JobSettings es = parseJob(j, j.errorSize, o.matrix);
-      const ResolvedView ev = resolveView(*in, m, es.view);
-      const RenderSettings esettings = makeSettings(ev, m, es.kernel);
-      const RenderOutput eo = renderFrame(m, ev.camera, esettings);
-      const TruthResult truth = truthFor(*in, m, ev, sceneText, j.scene, cache);
+      const ResolvedRender ev =
+          setup::resolveRender(in->scene ? &*in->scene : nullptr, m, es.view, es.kernel);
+      const RenderOutput eo = renderFrame(m, ev.camera, ev.settings);
+      const TruthResult truth = truthFor(sceneName, m, ev, sceneText, j.scene, cache);
       const DiffReport d = compareImages(toImage(eo.fb), truth.image, ev.camera);
       r["error_size"] = j.errorSize;
       r["error"] = errorJson(d);
@@ -396,4 +398,4 @@ int runBench(const BenchOptions& o) {
   return 0;
 }
 
-}  // namespace igacast::cli
+}  // namespace igacast::bench

@@ -7,11 +7,22 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/common.h"
-#include "cli/render_setup.h"
-#include "render/stats.h"
+#include "runner/runner.h"
+#include "setup/input.h"
+#include "setup/settings.h"
+#include "truth/truth.h"
 
 namespace igacast::cli {
+
+// Exit codes: 0 success, 1 a comparison past its tolerance (diff), 2 bad input.
+inline constexpr int kExitBadInput = 2;
+
+using setup::Input;
+using setup::InputOptions;
+using setup::KernelCliOptions;
+using setup::ResolvedRender;
+using setup::ThreadLimit;
+using setup::ViewOptions;
 
 struct InfoOptions {
   InputOptions input;
@@ -37,7 +48,7 @@ int runRender(const RenderOptions& o);
 struct TruthOptions {
   InputOptions input;
   ViewOptions view;
-  double stepPx = 0.2;
+  double stepPx = TruthSettings().stepPx;
   int threads = 0;
   std::string output, png;
 };
@@ -61,22 +72,7 @@ struct TraceOptions {
 int runTrace(const TraceOptions& o);
 std::string formatTraceRecord(const TraceRecord& r);
 
-struct BenchOptions {
-  std::string matrix;      // bench/matrix.json
-  std::string out;         // results.json, results.csv, images/
-  std::string cache;       // truth renders (default OUT/truth-cache)
-  std::string root = ".";  // scene paths in the matrix are relative to it
-  std::string commit;      // recorded in results.json
-  bool quiet = false;
-};
-int runBench(const BenchOptions& o);  // bench/runner/runner.cpp
-
-// Shared by render, truth and bench: the resolved options as JSON, EXR header info.
-nlohmann::json optionsJson(const ResolvedView& v, const KernelCliOptions& k);
-// The stats JSON's context of a render of `scene` (its name) from `input` (the file).
-StatsContext statsContext(const std::string& scene, const std::string& input, const ResolvedView& v,
-                          const KernelCliOptions& k, const Model& m, int threads);
-std::map<std::string, std::string> exrInfo(const Input& in, const ResolvedView& v,
-                                           const KernelCliOptions& k, const std::string& kind);
+using bench::BenchOptions;
+using bench::runBench;
 
 }  // namespace igacast::cli

@@ -14,9 +14,9 @@
 namespace igacast::cli {
 
 int runEval(const EvalOptions& o) {
-  Input in = readInput(o.input);
-  Model m = preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
-  printWarnings(m.warnings);
+  Input in = setup::readInput(o.input);
+  Model m = setup::preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
+  setup::printWarnings(m.warnings);
   nlohmann::json pts;
   try {
     pts = nlohmann::json::parse(readTextFile(o.points));

@@ -7,14 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/common.h"
 
 namespace igacast::cli {
 
 int runInfo(const InfoOptions& o) {
-  Input in = readInput(o.input);
-  Model m = preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
-  printWarnings(m.warnings);
+  Input in = setup::readInput(o.input);
+  Model m = setup::preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
+  setup::printWarnings(m.warnings);
   for (const auto& n : m.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
   std::map<std::string, size_t> degreeCount;
   for (size_t c = 0; c < m.cells.count(); ++c)

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <exception>
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
@@ -9,8 +10,8 @@
 
 namespace {
 
-using igacast::cli::addKernelOptions;
-using igacast::cli::addViewOptions;
+using igacast::setup::addKernelOptions;
+using igacast::setup::addViewOptions;
 
 void addInput(CLI::App* sub, igacast::cli::InputOptions& in, const char* what) {
   sub->add_option("input", in.path, what)->required()->check(CLI::ExistingFile);
@@ -54,7 +55,9 @@ int main(int argc, char** argv) {
       app.add_subcommand("truth", "brute-force reference render (slow, small images)");
   addInput(cTruth, truth.input, "SCENE or MODEL file");
   addViewOptions(cTruth, truth.view);
-  cTruth->add_option("--step-px", truth.stepPx, "sample spacing in pixel footprints (default 0.2)")
+  cTruth
+      ->add_option("--step-px", truth.stepPx,
+                   fmt::format("sample spacing in pixel footprints (default {})", truth.stepPx))
       ->check(CLI::PositiveNumber);
   cTruth->add_option("--threads", truth.threads, "worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -102,7 +105,12 @@ int main(int argc, char** argv) {
   cBench->add_option("--commit", bench.commit, "commit recorded in results.json");
   cBench->add_flag("--quiet,-q", bench.quiet, "no progress output on stderr");
 
-  CLI11_PARSE(app, argc, argv);
+  // A bad command line is bad input like any other: CLI11's message, exit 2.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : igacast::cli::kExitBadInput;
+  }
   try {
     if (cInfo->parsed()) return igacast::cli::runInfo(info);
     if (cEval->parsed()) return igacast::cli::runEval(eval);

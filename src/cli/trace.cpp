@@ -59,10 +59,11 @@ std::string formatTraceRecord(const TraceRecord& r) {
 
 int runTrace(const TraceOptions& o) {
   ThreadLimit threads(1);
-  Input in = readInput(o.input);
-  Model m = preprocessWithProgress(std::move(in.nurbs), true);
-  printWarnings(m.warnings);
-  const ResolvedView view = resolveView(in, m, o.view);
+  Input in = setup::readInput(o.input);
+  Model m = setup::preprocessWithProgress(std::move(in.nurbs), true);
+  setup::printWarnings(m.warnings);
+  const ResolvedRender view =
+      setup::resolveRender(in.scene ? &*in.scene : nullptr, m, o.view, o.kernel);
   int col = 0, row = 0;
   char comma = 0;
   std::istringstream ss(o.pixel);
@@ -72,8 +73,7 @@ int runTrace(const TraceOptions& o) {
     throw ModelError("command line", -1, "--pixel",
                      fmt::format("{},{} is outside the {}x{} image", col, row, view.camera.width,
                                  view.camera.height));
-  KernelCliOptions k = o.kernel;
-  const RenderSettings s = makeSettings(view, m, k);
+  const RenderSettings& s = view.settings;
   const CameraFrame<double> cf = cameraFrame(view.camera);
   const glm::dvec3 d = rayDirection(cf, row, col);
   std::printf(

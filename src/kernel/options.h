@@ -43,7 +43,7 @@ struct KernelOptions {
   int maxBisection = 64;
   int maxSamples = 4096;  // per face or segment: a hard bound, counted when reached
   BoundaryMode boundary = BoundaryMode::Opaque;
-  T boundaryOpacity = T(1);    // for Transparent (Opaque forces 1)
+  T boundaryOpacity = T(0.35);  // for Transparent (Opaque forces 1)
   T opacityCutoff = T(0.995);  // early ray termination
   int isoCount = 0;
   IsoStyle<T> iso[kMaxIsovalues];

@@ -14,7 +14,7 @@
 
 namespace igacast {
 
-enum class Precision { Float, Double };
+enum class Precision { Float = 0, Double = 1 };  // render/names.h spells them
 
 struct RenderSettings {
   std::string accel = "lists";

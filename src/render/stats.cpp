@@ -1,5 +1,7 @@
 #include "render/stats.h"
 
+#include "render/names.h"
+
 namespace igacast {
 
 nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera& cam,
@@ -16,7 +18,7 @@ nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera
   j["options"] = ctx.options;
   j["image"] = {{"width", cam.width}, {"height", cam.height}};
   j["threads"] = ctx.threads;
-  j["precision"] = s.precision == Precision::Float ? "float" : "double";
+  j["precision"] = precisionName(s.precision);
   j["model"] = {{"patches", m.nurbs.patches.size()},   {"cells", m.cells.count()},
                 {"surfaces", m.faces.surfaces.size()}, {"faces_outer", m.faces.outer},
                 {"faces_inner", m.faces.inner},        {"faces_degenerate", m.faces.degenerate}};

@@ -25,8 +25,8 @@ struct TruthSettings {
   int attribute = -1;
   std::vector<IsoStyle<double>> iso;
   BoundaryMode boundary = BoundaryMode::Opaque;
-  double boundaryOpacity = 0.35;
-  double opacityCutoff = 0.995;
+  double boundaryOpacity = KernelOptions<double>().boundaryOpacity;
+  double opacityCutoff = KernelOptions<double>().opacityCutoff;
   double legendLo = 0, legendHi = 1;
   double stepPx = 0.2;  // sample spacing in pixel footprints
   std::optional<PixelWindow> window;

@@ -1,5 +1,6 @@
-// What every igacast subcommand shares: reading SCENE|MODEL, preprocessing with
-// progress, and the error convention (one message, non-zero exit).
+// Reading a SCENE or MODEL the way every command and the bench runner read one
+// (recognised by content, extra GridFunctions attached), and preprocessing it with
+// a progress bar.
 #pragma once
 
 #include <memory>
@@ -11,10 +12,7 @@
 #include "model/model.h"
 #include "scene.h"
 
-namespace igacast::cli {
-
-// Exit codes: 0 success, 1 a comparison past its tolerance (diff), 2 bad input.
-inline constexpr int kExitBadInput = 2;
+namespace igacast::setup {
 
 struct InputOptions {
   std::string path;                         // SCENE or MODEL
@@ -25,6 +23,7 @@ struct InputOptions {
 struct Input {
   std::optional<Scene> scene;  // set when the path is a scene file
   NurbsModel nurbs;
+  std::string name;  // the scene's name, else the model's
   double loadMs = 0.0;
 };
 
@@ -36,4 +35,4 @@ Model preprocessWithProgress(NurbsModel nurbs, bool quiet, bool allHulls = false
 
 void printWarnings(const std::vector<std::string>& warnings);
 
-}  // namespace igacast::cli
+}  // namespace igacast::setup

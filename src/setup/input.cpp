@@ -1,4 +1,4 @@
-#include "cli/common.h"
+#include "setup/input.h"
 
 #include <chrono>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include "model/error.h"
 #include "render/progress.h"
 
-namespace igacast::cli {
+namespace igacast::setup {
 
 Input readInput(const InputOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -32,6 +32,7 @@ Input readInput(const InputOptions& opt) {
   } else {
     in.nurbs = loadModel(opt.path, extra);
   }
+  in.name = in.scene ? in.scene->name : in.nurbs.name;
   in.loadMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return in;
@@ -53,4 +54,4 @@ void printWarnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
-}  // namespace igacast::cli
+}  // namespace igacast::setup
