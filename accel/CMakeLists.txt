@@ -5,8 +5,10 @@ find_package(embree 3 REQUIRED)
 add_library(igacast_accel STATIC
   factory.cpp
   common/intervals.cpp
-  common/report.cpp
+  common/surfaces.cpp
+  common/occupancy.cpp
   common/box_proxies.cpp
+  common/box_front_end.cpp
   lists/fragment_lists.cpp
   lists/raster.cpp
   lists/lists.cpp

@@ -45,6 +45,9 @@ struct FrameSetup {
   const Model* model = nullptr;
   CameraFrame<double> camera;
   PixelWindow window;  // pixels to render (the whole image, or one pixel for trace)
+  // Camera depth of the frame's near plane (kernel/camera.h nearPlaneDepth): the hull
+  // front ends rasterize at it or start their rays there; the kernel clamps to it.
+  double tNear = 0;
   int attribute = -1;
   std::vector<double> isovalues;
   bool boundary = true;  // outer surfaces are needed (boundary not off)

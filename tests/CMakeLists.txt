@@ -24,3 +24,6 @@ target_compile_definitions(igacast_tests PRIVATE
   IGACAST_BINARY="$<TARGET_FILE:igacast>")
 add_dependencies(igacast_tests igacast)
 gtest_discover_tests(igacast_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120)
+
+# The layers point one way (scripts/check_layers.sh).
+add_test(NAME Layers.IncludesPointDown COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)

@@ -96,7 +96,7 @@ TEST(Bins, FindExactlyTheCellsHoldingAValue) {
     EXPECT_EQ(found, brute) << "value " << v;
   }
   // Needed surfaces: every outer one plus all faces of cells holding the isovalue.
-  const auto need = neededSurfaces(m, a, {0.5}, true);
+  const auto need = renderedSurfaces(m, a, {0.5}, true);
   EXPECT_GT(need.size(), m.faces.outer);
   EXPECT_LT(need.size(), m.faces.surfaces.size());
 }

@@ -5,7 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "accel/common/report.h"
+#include "accel/common/surfaces.h"
 
 namespace igacast {
 
@@ -60,18 +60,12 @@ bool hullCrossings(const HullSet& hulls, uint32_t surface, const glm::dvec3& o, 
 
 }  // namespace
 
-std::vector<uint8_t> neededSurfaceMask(const Model& model, const FrameSetup& setup) {
-  std::vector<uint8_t> mask(model.faces.surfaces.size(), 0);
-  for (uint32_t s : renderedSurfaces(model, setup)) mask[s] = 1;
-  return mask;
-}
-
 void buildBoxProxies(Model& model, const FrameSetup& setup, BoxProxies& proxies) {
   proxies.model = &model;
   proxies.boxes = &model.boxes;
   proxies.hulls = nullptr;
   if (setup.options.hullGuesses) {
-    ensureHulls(model, neededSurfaces(model, setup.attribute, setup.isovalues, setup.boundary));
+    ensureHulls(model, renderedSurfaces(model, setup));
     proxies.hulls = &model.hulls;
   }
   proxies.st.assign(model.boxes.size(), StMap{});

@@ -33,12 +33,8 @@ struct BoxProxies {
   size_t bytes() const { return st.size() * sizeof(StMap); }
 };
 
-// Per surface: 1 if a render of the setup's isovalues needs it (outer surfaces and
-// those of cells whose attribute bounds hold an isovalue; every one with culling off).
-std::vector<uint8_t> neededSurfaceMask(const Model& model, const FrameSetup& setup);
-
 // Fits the parameter maps of every surface (TBB over surfaces). With hull guesses,
-// computes the hulls of the surfaces the setup needs.
+// computes the hulls of the surfaces the setup renders.
 void buildBoxProxies(Model& model, const FrameSetup& setup, BoxProxies& proxies);
 
 // Where the ray o + t d is inside the box: [t0, t1], false if it misses (or the

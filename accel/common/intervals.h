@@ -2,6 +2,8 @@
 // intervals (front and back fragment of one hull), sorted by entry depth.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,27 @@ void fragmentsToIntervals(std::vector<Fragment>& scratch, float tNear, SortMetho
 
 // Sorts by entry depth, ties by surface (deterministic).
 void sortIntervals(Interval* iv, size_t n, SortMethod method);
+
+// The sort pass of one tile, for every front end that collects fragments: for each
+// of `pixels` pixels (row-major in the tile) gather(p, scratch) appends its fragments
+// to scratch; they become intervals in depth order, appended to `intervals`, pixel p
+// owning [begin[p], begin[p + 1]) (begin is rewritten). Returns the most fragments a
+// pixel had.
+template <class Gather>
+size_t sortTile(size_t pixels, Gather&& gather, float tNear, SortMethod sort,
+                std::vector<Interval>& intervals, std::vector<uint32_t>& begin) {
+  std::vector<Fragment> scratch;
+  size_t most = 0;
+  begin.assign(1, 0);
+  for (size_t p = 0; p < pixels; ++p) {
+    scratch.clear();
+    gather(p, scratch);
+    most = std::max(most, scratch.size());
+    if (!scratch.empty()) fragmentsToIntervals(scratch, tNear, sort, intervals);
+    begin.push_back(static_cast<uint32_t>(intervals.size()));
+  }
+  return most;
+}
 
 // The cast pass of a multi-pass front end over one tile [row0, row1) x [col0, col1):
 // pixel p (row-major in the tile) has the sorted intervals [begin[p], begin[p + 1]),

@@ -1,11 +1,14 @@
 // Boxes per bucket of a spatial structure (grid cell, octree leaf): max, mean, and a
 // histogram in powers of two (bucket k counts the buckets with [2^(k-1), 2^k) boxes,
-// bucket 0 the empty ones). Reported by reportOccupancy (report.h).
+// bucket 0 the empty ones), and its counters.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "accel/accel.h"
 
 namespace igacast {
 
@@ -25,5 +28,10 @@ struct Occupancy {
   // The mean over the buckets added, of `entries` boxes in all.
   void finish(uint64_t entries) { mean = buckets ? double(entries) / double(buckets) : 0.0; }
 };
+
+// <per>_max, <per>_mean, and <with>_0_faces, <with>_1_to_1_faces, ... per bucket,
+// e.g. per = "grid_faces_per_cell", with = "grid_cells_with".
+void reportOccupancy(const Occupancy& o, const std::string& per, const std::string& with,
+                     FrontEndReport& report);
 
 }  // namespace igacast

@@ -26,7 +26,8 @@
 
 #include "accel/accel.h"
 #include "accel/common/box_proxies.h"
-#include "accel/common/report.h"
+#include "accel/common/tiles.h"
+#include "accel/common/timing.h"
 #include "kernel/camera.h"
 
 namespace igacast {
@@ -102,21 +103,18 @@ void renderSinglePass(const FrameSetup& setup, const PixelCaster& caster, const 
   const auto t0 = std::chrono::steady_clock::now();
   const CameraFrame<double>& cam = setup.camera;
   const PixelWindow& win = setup.window;
-  const int ts = std::max(1, setup.options.tileSize);
-  const int tilesY = (win.row1 - win.row0 + ts - 1) / ts,
-            tilesX = (win.col1 - win.col0 + ts - 1) / ts;
-  const size_t tiles = static_cast<size_t>(std::max(0, tilesX)) * std::max(0, tilesY);
+  const ScreenTiles grid(win, setup.options.tileSize);
+  const size_t tiles = grid.count();
   tbb::enumerable_thread_specific<SinglePassRay> rays;
   tbb::enumerable_thread_specific<SinglePassTotals> totals;
   std::atomic<size_t> done{0};
   tbb::parallel_for(size_t(0), tiles, [&](size_t t) {
     SinglePassRay& ray = rays.local();
     SinglePassTotals& tot = totals.local();
-    const int r0 = win.row0 + static_cast<int>(t / tilesX) * ts,
-              c0 = win.col0 + static_cast<int>(t % tilesX) * ts;
+    const PixelWindow tile = grid.tile(t);
     std::unique_ptr<PixelWalker> w = caster.walker();
-    for (int r = r0; r < std::min(win.row1, r0 + ts); ++r)
-      for (int c = c0; c < std::min(win.col1, c0 + ts); ++c) {
+    for (int r = tile.row0; r < tile.row1; ++r)
+      for (int c = tile.col0; c < tile.col1; ++c) {
         const glm::dvec3 d = rayDirection(cam, r, c);
         w->begin(r, c);
         ray.nodes = 0;

@@ -7,7 +7,9 @@
 #include <tbb/parallel_for.h>
 
 #include "accel/common/intervals.h"
-#include "accel/common/report.h"
+#include "accel/common/surfaces.h"
+#include "accel/common/tiles.h"
+#include "accel/common/timing.h"
 #include "accel/embree/embree_trace.h"
 #include "kernel/camera.h"
 
@@ -47,12 +49,13 @@ void EmbreeFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   const PixelWindow& win = setup.window;
   const SortMethod sort = sortMethod(setup.options.sort);
   // The lists front end's near plane (camera depth zNear), as a depth along each ray.
-  const double zNear = hullNearPlane(m, cam);
-  const int ts = std::max(1, setup.options.tileSize);
-  std::vector<Tile> tiles;
-  for (int r = win.row0; r < win.row1; r += ts)
-    for (int c = win.col0; c < win.col1; c += ts)
-      tiles.push_back({r, std::min(win.row1, r + ts), c, std::min(win.col1, c + ts), {}, {}, {}});
+  const double zNear = setup.tNear;
+  const ScreenTiles grid(win, setup.options.tileSize);
+  std::vector<Tile> tiles(grid.count());
+  for (size_t i = 0; i < tiles.size(); ++i) {
+    const PixelWindow w = grid.tile(i);
+    tiles[i].row0 = w.row0, tiles[i].row1 = w.row1, tiles[i].col0 = w.col0, tiles[i].col1 = w.col1;
+  }
 
   // Generate: every pixel's hull crossings.
   auto t0 = std::chrono::steady_clock::now();
@@ -73,16 +76,13 @@ void EmbreeFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   std::vector<double> tileMax(tiles.size(), 0.0);
   tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
     Tile& t = tiles[k];
-    std::vector<Fragment> scratch;
-    std::vector<uint32_t> begin(1, 0);
-    for (size_t p = 0; p + 1 < t.begin.size(); ++p) {
-      scratch.assign(t.fragments.begin() + t.begin[p], t.fragments.begin() + t.begin[p + 1]);
-      tileMax[k] = std::max(tileMax[k], static_cast<double>(scratch.size()));
-      if (!scratch.empty())
-        fragmentsToIntervals(scratch, static_cast<float>(zNear), sort, t.intervals);
-      begin.push_back(static_cast<uint32_t>(t.intervals.size()));
-    }
-    t.begin = std::move(begin);
+    const std::vector<uint32_t> crossings = std::move(t.begin);  // into t.fragments
+    const auto gather = [&](size_t p, std::vector<Fragment>& out) {
+      out.insert(out.end(), t.fragments.begin() + crossings[p],
+                 t.fragments.begin() + crossings[p + 1]);
+    };
+    tileMax[k] = static_cast<double>(sortTile(
+        crossings.size() - 1, gather, static_cast<float>(zNear), sort, t.intervals, t.begin));
   });
   double fragments = 0, intervals = 0, maxPerPixel = 0, peakBytes = 0;
   for (size_t k = 0; k < tiles.size(); ++k) {

@@ -4,25 +4,23 @@
 // at traversal, as the paper argues a grid cannot focus on the cells of one isovalue.
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
-#include "accel/accel.h"
-#include "accel/common/box_proxies.h"
+#include "accel/common/box_front_end.h"
 #include "accel/grid/grid_build.h"
 
 namespace igacast {
 
-class GridFrontEnd : public FrontEnd {
+class GridFrontEnd : public BoxFrontEnd {
  public:
   const char* name() const override { return "grid"; }
-  void build(Model& model, const FrameSetup& setup, FrontEndReport& report) override;
   void render(const FrameSetup& setup, const PixelCaster& caster, FrontEndReport& report) override;
 
+ protected:
+  void buildStructure(const Model& model, const glm::dvec3& lo, const glm::dvec3& hi, double eps,
+                      const FrontEndOptions& options) override;
+  void reportStructure(FrontEndReport& report) const override;
+
  private:
-  BoxProxies proxies_;
   Grid grid_;
-  std::vector<uint8_t> needed_;  // per surface: survives culling
 };
 
 }  // namespace igacast

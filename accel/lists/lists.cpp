@@ -9,7 +9,9 @@
 #include <tbb/parallel_for.h>
 
 #include "accel/common/intervals.h"
-#include "accel/common/report.h"
+#include "accel/common/surfaces.h"
+#include "accel/common/tiles.h"
+#include "accel/common/timing.h"
 #include "accel/lists/fragment_lists.h"
 #include "accel/lists/raster.h"
 
@@ -43,25 +45,18 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
   const FrontEndOptions& opt = setup.options;
   const SortMethod sort = sortMethod(opt.sort);
   const PixelWindow& win = setup.window;
-  const double zNear = hullNearPlane(m, cam);
+  const double zNear = setup.tNear;
 
   // Generate, part 1: the hulls in screen space, binned to tiles.
   auto t0 = std::chrono::steady_clock::now();
   HullProjection proj;
   proj.project(m, cam, surfaces_, zNear);
-  const int ts = std::max(1, opt.tileSize);
-  std::vector<Tile> tiles;
-  const int tilesY = (win.row1 - win.row0 + ts - 1) / ts,
-            tilesX = (win.col1 - win.col0 + ts - 1) / ts;
-  for (int ty = 0; ty < tilesY; ++ty)
-    for (int tx = 0; tx < tilesX; ++tx) {
-      Tile t;
-      t.row0 = win.row0 + ty * ts;
-      t.row1 = std::min(win.row1, t.row0 + ts);
-      t.col0 = win.col0 + tx * ts;
-      t.col1 = std::min(win.col1, t.col0 + ts);
-      tiles.push_back(std::move(t));
-    }
+  const ScreenTiles grid(win, opt.tileSize);
+  std::vector<Tile> tiles(grid.count());
+  for (size_t i = 0; i < tiles.size(); ++i) {
+    const PixelWindow w = grid.tile(i);
+    tiles[i].row0 = w.row0, tiles[i].row1 = w.row1, tiles[i].col0 = w.col0, tiles[i].col1 = w.col1;
+  }
   const auto& hulls = proj.hulls();
   for (size_t h = 0; h < hulls.size(); ++h) {
     const ScreenHull& sh = hulls[h];
@@ -72,9 +67,9 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
     const int r0 = std::max(win.row0, static_cast<int>(std::ceil(sh.y0 - 0.5)));
     const int r1 = std::min(win.row1 - 1, static_cast<int>(std::floor(sh.y1 - 0.5)));
     if (c0 > c1 || r0 > r1) continue;
-    for (int ty = (r0 - win.row0) / ts; ty <= (r1 - win.row0) / ts; ++ty)
-      for (int tx = (c0 - win.col0) / ts; tx <= (c1 - win.col0) / ts; ++tx)
-        tiles[static_cast<size_t>(ty) * tilesX + tx].hulls.push_back(static_cast<uint32_t>(h));
+    for (int ty = grid.tileRow(r0); ty <= grid.tileRow(r1); ++ty)
+      for (int tx = grid.tileCol(c0); tx <= grid.tileCol(c1); ++tx)
+        tiles[grid.index(ty, tx)].hulls.push_back(static_cast<uint32_t>(h));
   }
   FragmentLists lists(cam.width, cam.height, opt.pageSize, opt.allocGrid, opt.allocGrid,
                       static_cast<size_t>(opt.listBudgetMb * 1024.0 * 1024.0));
@@ -118,18 +113,15 @@ void ListsFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
     std::vector<double> tileMax(ok.size(), 0.0);
     tbb::parallel_for(size_t(0), ok.size(), [&](size_t k) {
       Tile& t = tiles[ok[k]];
-      std::vector<Fragment> scratch;
+      const int w = t.col1 - t.col0;
+      const auto gather = [&](size_t p, std::vector<Fragment>& out) {
+        fl.forEach(t.row0 + static_cast<int>(p) / w, t.col0 + static_cast<int>(p) % w,
+                   [&](const Fragment& f) { out.push_back(f); });
+      };
       t.intervals.clear();
-      t.begin.assign(1, 0);
-      for (int r = t.row0; r < t.row1; ++r)
-        for (int c = t.col0; c < t.col1; ++c) {
-          scratch.clear();
-          fl.forEach(r, c, [&](const Fragment& f) { scratch.push_back(f); });
-          tileMax[k] = std::max(tileMax[k], static_cast<double>(scratch.size()));
-          if (!scratch.empty())
-            fragmentsToIntervals(scratch, static_cast<float>(zNear), sort, t.intervals);
-          t.begin.push_back(static_cast<uint32_t>(t.intervals.size()));
-        }
+      tileMax[k] =
+          static_cast<double>(sortTile(static_cast<size_t>(t.row1 - t.row0) * w, gather,
+                                       static_cast<float>(zNear), sort, t.intervals, t.begin));
     });
     for (size_t k = 0; k < ok.size(); ++k) {
       intervals += static_cast<double>(tiles[ok[k]].intervals.size());

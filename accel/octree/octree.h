@@ -3,25 +3,23 @@
 // same single-pass caster as the grid's; culling by isovalue at traversal.
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
-#include "accel/accel.h"
-#include "accel/common/box_proxies.h"
+#include "accel/common/box_front_end.h"
 #include "accel/octree/octree_build.h"
 
 namespace igacast {
 
-class OctreeFrontEnd : public FrontEnd {
+class OctreeFrontEnd : public BoxFrontEnd {
  public:
   const char* name() const override { return "octree"; }
-  void build(Model& model, const FrameSetup& setup, FrontEndReport& report) override;
   void render(const FrameSetup& setup, const PixelCaster& caster, FrontEndReport& report) override;
 
+ protected:
+  void buildStructure(const Model& model, const glm::dvec3& lo, const glm::dvec3& hi, double eps,
+                      const FrontEndOptions& options) override;
+  void reportStructure(FrontEndReport& report) const override;
+
  private:
-  BoxProxies proxies_;
   Octree tree_;
-  std::vector<uint8_t> needed_;
 };
 
 }  // namespace igacast

@@ -6,12 +6,12 @@
 #include <benchmark/benchmark.h>
 
 #include "accel/common/intervals.h"
-#include "accel/common/report.h"
+#include "accel/common/surfaces.h"
 #include "accel/lists/raster.h"
 #include "micro_common.h"
+#include "render/camera.h"
 #include "scene.h"
 #include "setup/settings.h"
-#include "render/camera.h"
 
 namespace igacast::micro {
 namespace {
@@ -26,10 +26,10 @@ void BM_RasterizeHulls(benchmark::State& state) {
   const RenderSettings rs = setup::resolveRender(&scene, m, {}, {}).settings;
   std::vector<double> iso;
   for (int i = 0; i < rs.kernel.isoCount; ++i) iso.push_back(rs.kernel.iso[i].value);
-  const std::vector<uint32_t> surfaces = neededSurfaces(m, rs.attribute, iso, true);
+  const std::vector<uint32_t> surfaces = renderedSurfaces(m, rs.attribute, iso, true);
   ensureHulls(m, surfaces);
   const CameraFrame<double> k = cameraFrame(cam);
-  const double zNear = hullNearPlane(m, k);
+  const double zNear = nearPlaneDepth(k, m.size, 0.5 * (m.lo + m.hi));
   HullProjection proj;
   proj.project(m, k, surfaces, zNear);
   size_t triangles = 0;

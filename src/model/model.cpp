@@ -79,7 +79,7 @@ Model preprocess(NurbsModel nurbs, const PreprocessOptions& opt) {
   return m;
 }
 
-std::vector<uint32_t> neededSurfaces(const Model& m, int attribute,
+std::vector<uint32_t> renderedSurfaces(const Model& m, int attribute,
                                      const std::vector<double>& isovalues, bool withBoundary) {
   std::vector<uint8_t> need(m.faces.surfaces.size(), 0);
   if (withBoundary)

@@ -52,7 +52,7 @@ Model preprocess(NurbsModel nurbs, const PreprocessOptions& options = {});
 
 // Surfaces a render of `attribute` at `isovalues` can need: every outer surface (if
 // withBoundary) and every surface of a cell whose attribute bounds hold an isovalue.
-std::vector<uint32_t> neededSurfaces(const Model& model, int attribute,
+std::vector<uint32_t> renderedSurfaces(const Model& model, int attribute,
                                      const std::vector<double>& isovalues, bool withBoundary);
 
 // Computes the missing hulls of `surfaces`; returns the time spent in ms.

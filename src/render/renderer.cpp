@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
+#include "render/camera.h"
 #include "render/caster.h"
 #include "render/kernel_data.h"
-#include "render/camera.h"
 
 namespace igacast {
 
@@ -47,6 +47,7 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
   FrameSetup setup;
   setup.model = &model;
   setup.camera = cameraFrame(camera);
+  setup.tNear = nearPlaneDepth(setup.camera, model.size, 0.5 * (model.lo + model.hi));
   setup.window = s.window.value_or(PixelWindow::image(camera.width, camera.height));
   setup.attribute = s.attribute;
   for (int i = 0; i < s.kernel.isoCount; ++i) setup.isovalues.push_back(s.kernel.iso[i].value);
@@ -61,7 +62,7 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
   makeKernelData(model, s.attribute, data);
   const KernelOptions<T> opt = convertOptions<T>(s.kernel);
   out.fb.resize(camera.width, camera.height);
-  const T tNear = T(nearPlaneDepth(setup.camera, model.size, 0.5 * (model.lo + model.hi)));
+  const T tNear = T(setup.tNear);
   KernelCaster<T, Trace> caster(data.scene, opt, setup.camera, tNear, setup.window, out.fb, trace);
   const auto t0 = std::chrono::steady_clock::now();
   fe->render(setup, caster, out.report);

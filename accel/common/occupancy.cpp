@@ -1,21 +1,8 @@
-#include "accel/common/report.h"
+#include "accel/common/occupancy.h"
 
 #include <fmt/format.h>
 
 namespace igacast {
-
-std::vector<uint32_t> renderedSurfaces(const Model& model, const FrameSetup& setup) {
-  if (setup.options.cull)
-    return neededSurfaces(model, setup.attribute, setup.isovalues, setup.boundary);
-  std::vector<uint32_t> all(model.faces.surfaces.size());
-  for (size_t s = 0; s < all.size(); ++s) all[s] = static_cast<uint32_t>(s);
-  return all;
-}
-
-void reportSurfaces(size_t rendered, const Model& model, FrontEndReport& report) {
-  report.counters["surfaces_rendered"] = static_cast<double>(rendered);
-  report.counters["surfaces_culled"] = static_cast<double>(model.faces.surfaces.size() - rendered);
-}
 
 void reportOccupancy(const Occupancy& o, const std::string& per, const std::string& with,
                      FrontEndReport& report) {
