@@ -5,9 +5,9 @@
 
 #include "model/error.h"
 #include "model/model.h"
+#include "render/camera.h"
 #include "scene.h"
 #include "test_util.h"
-#include "render/camera.h"
 
 namespace igacast {
 namespace {
@@ -42,13 +42,50 @@ TEST(Scenes, EverySceneFileLoadsAndPreprocesses) {
   }
 }
 
+// The cells Bezier extraction makes of a patch, counted from its knots alone: the
+// product over the three directions of the non-empty knot spans.
+size_t knotSpanCells(const NurbsPatch& p) {
+  size_t cells = 1;
+  for (int d = 0; d < 3; ++d) {
+    size_t spans = 0;
+    for (int i = p.degree[d]; i < p.size[d]; ++i)
+      if (p.knots[d][i] < p.knots[d][i + 1]) ++spans;
+    cells *= spans;
+  }
+  return cells;
+}
+
+size_t knotSpanCells(const NurbsModel& m) {
+  size_t cells = 0;
+  for (const NurbsPatch& p : m.patches) cells += knotSpanCells(p);
+  return cells;
+}
+
+// The paper's bridge (16 patches, about 6,300 cells) and wind turbine (120 solids,
+// 705,550 cells), as the generators make them from the scene files' parameters.
 TEST(Scenes, GeneratorsMatchThePapersSizes) {
   const Model bridge =
       preprocess(loadSceneModel(loadScene(test::sourcePath("scenes/bridge.json"))));
   EXPECT_EQ(bridge.nurbs.patches.size(), 16u);
   EXPECT_NEAR(double(bridge.cells.count()), 6300.0, 200.0);
+  // Counting knot spans is what extraction does (checked here, where it is cheap).
+  EXPECT_EQ(knotSpanCells(bridge.nurbs), bridge.cells.count());
+  // The full turbine is generated, not preprocessed. Generating it builds its 120 refined
+  // patches (971,520 control points with three sampled attributes), measured on the 2
+  // shared cores: about 0.5-1 s and 80 MB in a release build, 4.5-6.5 s and 220 MB under
+  // ASan+UBSan (-O1), affordable beside the suite's slowest tests. Preprocessing would
+  // add Bezier extraction, faces, adjacency and a convex hull per face: scaled linearly
+  // from scenes/turbine.json (17,280 cells: 0.24 s, 72 MB), about 10 s and 3 GB for
+  // 705,600 cells in release, several times the time under ASan. The generator exposes
+  // no cell count of its own, so the cells are counted from the generated patches'
+  // knots, the count extraction makes (checked on the bridge above).
   const Scene turbine = loadScene(test::sourcePath("scenes/turbine_full.json"));
-  EXPECT_EQ(turbine.generatorParams.value("cells", 0), 705600);
+  const NurbsModel full = loadSceneModel(turbine);
+  EXPECT_EQ(full.patches.size(), 120u);
+  const size_t cells = knotSpanCells(full);
+  EXPECT_EQ(cells, static_cast<size_t>(turbine.generatorParams.value("cells", 0)))
+      << "the generator does not make the cells the scene asks for";
+  EXPECT_NEAR(double(cells), 705550.0, 0.001 * 705550.0);
 }
 
 // thin: g = (x - x0)^2 exactly, so g = iso is the pair of planes x = x0 +- sqrt(iso).
