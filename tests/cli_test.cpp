@@ -9,6 +9,7 @@
 
 #include "model/io/model_io.h"
 #include "render/image_io.h"
+#include "scene.h"
 #include "test_util.h"
 
 namespace igacast {
@@ -26,6 +27,17 @@ CliResult run(const std::string& args) {
   std::ifstream in(outFile);
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s};
+}
+
+// The camera a render wrote (read back from its EXR) is `expected` at size w x h. Exact:
+// the CLI copies the scene's doubles, and EXR keeps them as doubles.
+void expectSameCamera(const Camera& got, const Camera& expected, int w, int h) {
+  EXPECT_EQ(got.eye, expected.eye);
+  EXPECT_EQ(got.target, expected.target);
+  EXPECT_EQ(got.up, expected.up);
+  EXPECT_EQ(got.fovYDeg, expected.fovYDeg);
+  EXPECT_EQ(got.width, w);
+  EXPECT_EQ(got.height, h);
 }
 
 TEST(Cli, InfoRunsOnEverySceneAndDataFile) {
@@ -124,8 +136,14 @@ TEST(Cli, RenderWritesTheDesignChannelsPngAndStats) {
   for (const char* c : {"R", "G", "B", "A", "Z", "kind", "N.X", "N.Y", "N.Z", "cell", "u", "v", "w",
                         "evals", "Ziso"})
     EXPECT_TRUE(img.channel(c)) << "channel " << c;
+  // The camera in the file is the scene's view 'pier' as the scene reader reads it, at
+  // the size asked for.
+  const Scene scene = loadScene(test::sourcePath("scenes/bridge.json"));
+  const Camera* pier = scene.view("pier");
+  ASSERT_TRUE(pier);
+  ASSERT_NE(scene.defaultView, "pier");  // else ignoring --view would go unnoticed
   ASSERT_TRUE(img.camera.has_value());
-  EXPECT_EQ(img.camera->eye, glm::dvec3(74, -30, 15));
+  expectSameCamera(*img.camera, *pier, 64, 48);
   EXPECT_EQ(img.info.at("view"), "pier");
   EXPECT_GT(std::filesystem::file_size(png), 100u);
   const nlohmann::json j = nlohmann::json::parse(readTextFile(stats));
@@ -184,6 +202,29 @@ TEST(Cli, UnknownFrontEndListsTheValidOnes) {
                           test::tempPath("x.exr"));
   EXPECT_EQ(v.code, 2);
   EXPECT_NE(v.out.find("no view 'nope' (views: default, side)"), std::string::npos) << v.out;
+}
+
+// Views come from the scene file: without --view the scene's default view, and an
+// unknown view's error lists the scene's views in file order (names read with the scene
+// reader, not copied here).
+TEST(Cli, ViewsAreTheSceneFilesViews) {
+  const std::string path = test::sourcePath("scenes/bridge.json");
+  const Scene scene = loadScene(path);
+  ASSERT_GE(scene.views.size(), 2u);
+  std::string names;
+  for (const auto& [name, camera] : scene.views) names += (names.empty() ? "" : ", ") + name;
+  const CliResult v = run("render -q " + path + " --view nope -o " + test::tempPath("x.exr"));
+  EXPECT_EQ(v.code, 2);
+  EXPECT_NE(v.out.find("no view 'nope' (views: " + names + ")"), std::string::npos) << v.out;
+  const std::string exr = test::tempPath("cli_default_view.exr");
+  const CliResult r = run("render -q " + path + " --size 8x6 -o " + exr);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const ExrImage img = readExr(exr);
+  ASSERT_TRUE(img.camera.has_value());
+  const Camera* def = scene.view(scene.defaultView);
+  ASSERT_TRUE(def);
+  expectSameCamera(*img.camera, *def, 8, 6);
+  EXPECT_EQ(img.info.at("view"), scene.defaultView);
 }
 
 // igacast bench: the numbers in results.json are those of single renders made by hand
