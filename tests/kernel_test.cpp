@@ -1,7 +1,10 @@
 // Per-function tests of the cell kernel: inversion round trip, face hits on planar
 // faces against the analytic answer, adaptive vs equidistant isosurface sampling.
+#include <cmath>
 #include <random>
+#include <vector>
 
+#include "generators/builder.h"
 #include "generators/generators.h"
 #include "kernel/face_hits.h"
 #include "kernel/iso.h"
@@ -72,16 +75,64 @@ TEST_P(InversionRoundTrip, FaceEvaluationEqualsCellEvaluationOnTheFace) {
   }
 }
 
-// A block's faces are planes with affine parameters: the ray's hit has a closed form.
+// One face-hit query with fresh counters.
+struct FaceQuery {
+  FaceHits<double> hits;
+  RayCounters n;
+};
+FaceQuery queryFace(const CellView<double>& v, int f, const Ray<double>& ray, double tIn,
+                    double tOut, glm::dvec2 stIn, glm::dvec2 stOut,
+                    const KernelOptions<double>& opt) {
+  FaceQuery q;
+  NoTrace trace;
+  findFaceHits(v, f, ray, tIn, tOut, stIn, stOut, opt, q.n, trace, 0, q.hits);
+  return q;
+}
+
+// The rays of these tests: pixel footprint 1e-3 t, near plane 1e-6.
+constexpr double kPixelPerT = 1e-3;
+
+// The ray's interval in face f's control-point box (the box findFaceHits clips every
+// interval to). Its length must be well above a footprint, or findFaceHits takes the
+// flat-hull shortcut (one Newton from the mean guess, no root isolation).
+void faceBoxInterval(const CellView<double>& v, int f, const Ray<double>& ray, double& t0,
+                     double& t1) {
+  rayFaceBounds(v, f, ray, 0.0, t0, t1);
+  t0 = std::max(t0, ray.tNear);
+  ASSERT_GT(t1 - t0, 10.0 * footprint(ray, t0)) << "face " << f;
+}
+
+// Tolerances of the face tests. Newton converges at 1e-3 footprints (1e-6 t here) and
+// then polishes the root towards the double resolution, 16 eps |t| (about 4e-15 t), for
+// up to kFacePolishSteps steps. Measured: depth errors below 1e-15 t (planar) and 5e-14 t
+// (cylindrical), parameter errors below 1e-13. 1e-9 t in depth is three orders below
+// the Newton tolerance (a hit that stopped anywhere inside the tolerance could fail it:
+// the polish is checked too) and four orders above the measured errors (rounding in the
+// analytic formulas cannot trip it). Face parameters: the faces' tangents have lengths between 1
+// and 4, so the same world error gives at most about 1e-9 in (s, t).
+constexpr double kDepthTol = 1e-9;
+constexpr double kParamTol = 1e-9;
+
+// Affine cells (a parallelepiped with sheared, tilted edges, degree 2, control points at
+// the Greville points of the map): all six faces are planar with affine parameters, so
+// a ray's hit with face f is the solution of one 3x3 linear system. The rays come from
+// outside towards random points of every face at random obliquities; the candidate
+// interval is the whole box crossing (a real length: the faces are tilted, their boxes
+// are not flat), and the front end's guesses are unrelated to the answer, so root
+// isolation must sample its way to the hit and the heuristic's Newton must walk to it.
 TEST(FaceHits, PlanarFacesMatchTheAnalyticIntersection) {
-  NurbsModel nm = generateModel("block", {{"cells_x", 1},
-                                          {"cells_y", 1},
-                                          {"cells_z", 1},
-                                          {"size_x", 3.0},
-                                          {"size_y", 2.0},
-                                          {"size_z", 1.0}});
+  const glm::dvec3 c(0.3, -0.2, 0.1);
+  const glm::dmat3 A(glm::dvec3(3.0, 0.4, 0.6), glm::dvec3(0.5, 2.0, -0.3),
+                     glm::dvec3(0.7, 0.4, 1.2));  // columns: the images of u, v, w
+  NurbsModel nm;
+  nm.name = "parallelepiped";
+  nm.source = "kernel_test";
+  nm.patches.push_back(gen::patchFromMap({2, 2, 2}, {1, 1, 1}, [&](double u, double v, double w) {
+    return c + A * glm::dvec3(u, v, w);
+  }));
   validateModel(nm);
   const Model m = preprocess(std::move(nm));
+  ASSERT_EQ(m.cells.count(), 1u);
   const CellView<double> v = m.cells.view(0);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(0.05, 0.95);
@@ -89,27 +140,56 @@ TEST(FaceHits, PlanarFacesMatchTheAnalyticIntersection) {
   int hits = 0;
   for (FaceMethod method : {FaceMethod::RootIso, FaceMethod::Heuristic}) {
     opt.faces = method;
-    for (int k = 0; k < 200; ++k) {
-      // A target point on face w = 1 (z = 1) and a ray towards it from above.
+    for (int k = 0; k < 240; ++k) {
+      const int f = k % kFacesPerCell;
+      const int d = faceDirection(f), a = faceAxisS(f), b = faceAxisT(f);
       const glm::dvec2 st(U(rng), U(rng));
-      const glm::dvec3 target(3.0 * st.x, 2.0 * st.y, 1.0);
-      const glm::dvec3 eye = target + glm::dvec3(U(rng) - 0.5, U(rng) - 0.5, 1.0) * 4.0;
-      const glm::dvec3 dir = glm::normalize(target - eye);
-      const Ray<double> ray = makeRay(eye, dir, 1e-3, 1e-6);
-      const double t = glm::length(target - eye);
-      RayCounters n;
-      NoTrace trace;
-      FaceHits<double> h;
-      // Hull interval: the face is planar, so entry and exit are the same point.
-      findFaceHits(v, 5, ray, t - 1e-9, t + 1e-9, st + 0.01, st - 0.01, opt, n, trace, 0, h);
-      ASSERT_EQ(h.count, 1);
-      EXPECT_NEAR(h.hit[0].t, t, 1e-10);
-      EXPECT_NEAR(h.hit[0].st.x, st.x, 1e-10);
-      EXPECT_NEAR(h.hit[0].st.y, st.y, 1e-10);
+      const glm::dvec3 target = c + A * faceToCell(f, st);
+      // Outward normal of the face, and a ray from outside at up to about 60 degrees
+      // from it.
+      glm::dvec3 normal = glm::normalize(glm::cross(A[a], A[b]));
+      if (glm::dot(normal, A[d]) * (faceSide(f) == 1 ? 1.0 : -1.0) < 0) normal = -normal;
+      const glm::dvec3 side =
+          glm::normalize(A[a] * (U(rng) - 0.5) + A[b] * (U(rng) - 0.5)) * (1.6 * U(rng));
+      const glm::dvec3 eye = target + (normal + side) * 5.0;
+      const Ray<double> ray = makeRay(eye, glm::normalize(target - eye), kPixelPerT, 1e-6);
+      // Analytic hit: eye + t dir = c + A(face point) with (t, s, t') unknown.
+      const glm::dvec3 base = c + A[d] * double(faceSide(f));
+      const glm::dvec3 x = glm::inverse(glm::dmat3(ray.d, -A[a], -A[b])) * (base - ray.o);
+      // The solve gives back the target's parameters (to rounding, about 1e-15): the
+      // system is the one the target came from.
+      ASSERT_NEAR(x.y, st.x, 1e-12);
+      ASSERT_NEAR(x.z, st.y, 1e-12);
+      const double t = x.x;
+      double t0 = 0, t1 = 0;
+      ASSERT_NO_FATAL_FAILURE(faceBoxInterval(v, f, ray, t0, t1));
+      ASSERT_TRUE(t >= t0 && t <= t1);
+      // Guesses far from the answer: the opposite corner region of the face.
+      const glm::dvec2 gIn = glm::dvec2(1.0) - st, gOut = glm::dvec2(1.0 - st.x, st.y * 0.2);
+      const FaceQuery q = queryFace(v, f, ray, t0, t1, gIn, gOut, opt);
+      SCOPED_TRACE(::testing::Message()
+                   << "method " << int(method) << " ray " << k << " face " << f);
+      ASSERT_EQ(q.hits.count, 1);
+      EXPECT_NEAR(q.hits.hit[0].t, t, kDepthTol * t);
+      EXPECT_NEAR(q.hits.hit[0].st.x, st.x, kParamTol);
+      EXPECT_NEAR(q.hits.hit[0].st.y, st.y, kParamTol);
+      EXPECT_EQ(q.n.faceRoots, 1u);
+      if (method == FaceMethod::RootIso) {
+        // Root isolation ran: samples along the interval (at least its entry and one
+        // more), each an inversion; from the entry guess (the wrong corner) inversion
+        // needs Newton steps.
+        EXPECT_GE(q.n.samples, 2u);
+        EXPECT_GT(q.n.newtonIterations, 0u);
+      } else {
+        // The heuristic does not sample: two Newton starts, each at least one step
+        // away from its guess.
+        EXPECT_EQ(q.n.samples, 0u);
+        EXPECT_GE(q.n.newtonIterations, 2u);
+      }
       ++hits;
     }
   }
-  EXPECT_EQ(hits, 400);
+  EXPECT_EQ(hits, 480);
 }
 
 // Isosurface search: adaptive sampling (eq. 7-13) and fine equidistant sampling find
