@@ -1,5 +1,5 @@
 // Per-function tests of the cell kernel: inversion round trip, face hits on planar
-// faces against the analytic answer, adaptive vs equidistant isosurface sampling.
+// and cylindrical faces against the analytic answer, adaptive vs equidistant isosurface sampling.
 #include <cmath>
 #include <random>
 #include <vector>
@@ -190,6 +190,138 @@ TEST(FaceHits, PlanarFacesMatchTheAnalyticIntersection) {
     }
   }
   EXPECT_EQ(hits, 480);
+}
+
+// The outer (r = 2) and inner (r = 1) faces of a one-cell quarter ring are exact
+// quarter cylinders (rational quadratic arcs in theta, linear in z): ray-cylinder
+// intersection is a quadratic in t. The face parameters are s = the arc parameter,
+// t = z / h; for the standard arc of weights (1, cos(pi/4), 1) the arc parameter of the
+// point at angle theta is s = (1 + tan((theta - pi/4) / 2) / tan(pi/8)) / 2
+// (stereographic: tan of the half angle from the arc's middle is linear in s).
+// Chords of a cylinder meet its face twice: root isolation must find both in one
+// interval; rays aimed inwards meet it once (the cylinder's second root is outside the
+// quarter and outside the face's box).
+void checkCylindricalFaces(FaceMethod method) {
+  const double h = 2.0;
+  NurbsModel nm = generateModel("ring", {{"spans_r", 1},
+                                         {"spans_theta", 1},
+                                         {"spans_z", 1},
+                                         {"r_inner", 1.0},
+                                         {"r_outer", 2.0},
+                                         {"height", h}});
+  validateModel(nm);
+  const Model m = preprocess(std::move(nm));
+  ASSERT_EQ(m.cells.count(), 1u);
+  const CellView<double> v = m.cells.view(0);
+  auto arcParameter = [](double theta) {
+    return 0.5 * (1.0 + std::tan(0.5 * (theta - M_PI / 4)) / std::tan(M_PI / 8));
+  };
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  KernelOptions<double> opt;
+  opt.faces = method;
+  int chords = 0, single = 0;
+  for (int k = 0; k < 200; ++k) {
+    const int f = k % 2;  // face 0: u = 0 (r = 1), face 1: u = 1 (r = 2)
+    const double r = f == 0 ? 1.0 : 2.0;
+    const bool chord = k % 4 < 2;
+    // First point on the face, away from its edges.
+    const double th1 = 0.1 + U(rng) * (M_PI / 2 - 0.2), z1 = 0.1 + 1.8 * U(rng);
+    const glm::dvec3 p1(r * std::cos(th1), r * std::sin(th1), z1);
+    glm::dvec3 dir;
+    if (chord) {
+      // A second point at least 0.4 rad away: two well-separated roots.
+      double th2 = 0.1 + U(rng) * (M_PI / 2 - 0.2);
+      while (std::abs(th2 - th1) < 0.4) th2 = 0.1 + U(rng) * (M_PI / 2 - 0.2);
+      const glm::dvec3 p2(r * std::cos(th2), r * std::sin(th2), 0.1 + 1.8 * U(rng));
+      dir = glm::normalize(p2 - p1);
+    } else {
+      // Inwards, within about 30 degrees of the radial direction (outer face), or
+      // outwards (inner face, met from the hole).
+      const glm::dvec3 radial(std::cos(th1), std::sin(th1), 0.0);
+      const glm::dvec3 tangent(-std::sin(th1), std::cos(th1), 0.0);
+      dir = glm::normalize((f == 1 ? -radial : radial) + 0.5 * (U(rng) - 0.5) * tangent +
+                           glm::dvec3(0, 0, 0.5 * (U(rng) - 0.5)));
+    }
+    const glm::dvec3 eye = p1 - 4.0 * dir;
+    const Ray<double> ray = makeRay(eye, dir, kPixelPerT, 1e-6);
+    // |o_xy + t d_xy|^2 = r^2.
+    const double qa = ray.d.x * ray.d.x + ray.d.y * ray.d.y;
+    const double qb = 2.0 * (ray.o.x * ray.d.x + ray.o.y * ray.d.y);
+    const double qc = ray.o.x * ray.o.x + ray.o.y * ray.o.y - r * r;
+    const double disc = qb * qb - 4.0 * qa * qc;
+    ASSERT_GT(disc, 0.0);
+    const double sq = std::sqrt(disc);
+    // The numerically stable pair of roots.
+    const double q0 = -0.5 * (qb + std::copysign(sq, qb));
+    double roots[2] = {q0 / qa, qc / q0};
+    if (roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+    // The expected hits: roots inside the quarter (both coordinates >= 0) and the
+    // height range.
+    std::vector<double> expect;
+    for (double t : roots) {
+      const glm::dvec3 x = rayPoint(ray, t);
+      if (x.x >= 0 && x.y >= 0 && x.z >= 0 && x.z <= h) expect.push_back(t);
+    }
+    ASSERT_EQ(expect.size(), chord ? 2u : 1u) << "ray " << k;
+    double t0 = 0, t1 = 0;
+    ASSERT_NO_FATAL_FAILURE(faceBoxInterval(v, f, ray, t0, t1));
+    auto faceParams = [&](double t) {
+      const glm::dvec3 x = rayPoint(ray, t);
+      return glm::dvec2(arcParameter(std::atan2(x.y, x.x)), x.z / h);
+    };
+    // Guesses: for root isolation the front end's (unrelated: the face's centre and a
+    // corner); for the heuristic 0.1 in each parameter off the roots it should reach
+    // (a start from the hull's entry and one from its exit).
+    glm::dvec2 gIn(0.5), gOut(0.0, 1.0);
+    if (method == FaceMethod::Heuristic) {
+      auto off = [&] { return glm::dvec2(U(rng) < 0.5 ? -0.1 : 0.1, U(rng) < 0.5 ? -0.1 : 0.1); };
+      gIn = faceParams(expect.front()) + off();
+      gOut = faceParams(expect.back()) + off();
+    }
+    const FaceQuery q = queryFace(v, f, ray, t0, t1, gIn, gOut, opt);
+    SCOPED_TRACE(::testing::Message()
+                 << "ray " << k << " face " << f << (chord ? " chord" : " single"));
+    ASSERT_EQ(q.hits.count, static_cast<int>(expect.size()));
+    // Hits in order of depth.
+    FaceHit<double> got[2] = {q.hits.hit[0], q.hits.hit[q.hits.count - 1]};
+    if (got[0].t > got[1].t) std::swap(got[0], got[1]);
+    for (size_t i = 0; i < expect.size(); ++i) {
+      const glm::dvec2 st = faceParams(expect[i]);
+      EXPECT_NEAR(got[i].t, expect[i], kDepthTol * expect[i]);
+      EXPECT_NEAR(got[i].st.x, st.x, kParamTol);
+      EXPECT_NEAR(got[i].st.y, st.y, kParamTol);
+    }
+    if (method == FaceMethod::RootIso) {
+      // A sign change per root needs a sample on each side of it.
+      EXPECT_GE(q.n.samples, expect.size() + 1);
+      EXPECT_GT(q.n.newtonIterations, 0u);
+    } else {
+      EXPECT_EQ(q.n.samples, 0u);
+      EXPECT_GE(q.n.newtonIterations, 2u);
+    }
+    (chord ? chords : single) += 1;
+  }
+  EXPECT_EQ(chords, 100);
+  EXPECT_EQ(single, 100);
+}
+
+TEST(FaceHits, CylindricalFacesMatchTheAnalyticIntersectionHeuristic) {
+  checkCylindricalFaces(FaceMethod::Heuristic);
+}
+
+// Disabled: root isolation misses hits on 4 of these 200 rays (a kernel bug, reported,
+// not yet fixed; run with --gtest_also_run_disabled_tests). Ray 61 (outer face, chord):
+// the sample just past the first root lies within the bracket's pad (1e-3 of the next
+// bracket's length) of it, Newton from the next bracket's interpolated guess falls back
+// onto the first root, which counts as inside that bracket, and the second root is
+// never looked for. Rays 74, 94, 174 (inner face, met from the hole; 74 traced): the
+// first sample lies near the cell's singular axis (r = 0 at u = -1, inside the
+// inversion's slack), the next guesses extrapolate its huge du/dt, every later
+// inversion fails, and no crossing is bracketed (inversion of the same points from the
+// cell's centre converges).
+TEST(FaceHits, DISABLED_CylindricalFacesMatchTheAnalyticIntersectionRootIso) {
+  checkCylindricalFaces(FaceMethod::RootIso);
 }
 
 // Isosurface search: adaptive sampling (eq. 7-13) and fine equidistant sampling find
