@@ -5,6 +5,7 @@
 #include <fstream>
 #include <thread>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "model/io/model_io.h"
@@ -29,13 +30,18 @@ CliResult run(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s};
 }
 
+std::string text(const glm::dvec3& v) {
+  return fmt::format("({}, {}, {})", v.x, v.y, v.z);
+}
+
 // The camera a render wrote (read back from its EXR) is `expected` at size w x h. Exact:
 // the CLI copies the scene's doubles, and EXR keeps them as doubles.
 void expectSameCamera(const Camera& got, const Camera& expected, int w, int h) {
-  EXPECT_EQ(got.eye, expected.eye);
-  EXPECT_EQ(got.target, expected.target);
-  EXPECT_EQ(got.up, expected.up);
-  EXPECT_EQ(got.fovYDeg, expected.fovYDeg);
+  EXPECT_EQ(got.eye, expected.eye) << "eye " << text(got.eye) << ", scene " << text(expected.eye);
+  EXPECT_EQ(got.target, expected.target)
+      << "target " << text(got.target) << ", scene " << text(expected.target);
+  EXPECT_EQ(got.up, expected.up) << "up " << text(got.up) << ", scene " << text(expected.up);
+  EXPECT_EQ(got.fovYDeg, expected.fovYDeg) << "fov";
   EXPECT_EQ(got.width, w);
   EXPECT_EQ(got.height, h);
 }
@@ -204,27 +210,30 @@ TEST(Cli, UnknownFrontEndListsTheValidOnes) {
   EXPECT_NE(v.out.find("no view 'nope' (views: default, side)"), std::string::npos) << v.out;
 }
 
-// Views come from the scene file: without --view the scene's default view, and an
-// unknown view's error lists the scene's views in file order (names read with the scene
-// reader, not copied here).
+// Views come from the scene file: an unknown view's error lists the scene's views (in
+// the scene reader's order), and without --view the render has the scene's default view (tricubic's
+// is not its first). Names and cameras are read with the scene reader, not copied here.
 TEST(Cli, ViewsAreTheSceneFilesViews) {
-  const std::string path = test::sourcePath("scenes/bridge.json");
-  const Scene scene = loadScene(path);
-  ASSERT_GE(scene.views.size(), 2u);
+  const std::string bridge = test::sourcePath("scenes/bridge.json");
+  const Scene b = loadScene(bridge);
+  ASSERT_GE(b.views.size(), 3u);
   std::string names;
-  for (const auto& [name, camera] : scene.views) names += (names.empty() ? "" : ", ") + name;
-  const CliResult v = run("render -q " + path + " --view nope -o " + test::tempPath("x.exr"));
+  for (const auto& [name, camera] : b.views) names += (names.empty() ? "" : ", ") + name;
+  const CliResult v = run("render -q " + bridge + " --view nope -o " + test::tempPath("x.exr"));
   EXPECT_EQ(v.code, 2);
   EXPECT_NE(v.out.find("no view 'nope' (views: " + names + ")"), std::string::npos) << v.out;
+  const std::string tricubic = test::sourcePath("scenes/tricubic.json");
+  const Scene t = loadScene(tricubic);
+  ASSERT_NE(t.defaultView, t.views.front().first);
+  const Camera* def = t.view(t.defaultView);
+  ASSERT_TRUE(def);
   const std::string exr = test::tempPath("cli_default_view.exr");
-  const CliResult r = run("render -q " + path + " --size 8x6 -o " + exr);
+  const CliResult r = run("render -q " + tricubic + " --size 8x6 -o " + exr);
   ASSERT_EQ(r.code, 0) << r.out;
   const ExrImage img = readExr(exr);
   ASSERT_TRUE(img.camera.has_value());
-  const Camera* def = scene.view(scene.defaultView);
-  ASSERT_TRUE(def);
   expectSameCamera(*img.camera, *def, 8, 6);
-  EXPECT_EQ(img.info.at("view"), scene.defaultView);
+  EXPECT_EQ(img.info.at("view"), t.defaultView);
 }
 
 // igacast bench: the numbers in results.json are those of single renders made by hand
