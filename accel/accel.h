@@ -2,7 +2,8 @@
 // model and the current isovalue(s) and hands every ray's candidate intervals,
 // front to back, to the one shared kernel. How it finds them is its own business:
 // lists (rasterized hulls, multi-pass), grid and octree (single-pass traversal),
-// embree (a BVH over the hulls). Selected by name through makeFrontEnd.
+// embree (a BVH over the hulls), brute (every hull triangle against every ray, the
+// reference). Selected by name through makeFrontEnd.
 #pragma once
 
 #include <functional>
@@ -11,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "kernel/camera.h"
 #include "kernel/scene.h"
 #include "model/model.h"
-#include "kernel/camera.h"
 
 namespace igacast {
 
@@ -90,8 +91,12 @@ class FrontEnd {
                       FrontEndReport& report) = 0;
 };
 
+// All three read the one registry of front ends (accel/registry.h), in its order; the
+// first is the default.
 std::vector<std::string> frontEndNames();
 // Throws std::invalid_argument listing the valid names for an unknown one.
 std::unique_ptr<FrontEnd> makeFrontEnd(const std::string& name);
+// The help text of --accel: "front end: lists (default) | grid | ...".
+std::string frontEndHelp();
 
 }  // namespace igacast

@@ -21,7 +21,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-FRONT_ENDS = ["grid", "octree", "lists-rootiso", "lists-heuristic", "embree"]
+# Front ends are whatever the results name (each job's `front_end`, its configurations'
+# labels): the registry lives in C++ (accel/registry.h), so nothing here lists them.
+# Ratios are against the paper's method; known front ends keep their colours across
+# plots, any other gets the fallback colour.
+BASELINE_FRONT_END = "lists"
+FRONT_END_COLOURS = {"grid": "C0", "octree": "C1", "lists": "C2", "embree": "C3", "brute": "C4"}
+FALLBACK_COLOUR = "0.55"
 
 
 def load(path):
@@ -86,6 +92,31 @@ class Report:
             return max(e["depth_p99_px_f64"], e["iso_p99_px_f64"])
         return max(e["depth_p99_px"], e["iso_p99_px"])
 
+    @staticmethod
+    def labels(rs):
+        """Configuration labels in the order the results first name them."""
+        out = []
+        for r in rs:
+            if r["label"] not in out:
+                out.append(r["label"])
+        return out
+
+    @staticmethod
+    def front_end_of(rs, label):
+        for r in rs:
+            if r["label"] == label:
+                return r["stats"].get("front_end", label)
+        return label
+
+    def baseline(self, rs):
+        """The label ratios are taken against: the first configuration of the paper's
+        front end, else the first configuration."""
+        labels = self.labels(rs)
+        for f in labels:
+            if self.front_end_of(rs, f) == BASELINE_FRONT_END:
+                return f
+        return labels[0] if labels else None
+
     # ---- sections ---------------------------------------------------------------
     def header(self):
         d = self.doc
@@ -115,12 +146,18 @@ class Report:
             if self.view_key(r) not in views:
                 views.append(self.view_key(r))
         by = {(self.view_key(r), r["label"]): r for r in rs}
-        labels = [f for f in FRONT_ENDS if any((v, f) in by for v in views)]
+        labels = self.labels(rs)
+        base = self.baseline(rs)
         fig, ax = plt.subplots(figsize=(max(6, 1.6 * len(views)), 4))
         w = 0.8 / max(1, len(labels))
+        seen = set()
         for i, f in enumerate(labels):
+            fe = self.front_end_of(rs, f)
             ys = [by[(v, f)]["timings_ms"]["total"] if (v, f) in by else 0 for v in views]
-            ax.bar(np.arange(len(views)) + (i - (len(labels) - 1) / 2) * w, ys, w, label=f)
+            ax.bar(np.arange(len(views)) + (i - (len(labels) - 1) / 2) * w, ys, w, label=f,
+                   color=FRONT_END_COLOURS.get(fe, FALLBACK_COLOUR),
+                   hatch="//" if fe in seen else None, edgecolor="white")
+            seen.add(fe)
         ax.set_xticks(np.arange(len(views)))
         ax.set_xticklabels(views)
         ax.set_ylabel("frame time [ms] (median)")
@@ -129,19 +166,20 @@ class Report:
         ax.set_title("Frame time per view, {}".format(rs[0]["size"]))
         self.save(fig, "fig15_frontends.png", "frame time per view and front end")
         rows = []
+        others = [f for f in labels if f != base]
         for v in views:
-            base = by.get((v, "lists-rootiso"))
+            b = by.get((v, base))
             row = [v]
             for f in labels:
                 r = by.get((v, f))
                 row.append("{:.0f}".format(r["timings_ms"]["total"]) if r else "")
-            for f in ["grid", "octree", "embree"]:
+            for f in others:
                 r = by.get((v, f))
-                row.append("{:.2f}".format(r["timings_ms"]["total"] / base["timings_ms"]["total"])
-                           if r and base else "")
+                row.append("{:.2f}".format(r["timings_ms"]["total"] / b["timings_ms"]["total"])
+                           if r and b else "")
             rows.append(row)
         self.table(["view"] + ["{} ms".format(f) for f in labels] +
-                   ["grid / lists", "octree / lists", "embree / lists"], rows)
+                   ["{} / {}".format(f, base) for f in others], rows)
         rows = []
         for v in views:
             for f in labels:
@@ -160,7 +198,14 @@ class Report:
                     "wrong-kind px", "p99 depth err (px)"], rows)
 
     def passes(self):
-        rs = [r for r in self.group("frontends") if r["label"] in ("lists-rootiso", "embree")]
+        # The multi-pass front ends (a single-pass one reports everything as cast), and
+        # of each front end its first configuration.
+        rs, first = [], {}
+        for r in self.group("frontends"):
+            fe = r["stats"].get("front_end", r["label"])
+            t = r["timings_ms"]
+            if t.get("generate", 0) + t.get("sort", 0) > 0 and first.setdefault(fe, r["label"]) == r["label"]:
+                rs.append(r)
         if not rs:
             return
         self.h("Passes per view (Table 2 analogue)")

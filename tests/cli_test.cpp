@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "accel/accel.h"
 #include "model/io/model_io.h"
 #include "render/image_io.h"
 #include "test_util.h"
@@ -180,6 +181,8 @@ TEST(Cli, UnknownFrontEndListsTheValidOnes) {
                           " --accel nope -o " + test::tempPath("x.exr"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown front end 'nope' (valid: lists"), std::string::npos) << r.out;
+  for (const std::string& name : frontEndNames())  // every registered one
+    EXPECT_NE(r.out.find(name), std::string::npos) << name << " in " << r.out;
   const CliResult v = run("render -q " + test::sourcePath("scenes/ring.json") + " --view nope -o " +
                           test::tempPath("x.exr"));
   EXPECT_EQ(v.code, 2);

@@ -7,14 +7,15 @@
 
 #include <tbb/global_control.h>
 
+#include "accel/registry.h"
 #include "model/model.h"
+#include "render/camera.h"
 #include "render/compare.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
 #include "scene.h"
 #include "test_util.h"
 #include "truth/truth.h"
-#include "render/camera.h"
 
 namespace igacast {
 namespace {
@@ -103,9 +104,10 @@ TEST(Consistency, CullingAndSortMethodDoNotChangeTheImage) {
   }
   // The other front ends cull too (grid and octree at traversal): the same image.
   l.settings.frontEnd.sort = "insertion";
-  for (const char* fe : {"grid", "octree", "embree"}) {
-    SCOPED_TRACE(fe);
-    l.settings.accel = fe;
+  for (const FrontEndEntry& fe : frontEndRegistry()) {
+    if (fe.name == frontEndRegistry().front().name) continue;  // the default, above
+    SCOPED_TRACE(fe.name);
+    l.settings.accel = fe.name;
     l.settings.frontEnd.cull = true;
     const RenderOutput on = renderFrame(l.model, l.camera, l.settings);
     l.settings.frontEnd.cull = false;
