@@ -17,6 +17,7 @@ add_library(igacast_accel STATIC
   embree/embree_scene.cpp
   embree/embree_trace.cpp
   embree/embree.cpp
+  brute/brute.cpp
 )
 target_include_directories(igacast_accel PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(igacast_accel

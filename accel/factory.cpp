@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "accel/accel.h"
+#include "accel/brute/brute.h"
 #include "accel/embree/embree.h"
 #include "accel/grid/grid.h"
 #include "accel/lists/lists.h"
@@ -30,6 +31,9 @@ const std::vector<FrontEndEntry>& frontEndRegistry() {
       {"octree", &make<OctreeFrontEnd>, "the face parallelepipeds in an octree (single-pass)",
        "tileSize octreeDepth octreeLeaf cull hullGuesses", true, "parallelepipeds"},
       {"embree", &make<EmbreeFrontEnd>, "an Embree BVH over the lists' hulls (multi-pass)",
+       "tileSize cull sort", false, "hulls"},
+      {"brute", &make<BruteFrontEnd>,
+       "every hull triangle against every ray, no structure: the slow reference (multi-pass)",
        "tileSize cull sort", false, "hulls"},
   };
   return table;

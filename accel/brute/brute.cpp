@@ -1,0 +1,168 @@
+#include "accel/brute/brute.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include "accel/common/intervals.h"
+#include "accel/common/report.h"
+#include "kernel/camera.h"
+
+namespace igacast {
+
+namespace {
+
+struct Tile {
+  int row0, row1, col0, col1;
+  std::vector<Fragment> fragments;  // generate: every pixel's crossings, row-major
+  std::vector<uint32_t> begin;      // per pixel plus one, into fragments, then intervals
+  std::vector<Interval> intervals;  // sort: per pixel, in depth order
+};
+
+// Moeller-Trumbore: the crossing of o + t d (t >= tNear) with the triangle, as a
+// fragment appended to `out`. Edges and vertices count as inside (a ray through a
+// shared edge crosses both triangles; the pairing keeps the nearest entry and the
+// farthest exit, so a doubled crossing changes nothing).
+void crossTriangle(const BruteTriangle& tri, const glm::dvec3& o, const glm::dvec3& d, double tNear,
+                   std::vector<Fragment>& out) {
+  const glm::dvec3 p = glm::cross(d, tri.e2);
+  const double det = glm::dot(tri.e1, p);  // = -dot(n, d), n = e1 x e2 the outward normal
+  if (det == 0.0) return;                  // the ray lies in the triangle's plane
+  const double inv = 1.0 / det;
+  const glm::dvec3 s = o - tri.a;
+  const double u = glm::dot(s, p) * inv;
+  if (u < 0.0 || u > 1.0) return;
+  const glm::dvec3 q = glm::cross(s, tri.e1);
+  const double v = glm::dot(d, q) * inv;
+  if (v < 0.0 || u + v > 1.0) return;
+  const double t = glm::dot(tri.e2, q) * inv;
+  if (!(t >= tNear)) return;
+  const double w = 1.0 - u - v;
+  const glm::dvec2 st = w * tri.uv[0] + u * tri.uv[1] + v * tri.uv[2];
+  // Leaving the hull where the outward normal faces along the ray (embree's rule).
+  const bool back = !tri.flat && det < 0.0;
+  // Conservative float depth as the rasterizer's and embree's: entries rounded down,
+  // exits up.
+  float tf = static_cast<float>(t);
+  if (!back && static_cast<double>(tf) > t) tf = std::nextafter(tf, -INFINITY);
+  if (back && static_cast<double>(tf) < t) tf = std::nextafter(tf, INFINITY);
+  uint32_t flags = tri.surface;
+  if (tri.flat)
+    flags |= Fragment::kFlat;
+  else if (back)
+    flags |= Fragment::kBack;
+  out.push_back({tf, flags, static_cast<float>(st.x), static_cast<float>(st.y)});
+}
+
+}  // namespace
+
+void BruteFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // The same surfaces and hulls as lists and embree.
+  const std::vector<uint32_t> surfaces = renderedSurfaces(model, setup);
+  const double hullMs = ensureHulls(model, surfaces);
+  const HullSet& hs = model.hulls;
+  triangles_.clear();
+  for (uint32_t s : surfaces) {
+    const int32_t h = hs.of[s];
+    if (h < 0) continue;
+    const uint32_t v0 = hs.vertexBegin[h];
+    for (uint32_t k = hs.triangleBegin[h]; k < hs.triangleBegin[h + 1]; ++k) {
+      const auto& t = hs.triangles[k];
+      const glm::dvec3 &a = hs.position[v0 + t[0]], &b = hs.position[v0 + t[1]],
+                       &c = hs.position[v0 + t[2]];
+      triangles_.push_back({a,
+                            b - a,
+                            c - a,
+                            {hs.uv[v0 + t[0]], hs.uv[v0 + t[1]], hs.uv[v0 + t[2]]},
+                            s,
+                            hs.flat[h] != 0});
+    }
+  }
+  report.buildMs += msSince(t0);
+  reportSurfaces(surfaces.size(), model, report);
+  report.counters["hull_ms"] = hullMs;
+  report.counters["brute_triangles"] = static_cast<double>(triangles_.size());
+  report.memory["brute_triangles"] =
+      static_cast<double>(triangles_.capacity() * sizeof(BruteTriangle));
+}
+
+void BruteFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
+                           FrontEndReport& report) {
+  const Model& m = *setup.model;
+  const CameraFrame<double>& cam = setup.camera;
+  const PixelWindow& win = setup.window;
+  const SortMethod sort = sortMethod(setup.options.sort);
+  // The lists front end's near plane (camera depth zNear), as a depth along each ray.
+  const double zNear = hullNearPlane(m, cam);
+  const int ts = std::max(1, setup.options.tileSize);
+  std::vector<Tile> tiles;
+  for (int r = win.row0; r < win.row1; r += ts)
+    for (int c = win.col0; c < win.col1; c += ts)
+      tiles.push_back({r, std::min(win.row1, r + ts), c, std::min(win.col1, c + ts), {}, {}, {}});
+
+  // Generate: every pixel's ray against every triangle.
+  auto t0 = std::chrono::steady_clock::now();
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
+    Tile& t = tiles[k];
+    t.begin.assign(1, 0);
+    for (int r = t.row0; r < t.row1; ++r)
+      for (int c = t.col0; c < t.col1; ++c) {
+        const glm::dvec3 d = rayDirection(cam, r, c);
+        const double tNear = zNear / glm::dot(d, cam.f);
+        for (const BruteTriangle& tri : triangles_)
+          crossTriangle(tri, cam.eye, d, tNear, t.fragments);
+        t.begin.push_back(static_cast<uint32_t>(t.fragments.size()));
+      }
+  });
+  report.generateMs += msSince(t0);
+
+  // Sort: crossings to intervals in depth order (the lists' pairing).
+  t0 = std::chrono::steady_clock::now();
+  std::vector<double> tileMax(tiles.size(), 0.0);
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
+    Tile& t = tiles[k];
+    std::vector<Fragment> scratch;
+    std::vector<uint32_t> begin(1, 0);
+    for (size_t p = 0; p + 1 < t.begin.size(); ++p) {
+      scratch.assign(t.fragments.begin() + t.begin[p], t.fragments.begin() + t.begin[p + 1]);
+      tileMax[k] = std::max(tileMax[k], static_cast<double>(scratch.size()));
+      if (!scratch.empty())
+        fragmentsToIntervals(scratch, static_cast<float>(zNear), sort, t.intervals);
+      begin.push_back(static_cast<uint32_t>(t.intervals.size()));
+    }
+    t.begin = std::move(begin);
+  });
+  double fragments = 0, intervals = 0, maxPerPixel = 0, peakBytes = 0, pixels = 0;
+  for (size_t k = 0; k < tiles.size(); ++k) {
+    fragments += static_cast<double>(tiles[k].fragments.size());
+    intervals += static_cast<double>(tiles[k].intervals.size());
+    pixels += static_cast<double>(tiles[k].begin.size() - 1);
+    maxPerPixel = std::max(maxPerPixel, tileMax[k]);
+    peakBytes += static_cast<double>(tiles[k].fragments.capacity() * sizeof(Fragment) +
+                                     tiles[k].intervals.capacity() * sizeof(Interval));
+    std::vector<Fragment>().swap(tiles[k].fragments);
+  }
+  report.sortMs += msSince(t0);
+
+  // Cast: the kernel walks every pixel's intervals front to back.
+  t0 = std::chrono::steady_clock::now();
+  std::atomic<size_t> done{0};
+  tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
+    Tile& t = tiles[k];
+    castTile(*caster.walker(), t.row0, t.row1, t.col0, t.col1, t.begin, t.intervals);
+    std::vector<Interval>().swap(t.intervals);
+    if (setup.progress) setup.progress(double(++done) / double(tiles.size()));
+  });
+  report.castMs += msSince(t0);
+  report.counters["fragments"] = fragments;
+  report.counters["intervals"] = intervals;
+  report.counters["max_fragments_per_pixel"] = maxPerPixel;
+  report.counters["triangle_tests"] = pixels * static_cast<double>(triangles_.size());
+  report.memory["brute_fragments_and_intervals"] = peakBytes;
+}
+
+}  // namespace igacast
