@@ -22,23 +22,37 @@ struct Tile {
   std::vector<Interval> intervals;  // sort: per pixel, in depth order
 };
 
-// Moeller-Trumbore: the crossing of o + t d (t >= tNear) with the triangle, as a
-// fragment appended to `out`. Edges and vertices count as inside (a ray through a
-// shared edge crosses both triangles; the pairing keeps the nearest entry and the
-// farthest exit, so a doubled crossing changes nothing).
-void crossTriangle(const BruteTriangle& tri, const glm::dvec3& o, const glm::dvec3& d, double tNear,
+// Moeller-Trumbore with the ray origin every ray of the frame shares (the eye) hoisted
+// out: with s = o - a, q = s x e1, the test's p = d x e2 gives
+//   det = e1 . (d x e2) = d . (e2 x e1),  u = s . (d x e2) / det = d . (e2 x s) / det,
+//   v = d . q / det,  t = e2 . q / det,
+// so per triangle three vectors and t's numerator, per ray three dot products.
+struct Hoisted {
+  glm::dvec3 detN;  // e2 x e1
+  glm::dvec3 uN;    // e2 x s
+  glm::dvec3 q;     // s x e1
+  double tN;        // e2 . q
+};
+
+Hoisted hoist(const BruteTriangle& tri, const glm::dvec3& o) {
+  const glm::dvec3 s = o - tri.a, q = glm::cross(s, tri.e1);
+  return {glm::cross(tri.e2, tri.e1), glm::cross(tri.e2, s), q, glm::dot(tri.e2, q)};
+}
+
+// The crossing of o + t d (t >= tNear) with the triangle, as a fragment appended to
+// `out`. Edges and vertices count as inside (a ray through a shared edge crosses both
+// triangles; the pairing keeps the nearest entry and the farthest exit, so a doubled
+// crossing changes nothing).
+void crossTriangle(const BruteTriangle& tri, const Hoisted& h, const glm::dvec3& d, double tNear,
                    std::vector<Fragment>& out) {
-  const glm::dvec3 p = glm::cross(d, tri.e2);
-  const double det = glm::dot(tri.e1, p);  // = -dot(n, d), n = e1 x e2 the outward normal
-  if (det == 0.0) return;                  // the ray lies in the triangle's plane
+  const double det = glm::dot(d, h.detN);  // = -(n . d), n = e1 x e2 the outward normal
+  if (det == 0.0) return;                  // the ray is parallel to the triangle's plane
   const double inv = 1.0 / det;
-  const glm::dvec3 s = o - tri.a;
-  const double u = glm::dot(s, p) * inv;
+  const double u = glm::dot(d, h.uN) * inv;
   if (u < 0.0 || u > 1.0) return;
-  const glm::dvec3 q = glm::cross(s, tri.e1);
-  const double v = glm::dot(d, q) * inv;
+  const double v = glm::dot(d, h.q) * inv;
   if (v < 0.0 || u + v > 1.0) return;
-  const double t = glm::dot(tri.e2, q) * inv;
+  const double t = h.tN * inv;
   if (!(t >= tNear)) return;
   const double w = 1.0 - u - v;
   const glm::dvec2 st = w * tri.uv[0] + u * tri.uv[1] + v * tri.uv[2];
@@ -104,19 +118,31 @@ void BruteFrontEnd::render(const FrameSetup& setup, const PixelCaster& caster,
     for (int c = win.col0; c < win.col1; c += ts)
       tiles.push_back({r, std::min(win.row1, r + ts), c, std::min(win.col1, c + ts), {}, {}, {}});
 
-  // Generate: every pixel's ray against every triangle.
+  // Generate: every pixel's ray against every triangle. Triangle by triangle over a
+  // tile's rays (the tile's rays stay in cache, each triangle is read once per tile);
+  // a pixel's crossings come in triangle order either way.
   auto t0 = std::chrono::steady_clock::now();
+  std::vector<Hoisted> hoisted(triangles_.size());
+  tbb::parallel_for(size_t(0), triangles_.size(),
+                    [&](size_t i) { hoisted[i] = hoist(triangles_[i], cam.eye); });
   tbb::parallel_for(size_t(0), tiles.size(), [&](size_t k) {
     Tile& t = tiles[k];
-    t.begin.assign(1, 0);
+    std::vector<glm::dvec3> dir;
+    std::vector<double> tNear;
     for (int r = t.row0; r < t.row1; ++r)
       for (int c = t.col0; c < t.col1; ++c) {
-        const glm::dvec3 d = rayDirection(cam, r, c);
-        const double tNear = zNear / glm::dot(d, cam.f);
-        for (const BruteTriangle& tri : triangles_)
-          crossTriangle(tri, cam.eye, d, tNear, t.fragments);
-        t.begin.push_back(static_cast<uint32_t>(t.fragments.size()));
+        dir.push_back(rayDirection(cam, r, c));
+        tNear.push_back(zNear / glm::dot(dir.back(), cam.f));
       }
+    std::vector<std::vector<Fragment>> perPixel(dir.size());
+    for (size_t i = 0; i < triangles_.size(); ++i)
+      for (size_t p = 0; p < dir.size(); ++p)
+        crossTriangle(triangles_[i], hoisted[i], dir[p], tNear[p], perPixel[p]);
+    t.begin.assign(1, 0);
+    for (const auto& f : perPixel) {
+      t.fragments.insert(t.fragments.end(), f.begin(), f.end());
+      t.begin.push_back(static_cast<uint32_t>(t.fragments.size()));
+    }
   });
   report.generateMs += msSince(t0);
 
