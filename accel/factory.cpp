@@ -34,7 +34,7 @@ const std::vector<FrontEndEntry>& frontEndRegistry() {
        "tileSize cull sort", false, "hulls"},
       {"brute", &make<BruteFrontEnd>,
        "every hull triangle against every ray, no structure: the slow reference (multi-pass)",
-       "tileSize cull sort", false, "hulls"},
+       "tileSize cull sort", false, "hulls", true},
   };
   return table;
 }

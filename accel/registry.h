@@ -20,6 +20,9 @@ struct FrontEndEntry {
   // What it intersects the rays with: "hulls" (the faces' convex hulls, whose crossings
   // give the same intervals whoever finds them) or "parallelepipeds".
   const char* proxies;
+  // The slow, obviously right reference the others are checked against (cost pixels x
+  // triangles): tests run it on small images, the bench on small sizes only.
+  bool reference = false;
 };
 
 // Every front end, the default first.

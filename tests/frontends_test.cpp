@@ -1,7 +1,10 @@
-// The four front ends (issue "Three more front ends on the same kernel"): the same
-// image from lists, grid, octree and embree on every scene's views and the shared
-// data models, with both face methods; grid and octree traversals that report
-// exactly the parallelepipeds a ray crosses, in an order the kernel may rely on.
+// The front ends (issues "Three more front ends on the same kernel", "One path from
+// options to pixels"): the same image from every registered front end on every
+// scene's views and the shared data models, with both face methods, in double and in
+// float; each against the brute-force truth on light views; grid and octree
+// traversals that report exactly the parallelepipeds a ray crosses, in an order the
+// kernel may rely on.
+#include <chrono>
 #include <random>
 #include <set>
 
@@ -11,14 +14,52 @@
 #include "accel/common/single_pass.h"
 #include "accel/grid/grid_traverse.h"
 #include "accel/octree/octree_traverse.h"
+#include "accel/registry.h"
 #include "model/model.h"
 #include "render/compare.h"
 #include "render/renderer.h"
 #include "scene.h"
 #include "test_util.h"
+#include "truth/truth.h"
 
 namespace igacast {
 namespace {
+
+// --- The registry ----------------------------------------------------------------
+
+TEST(Registry, EveryEntryMakesItsFrontEndAndIsNamedInHelpAndErrors) {
+  const auto& reg = frontEndRegistry();
+  ASSERT_GE(reg.size(), 5u);
+  EXPECT_EQ(frontEndNames().size(), reg.size());
+  const std::string help = frontEndHelp();
+  EXPECT_EQ(help.rfind(std::string("front end: ") + reg.front().name + " (default)", 0), 0u)
+      << help;
+  std::string error;
+  try {
+    makeFrontEnd("nope");
+  } catch (const std::invalid_argument& e) {
+    error = e.what();
+  }
+  std::set<std::string> names;
+  for (size_t i = 0; i < reg.size(); ++i) {
+    const FrontEndEntry& e = reg[i];
+    SCOPED_TRACE(e.name);
+    EXPECT_TRUE(names.insert(e.name).second) << "registered twice";
+    EXPECT_EQ(frontEndNames()[i], e.name);
+    EXPECT_STREQ(makeFrontEnd(e.name)->name(), e.name);
+    EXPECT_EQ(findFrontEnd(e.name), &e);
+    EXPECT_NE(help.find(std::string(i ? "| " : ": ") + e.name), std::string::npos) << help;
+    EXPECT_NE(error.find(e.name), std::string::npos) << error;
+    EXPECT_NE(frontEndDescriptions().find(e.reads), std::string::npos);
+    EXPECT_TRUE(std::string(e.proxies) == "hulls" || std::string(e.proxies) == "parallelepipeds");
+    if (e.reference) {  // the agreement test relies on it: no face method, run once per view
+      EXPECT_EQ(std::string(e.reads).find("hullGuesses"), std::string::npos);
+    }
+  }
+  EXPECT_EQ(findFrontEnd("nope"), nullptr);
+}
+
+// --- Agreement ---------------------------------------------------------------------
 
 struct Case {
   std::string scene;
@@ -62,30 +103,62 @@ std::vector<Case> allCases() {
 
 class FrontEndAgreement : public ::testing::TestWithParam<Case> {};
 
-// Tolerances (the issue's): the kind of every pixel equal except at most 0.01% of the
-// pixels, all of them at silhouettes (within one pixel of a change of kind); where
-// both hit, Z (and Ziso where both have one) within 1e-9 x the model size, compared
-// in the kernel's double precision (float32 EXR depths could not show it).
-TEST_P(FrontEndAgreement, FourFrontEndsGiveTheSameImage) {
+// The reference the others are compared with: the registry's default (lists, the
+// paper's method).
+const FrontEndEntry& referenceFrontEnd() {
+  return frontEndRegistry().front();
+}
+
+constexpr int kAgreementSize = 96;
+
+// Tolerances (the issue's): the kind of every pixel equal, except at silhouettes
+// (within one pixel of a change of kind) where a ray grazing a hull edge is a tie that
+// front ends may break differently: at most 0.01% of the pixels there, which at 96x96
+// (9216 pixels) allows none, so in effect every pixel's kind is equal. Where both hit,
+// Z (and Ziso where both have one) within 1e-9 x the model size, compared in the
+// kernel's double precision (float32 EXR depths could not show it).
+// Front ends on the reference's proxies (the hulls: lists, embree, brute) find the same
+// hull crossings, so they must hand the kernel the same intervals: their counts of
+// intervals generated within 0.1% of the reference's (ties at hull edges seen edge-on).
+// The intervals the kernel walks are not compared: they differ with the face-parameter
+// guesses (barycentric in embree and brute, interpolated by the rasterizer in lists),
+// which can move where a walk ends without changing a pixel. Grid and octree intersect
+// parallelepipeds, whose intervals are other ones (and single-pass: found only as far
+// as the walk goes), so only their image is compared. (rays, the window's area, used to
+// be compared here: no front end can change it.) The slow reference (brute) is
+// compared on every view, with the rootiso face method.
+TEST_P(FrontEndAgreement, EveryFrontEndGivesTheSameImage) {
   const Case& c = GetParam();
   const Scene s = loadScene(test::sourcePath(c.scene));
   Model m = preprocess(loadSceneModel(s));
   Camera cam = *s.view(c.view);
-  cam.width = cam.height = 128;
+  cam.width = cam.height = kAgreementSize;
   RenderSettings settings = sceneRenderSettings(s, m);
   settings.kernel.faces = c.faces;
-  settings.accel = "lists";
+  const FrontEndEntry& refFe = referenceFrontEnd();
+  settings.accel = refFe.name;
   const RenderOutput ref = renderFrame(m, cam, settings);
   const ExrImage refImage = toImage(ref.fb);
   const double tol = 1e-9 * m.size;
+  const int w = cam.width;
   size_t hits = 0;
-  for (const std::string fe : {"grid", "octree", "embree"}) {
-    SCOPED_TRACE(fe);
-    settings.accel = fe;
+  for (const FrontEndEntry& fe : frontEndRegistry()) {
+    if (&fe == &refFe) continue;
+    // The slow reference reads no face method (no hullGuesses): its intervals in a
+    // heuristic case are those of the rootiso case of the same view, checked there.
+    if (fe.reference && c.faces == FaceMethod::Heuristic) continue;
+    SCOPED_TRACE(fe.name);
+    settings.accel = fe.name;
     const RenderOutput out = renderFrame(m, cam, settings);
     const DiffReport d = compareImages(toImage(out.fb), refImage, cam);
     EXPECT_EQ(d.kindMismatchInterior, 0u);
-    EXPECT_LE(double(d.kindMismatchSilhouette), 1e-4 * d.pixels);
+    const size_t silhouetteAllowed = static_cast<size_t>(1e-4 * double(d.pixels));
+    EXPECT_LE(d.kindMismatchSilhouette, silhouetteAllowed);
+    if (d.kindMismatch > silhouetteAllowed)
+      for (const auto& p : d.mismatches)
+        ADD_FAILURE_AT(__FILE__, __LINE__)
+            << "kind " << p.kindA << " vs " << p.kindB << " at col " << p.col << " row " << p.row
+            << (p.silhouette ? " (silhouette)" : " (interior)");
     double worst = 0, worstIso = 0;
     size_t at = 0, atIso = 0;
     hits = 0;
@@ -99,14 +172,15 @@ TEST_P(FrontEndAgreement, FourFrontEndsGiveTheSameImage) {
         if (ei > worstIso) worstIso = ei, atIso = i;
       }
     }
-    EXPECT_LE(worst, tol) << "Z at col " << at % 128 << " row " << at / 128;
-    EXPECT_LE(worstIso, tol) << "Ziso at col " << atIso % 128 << " row " << atIso / 128;
-    for (const auto& p : d.mismatches)
-      ADD_FAILURE_AT(__FILE__, __LINE__)
-          << "kind " << p.kindA << " vs " << p.kindB << " at col " << p.col << " row " << p.row;
+    EXPECT_LE(worst, tol) << "Z at col " << at % w << " row " << at / w;
+    EXPECT_LE(worstIso, tol) << "Ziso at col " << atIso % w << " row " << atIso / w;
     EXPECT_LE(double(d.isoOnlyA + d.isoOnlyB), 1e-4 * d.pixels)
         << "an isosurface in one image only";
-    EXPECT_EQ(out.rays, ref.rays);
+    if (std::string(fe.proxies) == refFe.proxies) {
+      const double gen = out.report.counters.at("intervals"),
+                   genRef = ref.report.counters.at("intervals");
+      EXPECT_NEAR(gen, genRef, 1e-3 * genRef) << "intervals generated";
+    }
   }
   EXPECT_GT(hits, 100u) << "the view shows too little of the model to test anything";
 }
@@ -120,6 +194,100 @@ INSTANTIATE_TEST_SUITE_P(Scenes, FrontEndAgreement, ::testing::ValuesIn(allCases
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;
                          });
+
+// --- Against the truth, and in float ----------------------------------------------
+
+TruthSettings truthFor(const RenderSettings& r, double stepPx) {  // as render_test's
+  TruthSettings t;
+  t.attribute = r.attribute;
+  for (int i = 0; i < r.kernel.isoCount; ++i) t.iso.push_back(r.kernel.iso[i]);
+  t.boundary = r.kernel.boundary;
+  t.boundaryOpacity = r.kernel.boundaryOpacity;
+  t.legendLo = r.kernel.legendLo;
+  t.legendHi = r.kernel.legendHi;
+  t.stepPx = stepPx;
+  return t;
+}
+
+// Light views (the truth takes under a second each at 64x64 on the 2-core machine)
+// with a boundary and an isosurface in sight.
+const std::pair<const char*, const char*> kLightViews[] = {
+    {"scenes/data/cube.json", ""},
+    {"scenes/data/beam.json", ""},
+    {"scenes/data/cylinder.json", ""},
+};
+
+// Every registered front end against the brute-force truth (src/truth, independent of
+// the kernel and of every front end), with render_test's tolerances: no kind mismatch
+// away from silhouettes, at most 0.1% of the pixels at them (kind or a depth error over
+// one footprint), Z and Ziso p99 <= 0.1 footprint, max <= 1 footprint away from
+// silhouettes. render_test checks lists on the hard views; this checks that no front
+// end loses a surface the truth sees.
+TEST(FrontEndVsTruth, EveryFrontEndMatchesTheTruthOnLightViews) {
+  for (const auto& [scene, view] : kLightViews) {
+    const Scene s = loadScene(test::sourcePath(scene));
+    Model m = preprocess(loadSceneModel(s));
+    Camera cam = *s.view(*view ? view : s.defaultView);
+    cam.width = cam.height = 64;
+    RenderSettings settings = sceneRenderSettings(s, m);
+    const TruthRenderer truth(m.nurbs, truthFor(settings, 0.2));
+    const ExrImage ref = toImage(truth.render(cam));
+    for (const FrontEndEntry& fe : frontEndRegistry()) {
+      SCOPED_TRACE(std::string(scene) + " " + view + " " + fe.name);
+      settings.accel = fe.name;
+      const RenderOutput out = renderFrame(m, cam, settings);
+      const DiffReport d = compareImages(toImage(out.fb), ref, cam);
+      const double budget = 0.001 * d.pixels;
+      EXPECT_EQ(d.nanPixels, 0u);
+      EXPECT_EQ(d.kindMismatchInterior, 0u);
+      EXPECT_LE(double(d.kindMismatchSilhouette + d.silhouetteDepthOutliers), budget);
+      EXPECT_LE(d.depthPx.p99, 0.1);
+      EXPECT_LE(d.isoPx.p99, 0.1);
+      EXPECT_LE(d.depthInteriorPx.max, 1.0);
+      EXPECT_LE(d.isoInteriorPx.max, 1.0);
+      EXPECT_LE(double(d.isoOnlyA + d.isoOnlyB), budget) << "isosurface hits in one image only";
+      EXPECT_GT(d.depth.count, 300u) << "the view shows too little of the model";
+      if (settings.kernel.isoCount > 0 && settings.kernel.boundary != BoundaryMode::Opaque) {
+        EXPECT_GT(d.iso.count, 20u) << "the isosurface is barely visible";
+      }
+    }
+  }
+}
+
+// Every registered front end with the float kernel against the reference front end's
+// double render. Float changes the kernel's arithmetic, not the intervals (the front
+// ends build them in double and store them in float either way), so the errors are the
+// float kernel's own, with consistency_test's float-vs-double tolerances: kind equal
+// but for at most 2 pixels, all at silhouettes (a float root a rounding away from a
+// face edge); depths (Z, Ziso) p99 <= 0.01 footprint, max <= 0.005 footprint away from
+// silhouettes (both kernels converge to within eps_px = 0.001 footprint of the same
+// root) and <= 0.25 footprint anywhere (grazing rays at silhouettes).
+TEST(FrontEndFloat, EveryFrontEndInFloatAgreesWithDouble) {
+  for (const auto& [scene, view] : kLightViews) {
+    const Scene s = loadScene(test::sourcePath(scene));
+    Model m = preprocess(loadSceneModel(s));
+    Camera cam = *s.view(*view ? view : s.defaultView);
+    cam.width = cam.height = 64;
+    RenderSettings settings = sceneRenderSettings(s, m);
+    settings.accel = referenceFrontEnd().name;
+    const ExrImage ref = toImage(renderFrame(m, cam, settings).fb);
+    settings.precision = Precision::Float;
+    for (const FrontEndEntry& fe : frontEndRegistry()) {
+      SCOPED_TRACE(std::string(scene) + " " + view + " " + fe.name);
+      settings.accel = fe.name;
+      const DiffReport d = compareImages(toImage(renderFrame(m, cam, settings).fb), ref, cam);
+      EXPECT_EQ(d.kindMismatchInterior, 0u);
+      EXPECT_LE(d.kindMismatch, 2u);
+      EXPECT_LE(d.depthPx.p99, 0.01);
+      EXPECT_LE(d.isoPx.p99, 0.01);
+      EXPECT_LE(d.depthInteriorPx.max, 0.005);
+      EXPECT_LE(d.isoInteriorPx.max, 0.005);
+      EXPECT_LE(d.depthPx.max, 0.25);
+      EXPECT_LE(d.isoPx.max, 0.25);
+      EXPECT_GT(d.depth.count, 300u);
+    }
+  }
+}
 
 // --- Traversal -------------------------------------------------------------------
 
@@ -234,8 +402,6 @@ TEST(Traversal, GridLeavesNoBoxOutOfAGridCellItOverlaps) {
   const double eps = 1e-9 * m.size;
   Grid g;
   buildGrid(m.boxes, m.lo - glm::dvec3(eps), m.hi + glm::dvec3(eps), 40, eps, g);
-  const Occupancy occ = gridOccupancy(g);
-  EXPECT_EQ(occ.mean * double(g.cellCount()), double(g.items.size()));
   for (uint32_t b = 0; b < m.boxes.size(); b += 7) {
     const Parallelepiped& p = m.boxes[b];
     for (int corner = 0; corner < 8; ++corner) {
@@ -254,6 +420,35 @@ TEST(Traversal, GridLeavesNoBoxOutOfAGridCellItOverlaps) {
           << "box " << b << " corner " << corner;
     }
   }
+}
+
+TEST(Traversal, GridOccupancyCountsEveryOverlapOfEveryGridCell) {
+  // The occupancy of a coarse grid against an independent count: every box tested
+  // against every grid cell (no bounds range, no prefix sums), by the overlap the grid
+  // is defined with.
+  const Scene s = loadScene(test::sourcePath("scenes/bridge.json"));
+  const Model m = preprocess(loadSceneModel(s));
+  const double eps = 1e-9 * m.size;
+  Grid g;
+  buildGrid(m.boxes, m.lo - glm::dvec3(eps), m.hi + glm::dvec3(eps), 10, eps, g);
+  const Occupancy occ = gridOccupancy(g);
+  uint64_t entries = 0, most = 0, empty = 0;
+  for (int z = 0; z < g.res.z; ++z)
+    for (int y = 0; y < g.res.y; ++y)
+      for (int x = 0; x < g.res.x; ++x) {
+        const glm::dvec3 lo = g.lo + glm::dvec3(x, y, z) * g.cell, hi = lo + g.cell;
+        uint64_t n = 0;
+        for (const Parallelepiped& b : m.boxes) n += parallelepipedOverlapsBox(b, lo, hi, eps);
+        entries += n;
+        most = std::max(most, n);
+        empty += n == 0;
+      }
+  ASSERT_GT(entries, m.boxes.size()) << "a coarse grid holds every box at least once";
+  EXPECT_EQ(occ.buckets, g.cellCount());
+  EXPECT_DOUBLE_EQ(occ.mean, double(entries) / double(g.cellCount()));
+  EXPECT_EQ(occ.max, most);
+  ASSERT_FALSE(occ.histogram.empty());
+  EXPECT_EQ(occ.histogram[0], empty);
 }
 
 }  // namespace
