@@ -9,6 +9,7 @@ add_library(igacast_accel STATIC
   common/occupancy.cpp
   common/box_proxies.cpp
   common/box_front_end.cpp
+  common/crossing_tiles.cpp
   lists/fragment_lists.cpp
   lists/raster.cpp
   lists/lists.cpp
@@ -19,6 +20,7 @@ add_library(igacast_accel STATIC
   embree/embree_scene.cpp
   embree/embree_trace.cpp
   embree/embree.cpp
+  brute/brute.cpp
 )
 target_include_directories(igacast_accel PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(igacast_accel

@@ -7,14 +7,15 @@
 
 #include <tbb/global_control.h>
 
+#include "accel/registry.h"
 #include "model/model.h"
+#include "render/camera.h"
 #include "render/compare.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
 #include "scene.h"
 #include "test_util.h"
 #include "truth/truth.h"
-#include "render/camera.h"
 
 namespace igacast {
 namespace {
@@ -56,9 +57,12 @@ TEST(Consistency, OneAndTwoThreadsGiveByteIdenticalExr) {
         {"scenes/turbine.json", "wake"},
         {"scenes/degenerate.json", ""}}) {
     Loaded l = load(scene, view, 128);
-    for (const std::string& fe : frontEndNames()) {
-      SCOPED_TRACE(scene + " " + fe);
-      l.settings.accel = fe;
+    for (const FrontEndEntry& fe : frontEndRegistry()) {
+      SCOPED_TRACE(scene + " " + fe.name);
+      // The slow reference (pixels x triangles) on a smaller image: the same passes over
+      // fewer tiles (two tiles of 32 still run on different threads).
+      l.camera.width = l.camera.height = fe.reference ? 64 : 128;
+      l.settings.accel = fe.name;
       const std::string one = renderToFile(l, "threads1.exr", 1);
       const std::string two = renderToFile(l, "threads2.exr", 2);
       ASSERT_GT(one.size(), 1000u);
@@ -103,9 +107,10 @@ TEST(Consistency, CullingAndSortMethodDoNotChangeTheImage) {
   }
   // The other front ends cull too (grid and octree at traversal): the same image.
   l.settings.frontEnd.sort = "insertion";
-  for (const char* fe : {"grid", "octree", "embree"}) {
-    SCOPED_TRACE(fe);
-    l.settings.accel = fe;
+  for (const FrontEndEntry& fe : frontEndRegistry()) {
+    if (fe.name == frontEndRegistry().front().name) continue;  // the default, above
+    SCOPED_TRACE(fe.name);
+    l.settings.accel = fe.name;
     l.settings.frontEnd.cull = true;
     const RenderOutput on = renderFrame(l.model, l.camera, l.settings);
     l.settings.frontEnd.cull = false;
@@ -115,7 +120,12 @@ TEST(Consistency, CullingAndSortMethodDoNotChangeTheImage) {
   }
 }
 
-// Float against double: the same kinds, depths within a hundredth of a pixel.
+// Float against double: the same kinds, depths within a hundredth of a pixel at p99.
+// Max: away from silhouettes 0.005 footprint, as both kernels converge to within
+// eps_px = 0.001 footprint of the same root (so they differ by at most 0.002, plus
+// float rounding of t, ~1e-5 footprint here; measured <= 0.0018); anywhere 0.25
+// footprint, as a grazing ray's root moves by the rounding of the face parameters over
+// the cosine of the grazing angle (measured <= 0.071, twisted's Ziso at a silhouette).
 TEST(Consistency, FloatKernelAgreesWithDouble) {
   for (const char* scene :
        {"scenes/bridge.json", "scenes/twisted.json", "scenes/degenerate.json"}) {
@@ -128,6 +138,10 @@ TEST(Consistency, FloatKernelAgreesWithDouble) {
     EXPECT_LE(r.kindMismatch, 2u);
     EXPECT_LE(r.depthPx.p99, 0.01);
     EXPECT_LE(r.isoPx.p99, 0.01);
+    EXPECT_LE(r.depthInteriorPx.max, 0.005);
+    EXPECT_LE(r.isoInteriorPx.max, 0.005);
+    EXPECT_LE(r.depthPx.max, 0.25);
+    EXPECT_LE(r.isoPx.max, 0.25);
   }
 }
 

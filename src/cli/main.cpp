@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "accel/registry.h"
 #include "cli/commands.h"
 #include "model/error.h"
 
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   cRender->add_option("-o,--output", render.output, "output EXR")->required();
   cRender->add_option("--png", render.png, "PNG preview");
   cRender->add_option("--stats", render.stats, "stats JSON");
+  cRender->footer("Front ends (--accel):\n" + igacast::frontEndDescriptions());
 
   igacast::cli::TruthOptions truth;
   CLI::App* cTruth =

@@ -17,7 +17,7 @@ namespace igacast {
 enum class Precision { Float = 0, Double = 1 };  // render/names.h spells them
 
 struct RenderSettings {
-  std::string accel = "lists";
+  std::string accel = defaultFrontEnd();
   FrontEndOptions frontEnd;
   KernelOptions<double> kernel;  // converted for the float kernel
   Precision precision = Precision::Double;
