@@ -7,8 +7,8 @@ add_library(igacast_accel STATIC
   common/intervals.cpp
   common/surfaces.cpp
   common/occupancy.cpp
-  common/box_proxies.cpp
-  common/box_front_end.cpp
+  common/parallelepipeds.cpp
+  common/parallelepiped_front_end.cpp
   common/crossing_tiles.cpp
   lists/fragment_lists.cpp
   lists/raster.cpp

@@ -62,7 +62,7 @@ TEST(Consistency, OneAndTwoThreadsGiveByteIdenticalExr) {
       // The slow reference (pixels x triangles) on a smaller image: the same passes over
       // fewer tiles (two tiles of 32 still run on different threads).
       l.camera.width = l.camera.height = fe.reference ? 64 : 128;
-      l.settings.accel = fe.name;
+      l.settings.frontEnd = fe.name;
       const std::string one = renderToFile(l, "threads1.exr", 1);
       const std::string two = renderToFile(l, "threads2.exr", 2);
       ASSERT_GT(one.size(), 1000u);
@@ -85,7 +85,7 @@ TEST(Consistency, OverflowingTheFragmentBudgetLosesNothing) {
   const RenderOutput full = renderFrame(l.model, l.camera, l.settings);
   // 1 MiB over 64 x 64 counters: 16 fragments per counter, while a counter's pixels
   // (one per 64 x 64 block) hold about 40 in this view.
-  l.settings.frontEnd.listBudgetMb = 1.0;
+  l.settings.frontEndOptions.listBudgetMb = 1.0;
   const RenderOutput tight = renderFrame(l.model, l.camera, l.settings);
   EXPECT_GT(tight.report.counters.at("list_overflow_tiles"), 0.0);
   EXPECT_GT(tight.report.counters.at("list_waves"), 1.0);
@@ -96,24 +96,24 @@ TEST(Consistency, OverflowingTheFragmentBudgetLosesNothing) {
 TEST(Consistency, CullingAndSortMethodDoNotChangeTheImage) {
   Loaded l = load("scenes/bridge.json", "pier", 128);
   const RenderOutput culled = renderFrame(l.model, l.camera, l.settings);
-  l.settings.frontEnd.cull = false;
+  l.settings.frontEndOptions.cull = false;
   const RenderOutput all = renderFrame(l.model, l.camera, l.settings);
   EXPECT_GT(all.report.counters.at("fragments"), culled.report.counters.at("fragments"));
   expectSameImage(culled.fb, all.fb, false);
-  l.settings.frontEnd.cull = true;
+  l.settings.frontEndOptions.cull = true;
   for (const char* sort : {"std", "bubble"}) {
-    l.settings.frontEnd.sort = sort;
+    l.settings.frontEndOptions.sort = sort;
     expectSameImage(culled.fb, renderFrame(l.model, l.camera, l.settings).fb);
   }
   // The other front ends cull too (grid and octree at traversal): the same image.
-  l.settings.frontEnd.sort = "insertion";
+  l.settings.frontEndOptions.sort = "insertion";
   for (const FrontEndEntry& fe : frontEndRegistry()) {
     if (fe.name == frontEndRegistry().front().name) continue;  // the default, above
     SCOPED_TRACE(fe.name);
-    l.settings.accel = fe.name;
-    l.settings.frontEnd.cull = true;
+    l.settings.frontEnd = fe.name;
+    l.settings.frontEndOptions.cull = true;
     const RenderOutput on = renderFrame(l.model, l.camera, l.settings);
-    l.settings.frontEnd.cull = false;
+    l.settings.frontEndOptions.cull = false;
     const RenderOutput off = renderFrame(l.model, l.camera, l.settings);
     EXPECT_GT(off.report.counters.at("intervals"), on.report.counters.at("intervals"));
     expectSameImage(on.fb, off.fb, false);
@@ -183,7 +183,7 @@ TEST(FaceHits, RootIsolationFindsEveryCrossingTheHeuristicMisses) {
   l.settings.kernel.boundary = BoundaryMode::Transparent;
   l.settings.kernel.isoCount = 0;
   l.settings.kernel.opacityCutoff = 2.0;
-  l.settings.frontEnd.listBudgetMb = 8;
+  l.settings.frontEndOptions.listBudgetMb = 8;
   TruthSettings ts;
   ts.boundary = BoundaryMode::Transparent;
   ts.stepPx = 0.1;

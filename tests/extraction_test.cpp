@@ -37,9 +37,9 @@ TEST_P(EveryModel, CellEvaluationEqualsDeBoor) {
       const glm::dvec3 u = randomParam(P, rng);
       const PatchSample ref = evaluatePatch(P, u);
       const CellLocation loc = locateCell(m.patches[pi], u);
-      const auto& box = m.cells.box[loc.cell];
+      const auto& span = m.cells.spanBounds[loc.cell];
       double spanScale = 1.0;
-      for (int d = 0; d < 3; ++d) spanScale = std::max(spanScale, 1.0 / (box[d].y - box[d].x));
+      for (int d = 0; d < 3; ++d) spanScale = std::max(spanScale, 1.0 / (span[d].y - span[d].x));
       const double tol = 1e-11 * m.size;
       for (size_t a = 0; a < m.nurbs.attributeNames.size(); ++a) {
         const CellSample<double> c =
@@ -48,13 +48,13 @@ TEST_P(EveryModel, CellEvaluationEqualsDeBoor) {
         EXPECT_NEAR(c.a, ref.a[a], 1e-11 * range)
             << "patch " << pi << " " << m.nurbs.attributeNames[a];
         for (int col = 0; col < 3; ++col)
-          EXPECT_NEAR(c.da[col] / (box[col].y - box[col].x), ref.da[a][col],
+          EXPECT_NEAR(c.da[col] / (span[col].y - span[col].x), ref.da[a][col],
                       1e-11 * range * spanScale);
         if (a > 0) continue;
         for (int r = 0; r < 3; ++r) {
           EXPECT_NEAR(c.x[r], ref.x[r], tol) << "patch " << pi;
           for (int col = 0; col < 3; ++col)
-            EXPECT_NEAR(c.J[col][r] / (box[col].y - box[col].x), ref.J[col][r], tol * spanScale);
+            EXPECT_NEAR(c.J[col][r] / (span[col].y - span[col].x), ref.J[col][r], tol * spanScale);
         }
       }
     }

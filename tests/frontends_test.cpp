@@ -140,7 +140,7 @@ TEST_P(FrontEndAgreement, EveryFrontEndGivesTheSameImage) {
   RenderSettings settings = rr.settings;
   settings.kernel.faces = c.faces;
   const FrontEndEntry& refFe = referenceFrontEnd();
-  settings.accel = refFe.name;
+  settings.frontEnd = refFe.name;
   const RenderOutput ref = renderFrame(m, cam, settings);
   const ExrImage refImage = toImage(ref.fb);
   const double tol = 1e-9 * m.size;
@@ -152,7 +152,7 @@ TEST_P(FrontEndAgreement, EveryFrontEndGivesTheSameImage) {
     // heuristic case are those of the rootiso case of the same view, checked there.
     if (fe.reference && c.faces == FaceMethod::Heuristic) continue;
     SCOPED_TRACE(fe.name);
-    settings.accel = fe.name;
+    settings.frontEnd = fe.name;
     const RenderOutput out = renderFrame(m, cam, settings);
     const DiffReport d = compareImages(toImage(out.fb), refImage, cam);
     EXPECT_EQ(d.kindMismatchInterior, 0u);
@@ -226,7 +226,7 @@ TEST(FrontEndVsTruth, EveryFrontEndMatchesTheTruthOnLightViews) {
     const ExrImage ref = toImage(truth.render(cam));
     for (const FrontEndEntry& fe : frontEndRegistry()) {
       SCOPED_TRACE(std::string(scene) + " " + view + " " + fe.name);
-      settings.accel = fe.name;
+      settings.frontEnd = fe.name;
       const RenderOutput out = renderFrame(m, cam, settings);
       const DiffReport d = compareImages(toImage(out.fb), ref, cam);
       const double budget = 0.001 * d.pixels;
@@ -261,12 +261,12 @@ TEST(FrontEndFloat, EveryFrontEndInFloatAgreesWithDouble) {
     const setup::ResolvedRender rr = test::sceneRender(s, m, view, 64, 64);
     const Camera& cam = rr.camera;
     RenderSettings settings = rr.settings;
-    settings.accel = referenceFrontEnd().name;
+    settings.frontEnd = referenceFrontEnd().name;
     const ExrImage ref = toImage(renderFrame(m, cam, settings).fb);
     settings.precision = Precision::Float;
     for (const FrontEndEntry& fe : frontEndRegistry()) {
       SCOPED_TRACE(std::string(scene) + " " + view + " " + fe.name);
-      settings.accel = fe.name;
+      settings.frontEnd = fe.name;
       const DiffReport d = compareImages(toImage(renderFrame(m, cam, settings).fb), ref, cam);
       EXPECT_EQ(d.kindMismatchInterior, 0u);
       EXPECT_LE(d.kindMismatch, 2u);
@@ -320,8 +320,8 @@ std::vector<TestRay> randomRays(const Model& m, int n, unsigned seed) {
 // The single-pass walk of one ray: every interval, and a check of the order contract
 // (intervals by entry; none starts before a depth declared safe).
 template <class Traverser>
-std::set<uint32_t> walked(const Traverser& tr, const BoxProxies& p, const std::vector<uint8_t>& all,
-                          const TestRay& r, SinglePassRay& state) {
+std::set<uint32_t> walked(const Traverser& tr, const ParallelepipedProxies& p,
+                          const std::vector<uint8_t>& all, const TestRay& r, SinglePassRay& state) {
   std::set<uint32_t> got;
   double safe = -HUGE_VAL, last = -HUGE_VAL;
   walkSinglePass(
@@ -347,27 +347,28 @@ TEST(Traversal, GridAndOctreeReportExactlyTheCrossedParallelepipeds) {
     SCOPED_TRACE(scene);
     const Scene s = loadScene(test::sourcePath(scene));
     Model m = preprocess(loadSceneModel(s));
-    BoxProxies proxies;
+    ParallelepipedProxies proxies;
     FrameSetup setup;
-    buildBoxProxies(m, setup, proxies);
-    const std::vector<uint8_t> all(m.boxes.size(), 1);
+    buildParallelepipedProxies(m, setup, proxies);
+    const std::vector<uint8_t> all(m.parallelepipeds.size(), 1);
     const double eps = 1e-9 * m.size;
     glm::dvec3 lo, hi;
-    allBoxBounds(m.boxes, eps, lo, hi);
+    parallelepipedBounds(m.parallelepipeds, eps, lo, hi);
     std::vector<Grid> grids(3);
-    const int res[3] = {1, autoGridResolution(lo, hi, m.boxes.size()),
-                        3 * autoGridResolution(lo, hi, m.boxes.size())};
-    for (int k = 0; k < 3; ++k) buildGrid(m.boxes, lo, hi, res[k], eps, grids[k]);
+    const int res[3] = {1, autoGridResolution(lo, hi, m.parallelepipeds.size()),
+                        3 * autoGridResolution(lo, hi, m.parallelepipeds.size())};
+    for (int k = 0; k < 3; ++k) buildGrid(m.parallelepipeds, lo, hi, res[k], eps, grids[k]);
     std::vector<Octree> trees(3);
     const int depth[3] = {0, 6, 12}, leaf[3] = {8, 1, 8};
-    for (int k = 0; k < 3; ++k) buildOctree(m.boxes, lo, hi, depth[k], leaf[k], eps, trees[k]);
+    for (int k = 0; k < 3; ++k)
+      buildOctree(m.parallelepipeds, lo, hi, depth[k], leaf[k], eps, trees[k]);
     EXPECT_GT(trees[2].depth, 2);
     SinglePassRay state;
     size_t crossings = 0;
     for (const TestRay& r : randomRays(m, 400, 7)) {
       std::set<uint32_t> brute;
-      for (uint32_t b = 0; b < m.boxes.size(); ++b) {
-        const BoxHit h = intersectRayParallelepiped(m.boxes[b], r.o, r.d);
+      for (uint32_t b = 0; b < m.parallelepipeds.size(); ++b) {
+        const ParallelepipedHit h = intersectRayParallelepiped(m.parallelepipeds[b], r.o, r.d);
         if (h.hit && h.t1 >= 0.0) brute.insert(b);
       }
       crossings += brute.size();
@@ -393,9 +394,9 @@ TEST(Traversal, GridLeavesNoBoxOutOfAGridCellItOverlaps) {
   const Model m = preprocess(loadSceneModel(s));
   const double eps = 1e-9 * m.size;
   Grid g;
-  buildGrid(m.boxes, m.lo - glm::dvec3(eps), m.hi + glm::dvec3(eps), 40, eps, g);
-  for (uint32_t b = 0; b < m.boxes.size(); b += 7) {
-    const Parallelepiped& p = m.boxes[b];
+  buildGrid(m.parallelepipeds, m.lo - glm::dvec3(eps), m.hi + glm::dvec3(eps), 40, eps, g);
+  for (uint32_t b = 0; b < m.parallelepipeds.size(); b += 7) {
+    const Parallelepiped& p = m.parallelepipeds[b];
     for (int corner = 0; corner < 8; ++corner) {
       glm::dvec3 x = p.center;
       for (int k = 0; k < 3; ++k) x += p.axis[k] * (((corner >> k) & 1) ? p.half[k] : -p.half[k]);
@@ -422,7 +423,7 @@ TEST(Traversal, GridOccupancyCountsEveryOverlapOfEveryGridCell) {
   const Model m = preprocess(loadSceneModel(s));
   const double eps = 1e-9 * m.size;
   Grid g;
-  buildGrid(m.boxes, m.lo - glm::dvec3(eps), m.hi + glm::dvec3(eps), 10, eps, g);
+  buildGrid(m.parallelepipeds, m.lo - glm::dvec3(eps), m.hi + glm::dvec3(eps), 10, eps, g);
   const Occupancy occ = gridOccupancy(g);
   uint64_t entries = 0, most = 0, empty = 0;
   for (int z = 0; z < g.res.z; ++z)
@@ -430,12 +431,13 @@ TEST(Traversal, GridOccupancyCountsEveryOverlapOfEveryGridCell) {
       for (int x = 0; x < g.res.x; ++x) {
         const glm::dvec3 lo = g.lo + glm::dvec3(x, y, z) * g.cell, hi = lo + g.cell;
         uint64_t n = 0;
-        for (const Parallelepiped& b : m.boxes) n += parallelepipedOverlapsBox(b, lo, hi, eps);
+        for (const Parallelepiped& b : m.parallelepipeds)
+          n += parallelepipedOverlapsBox(b, lo, hi, eps);
         entries += n;
         most = std::max(most, n);
         empty += n == 0;
       }
-  ASSERT_GT(entries, m.boxes.size()) << "a coarse grid holds every box at least once";
+  ASSERT_GT(entries, m.parallelepipeds.size()) << "a coarse grid holds every box at least once";
   EXPECT_EQ(occ.buckets, g.cellCount());
   EXPECT_DOUBLE_EQ(occ.mean, double(entries) / double(g.cellCount()));
   EXPECT_EQ(occ.max, most);

@@ -117,7 +117,7 @@ constexpr double kParamTol = 1e-9;
 // the Greville points of the map): all six faces are planar with affine parameters, so
 // a ray's hit with face f is the solution of one 3x3 linear system. The rays come from
 // outside towards random points of every face at random obliquities; the candidate
-// interval is the whole box crossing (a real length: the faces are tilted, their boxes
+// interval is the whole box crossing (a real length: the faces are tilted, their parallelepipeds
 // are not flat), and the front end's guesses are unrelated to the answer, so root
 // isolation must sample its way to the hit and the heuristic's Newton must walk to it.
 TEST(FaceHits, PlanarFacesMatchTheAnalyticIntersection) {

@@ -44,7 +44,7 @@ TEST_F(QuarterRingOracle, PointsMatchEveryStoredQuantity) {
     const glm::dvec3 uvw(P["uvw"][i][0].get<double>(), P["uvw"][i][1].get<double>(),
                          P["uvw"][i][2].get<double>());
     const CellLocation loc = locateCell(m.patches[patch], uvw);
-    const glm::dvec2* box = m.cells.box[loc.cell].data();
+    const glm::dvec2* span = m.cells.spanBounds[loc.cell].data();
     for (const std::string& name : names) {
       const int a = m.nurbs.attributeIndex(name);
       ASSERT_GE(a, 0) << name;
@@ -53,14 +53,14 @@ TEST_F(QuarterRingOracle, PointsMatchEveryStoredQuantity) {
         EXPECT_NEAR(s.x[r], P["xyz"][i][r].get<double>(), tol) << "point " << i;
         for (int c = 0; c < 3; ++c) {
           // Cell derivatives are per local parameter; the patch's are per knot unit.
-          const double jpatch = s.J[c][r] / (box[c].y - box[c].x);
+          const double jpatch = s.J[c][r] / (span[c].y - span[c].x);
           EXPECT_NEAR(jpatch, P["jacobian"][i][r][c].get<double>(), tol)
               << "point " << i << " J[" << r << "][" << c << "]";
         }
       }
       EXPECT_NEAR(s.a, P["attributes"][name][i].get<double>(), tol) << name << " point " << i;
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(s.da[c] / (box[c].y - box[c].x),
+        EXPECT_NEAR(s.da[c] / (span[c].y - span[c].x),
                     P["attribute_gradient_uvw"][name][i][c].get<double>(), tol)
             << name << " point " << i << " gradient " << c;
     }
@@ -78,8 +78,8 @@ TEST_F(QuarterRingOracle, BezierElementsEqualTheOracles) {
     const uint32_t c = m.patches[patch].cell(sp[0].get<int>(), sp[1].get<int>(), sp[2].get<int>());
     for (int d = 0; d < 3; ++d) {
       EXPECT_EQ(m.cells.degree[c][d], e["degrees"][d].get<int>());
-      EXPECT_NEAR(m.cells.box[c][d].x, e["box"][d][0].get<double>(), 1e-15);
-      EXPECT_NEAR(m.cells.box[c][d].y, e["box"][d][1].get<double>(), 1e-15);
+      EXPECT_NEAR(m.cells.spanBounds[c][d].x, e["box"][d][0].get<double>(), 1e-15);
+      EXPECT_NEAR(m.cells.spanBounds[c][d].y, e["box"][d][1].get<double>(), 1e-15);
     }
     const json& cp = e["control_points"];
     ASSERT_EQ(static_cast<int>(cp.size()), m.cells.controlCount(c));

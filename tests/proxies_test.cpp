@@ -16,14 +16,15 @@ TEST_P(EveryModelProxies, HullsAndBoxesContainTheirFaces) {
   opt.allHulls = true;
   const Model m = preprocess(GetParam().load(), opt);
   const double eps = 1e-9 * m.size;
-  ASSERT_EQ(m.boxes.size(), m.faces.surfaces.size());
+  ASSERT_EQ(m.parallelepipeds.size(), m.faces.surfaces.size());
   ASSERT_EQ(m.hulls.count(), m.faces.surfaces.size());
   size_t flat = 0;
   for (size_t s = 0; s < m.faces.surfaces.size(); ++s) {
     const uint32_t id = m.faces.surfaces[s];
     const FaceNet net = faceNet(m.cells, id / 6, id % 6);
     for (int q = 0; q < net.count(); ++q)
-      ASSERT_TRUE(m.boxes[s].contains(net.p[q], eps)) << "surface " << s << " point " << q;
+      ASSERT_TRUE(m.parallelepipeds[s].contains(net.p[q], eps))
+          << "surface " << s << " point " << q;
     const int32_t h = m.hulls.of[s];
     ASSERT_GE(h, 0);
     const uint32_t v0 = m.hulls.vertexBegin[h], v1 = m.hulls.vertexBegin[h + 1];

@@ -1,5 +1,5 @@
 // Boxes per bucket of a spatial structure (grid cell, octree leaf): max, mean, and a
-// histogram in powers of two (bucket k counts the buckets with [2^(k-1), 2^k) boxes,
+// histogram in powers of two (bucket k counts the buckets with [2^(k-1), 2^k) parallelepipeds,
 // bucket 0 the empty ones), and its counters.
 #pragma once
 
@@ -17,15 +17,15 @@ struct Occupancy {
   double mean = 0;
   std::vector<uint64_t> histogram;
 
-  void add(uint64_t boxes) {
+  void add(uint64_t parallelepipeds) {
     ++buckets;
-    max = std::max(max, boxes);
+    max = std::max(max, parallelepipeds);
     size_t k = 0;
-    while ((uint64_t(1) << k) <= boxes) ++k;  // boxes in [2^(k-1), 2^k)
+    while ((uint64_t(1) << k) <= parallelepipeds) ++k;  // parallelepipeds in [2^(k-1), 2^k)
     if (histogram.size() <= k) histogram.resize(k + 1, 0);
     ++histogram[k];
   }
-  // The mean over the buckets added, of `entries` boxes in all.
+  // The mean over the buckets added, of `entries` parallelepipeds in all.
   void finish(uint64_t entries) { mean = buckets ? double(entries) / double(buckets) : 0.0; }
 };
 

@@ -25,7 +25,7 @@
 #include <tbb/parallel_for.h>
 
 #include "accel/accel.h"
-#include "accel/common/box_proxies.h"
+#include "accel/common/parallelepipeds.h"
 #include "accel/common/tiles.h"
 #include "accel/common/timing.h"
 #include "kernel/camera.h"
@@ -39,7 +39,7 @@ struct SinglePassRay {
   std::vector<uint32_t> mailbox;  // per surface: the last ray that tested it
   uint32_t rayId = 0;
   std::vector<Interval> queue;  // found, not yet handed over (sorted by entry)
-  uint64_t nodes = 0, boxTests = 0;
+  uint64_t nodes = 0, parallelepipedTests = 0;
 
   void reset(size_t surfaces) {
     if (mailbox.size() != surfaces) mailbox.assign(surfaces, 0u);
@@ -54,7 +54,7 @@ struct SinglePassRay {
 // Walks one ray. `emit(const Interval&)` takes the next interval, `safe(double t)` says
 // that no later interval starts before t; both return false to stop (the pixel is done).
 template <class Traverser, class Emit, class Safe>
-void walkSinglePass(const Traverser& tr, const BoxProxies& proxies,
+void walkSinglePass(const Traverser& tr, const ParallelepipedProxies& proxies,
                     const std::vector<uint8_t>& needed, const glm::dvec3& o, const glm::dvec3& d,
                     double tStart, SinglePassRay& ray, Emit&& emit, Safe&& safe) {
   ray.reset(proxies.size());
@@ -72,9 +72,9 @@ void walkSinglePass(const Traverser& tr, const BoxProxies& proxies,
       if (ray.mailbox[s] == ray.rayId) continue;
       ray.mailbox[s] = ray.rayId;
       if (!needed[s]) continue;  // culled at traversal (paper section 8 on grids)
-      ++ray.boxTests;
-      const BoxHit h = intersectRayParallelepiped(proxies.box(s), o, d);
-      if (h.hit && h.t1 >= tStart) ray.queue.push_back(boxInterval(proxies, s, o, d, h));
+      ++ray.parallelepipedTests;
+      const ParallelepipedHit h = intersectRayParallelepiped(proxies.parallelepiped(s), o, d);
+      if (h.hit && h.t1 >= tStart) ray.queue.push_back(parallelepipedInterval(proxies, s, o, d, h));
     }
     if (ray.queue.size() != before) {
       // Insert the new ones into the sorted queue (few per cell).
@@ -91,14 +91,14 @@ void walkSinglePass(const Traverser& tr, const BoxProxies& proxies,
 }
 
 struct SinglePassTotals {
-  uint64_t rays = 0, nodes = 0, maxNodes = 0, boxTests = 0, intervals = 0;
+  uint64_t rays = 0, nodes = 0, maxNodes = 0, parallelepipedTests = 0, intervals = 0;
 };
 
 // Renders setup.window through the caster, traversing with `tr`. Adds the cast time
 // and "<prefix>_visited..." counters to the report.
 template <class Traverser>
 void renderSinglePass(const FrameSetup& setup, const PixelCaster& caster, const Traverser& tr,
-                      const BoxProxies& proxies, const std::vector<uint8_t>& needed,
+                      const ParallelepipedProxies& proxies, const std::vector<uint8_t>& needed,
                       const std::string& prefix, FrontEndReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
   const CameraFrame<double>& cam = setup.camera;
@@ -118,7 +118,7 @@ void renderSinglePass(const FrameSetup& setup, const PixelCaster& caster, const 
         const glm::dvec3 d = rayDirection(cam, r, c);
         w->begin(r, c);
         ray.nodes = 0;
-        ray.boxTests = 0;
+        ray.parallelepipedTests = 0;
         walkSinglePass(
             tr, proxies, needed, cam.eye, d, 0.0, ray,
             [&](const Interval& iv) {
@@ -135,7 +135,7 @@ void renderSinglePass(const FrameSetup& setup, const PixelCaster& caster, const 
         ++tot.rays;
         tot.nodes += ray.nodes;
         tot.maxNodes = std::max(tot.maxNodes, ray.nodes);
-        tot.boxTests += ray.boxTests;
+        tot.parallelepipedTests += ray.parallelepipedTests;
       }
     if (setup.progress) setup.progress(double(++done) / double(tiles));
   });
@@ -144,12 +144,12 @@ void renderSinglePass(const FrameSetup& setup, const PixelCaster& caster, const 
     sum.rays += x.rays;
     sum.nodes += x.nodes;
     sum.maxNodes = std::max(sum.maxNodes, x.maxNodes);
-    sum.boxTests += x.boxTests;
+    sum.parallelepipedTests += x.parallelepipedTests;
     sum.intervals += x.intervals;
   }
   report.castMs += msSince(t0);
   report.counters["intervals"] = static_cast<double>(sum.intervals);
-  report.counters["box_tests"] = static_cast<double>(sum.boxTests);
+  report.counters["box_tests"] = static_cast<double>(sum.parallelepipedTests);
   report.counters[prefix + "_visited"] = static_cast<double>(sum.nodes);
   report.counters[prefix + "_visited_per_ray_mean"] =
       sum.rays ? static_cast<double>(sum.nodes) / static_cast<double>(sum.rays) : 0.0;

@@ -8,9 +8,9 @@ namespace igacast {
 
 void GridFrontEnd::buildStructure(const Model& model, const glm::dvec3& lo, const glm::dvec3& hi,
                                   double eps, const FrontEndOptions& options) {
-  const int res =
-      options.gridRes > 0 ? options.gridRes : autoGridResolution(lo, hi, model.boxes.size());
-  buildGrid(model.boxes, lo, hi, res, eps, grid_);
+  const int res = options.gridRes > 0 ? options.gridRes
+                                      : autoGridResolution(lo, hi, model.parallelepipeds.size());
+  buildGrid(model.parallelepipeds, lo, hi, res, eps, grid_);
 }
 
 void GridFrontEnd::reportStructure(FrontEndReport& report) const {

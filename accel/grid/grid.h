@@ -4,12 +4,12 @@
 // at traversal, as the paper argues a grid cannot focus on the cells of one isovalue.
 #pragma once
 
-#include "accel/common/box_front_end.h"
+#include "accel/common/parallelepiped_front_end.h"
 #include "accel/grid/grid_build.h"
 
 namespace igacast {
 
-class GridFrontEnd : public BoxFrontEnd {
+class GridFrontEnd : public ParallelepipedFrontEnd {
  public:
   const char* name() const override { return "grid"; }
   void render(const FrameSetup& setup, const PixelCaster& caster, FrontEndReport& report) override;

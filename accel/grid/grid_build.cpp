@@ -6,22 +6,22 @@
 
 #include <tbb/parallel_for.h>
 
-#include "accel/common/box_proxies.h"
+#include "accel/common/parallelepipeds.h"
 
 namespace igacast {
 
-int autoGridResolution(const glm::dvec3& lo, const glm::dvec3& hi, size_t boxes) {
+int autoGridResolution(const glm::dvec3& lo, const glm::dvec3& hi, size_t parallelepipeds) {
   const glm::dvec3 ext = hi - lo;
   const double longest = std::max({ext.x, ext.y, ext.z});
-  if (!(longest > 0) || boxes == 0) return 1;
+  if (!(longest > 0) || parallelepipeds == 0) return 1;
   // Flat models: a side of at least 1/64 of the longest keeps the volume meaningful.
   const glm::dvec3 e = glm::max(ext, glm::dvec3(longest / 64));
-  const double h = std::cbrt(e.x * e.y * e.z / (kGridCellsPerBox * double(boxes)));
+  const double h = std::cbrt(e.x * e.y * e.z / (kGridCellsPerBox * double(parallelepipeds)));
   return std::clamp(static_cast<int>(std::ceil(longest / h)), 1, 1024);
 }
 
-void buildGrid(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo, const glm::dvec3& hi,
-               int longest, double eps, Grid& g) {
+void buildGrid(const std::vector<Parallelepiped>& parallelepipeds, const glm::dvec3& lo,
+               const glm::dvec3& hi, int longest, double eps, Grid& g) {
   g.lo = lo;
   g.hi = hi;
   const glm::dvec3 ext = hi - lo;
@@ -61,16 +61,17 @@ void buildGrid(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo, c
           if (parallelepipedOverlapsBox(b, clo, chi, eps)) f(g.index(xx, yy, zz));
         }
   };
-  tbb::parallel_for(size_t(0), boxes.size(), [&](size_t i) {
-    forEachCell(boxes[i], [&](size_t c) { count[c].fetch_add(1, std::memory_order_relaxed); });
+  tbb::parallel_for(size_t(0), parallelepipeds.size(), [&](size_t i) {
+    forEachCell(parallelepipeds[i],
+                [&](size_t c) { count[c].fetch_add(1, std::memory_order_relaxed); });
   });
   g.begin.assign(n + 1, 0);
   for (size_t c = 0; c < n; ++c) g.begin[c + 1] = g.begin[c] + count[c].load();
   g.items.assign(g.begin[n], 0);
   std::vector<std::atomic<uint64_t>> cursor(n);
   for (size_t c = 0; c < n; ++c) cursor[c].store(g.begin[c], std::memory_order_relaxed);
-  tbb::parallel_for(size_t(0), boxes.size(), [&](size_t i) {
-    forEachCell(boxes[i], [&](size_t c) {
+  tbb::parallel_for(size_t(0), parallelepipeds.size(), [&](size_t i) {
+    forEachCell(parallelepipeds[i], [&](size_t c) {
       g.items[cursor[c].fetch_add(1, std::memory_order_relaxed)] = static_cast<uint32_t>(i);
     });
   });

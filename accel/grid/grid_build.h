@@ -1,7 +1,7 @@
 // The regular grid of the grid front end (after Uffinger et al. 2010): the model's
-// bounding box cut into res.x x res.y x res.z equal cells, each listing the boxes that
+// bounding box cut into res.x x res.y x res.z equal cells, each listing the parallelepipeds that
 // overlap it (an exact separating-axis test, so a long thin box is not entered into
-// every cell of its axis-aligned bounds). The builder sees only boxes.
+// every cell of its axis-aligned bounds). The builder sees only parallelepipeds.
 #pragma once
 
 #include <cstdint>
@@ -28,16 +28,16 @@ struct Grid {
   size_t bytes() const { return begin.size() * sizeof(uint64_t) + items.size() * sizeof(uint32_t); }
 };
 
-// Cells along the longest side of [lo, hi] for `boxes` boxes when none is asked for:
-// about `cellsPerBox` grid cells per box (documented in the README as the default).
+// Cells along the longest side of [lo, hi] for `parallelepipeds` parallelepipeds when none is asked
+// for: about `cellsPerBox` grid cells per box (documented in the README as the default).
 inline constexpr double kGridCellsPerBox = 1.0;
-int autoGridResolution(const glm::dvec3& lo, const glm::dvec3& hi, size_t boxes);
+int autoGridResolution(const glm::dvec3& lo, const glm::dvec3& hi, size_t parallelepipeds);
 
 // Builds the grid over [lo, hi] with `longest` cells along its longest side (the
-// others in proportion, at least one); boxes are entered into every grid cell they
+// others in proportion, at least one); parallelepipeds are entered into every grid cell they
 // overlap, grown by eps.
-void buildGrid(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo, const glm::dvec3& hi,
-               int longest, double eps, Grid& grid);
+void buildGrid(const std::vector<Parallelepiped>& parallelepipeds, const glm::dvec3& lo,
+               const glm::dvec3& hi, int longest, double eps, Grid& grid);
 
 // Faces per grid cell (accel/common/occupancy.h).
 Occupancy gridOccupancy(const Grid& grid);

@@ -8,7 +8,7 @@ namespace igacast {
 
 void OctreeFrontEnd::buildStructure(const Model& model, const glm::dvec3& lo, const glm::dvec3& hi,
                                     double eps, const FrontEndOptions& options) {
-  buildOctree(model.boxes, lo, hi, options.octreeDepth, options.octreeLeaf, eps, tree_);
+  buildOctree(model.parallelepipeds, lo, hi, options.octreeDepth, options.octreeLeaf, eps, tree_);
 }
 
 void OctreeFrontEnd::reportStructure(FrontEndReport& report) const {

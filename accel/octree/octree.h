@@ -3,12 +3,12 @@
 // same single-pass caster as the grid's; culling by isovalue at traversal.
 #pragma once
 
-#include "accel/common/box_front_end.h"
+#include "accel/common/parallelepiped_front_end.h"
 #include "accel/octree/octree_build.h"
 
 namespace igacast {
 
-class OctreeFrontEnd : public BoxFrontEnd {
+class OctreeFrontEnd : public ParallelepipedFrontEnd {
  public:
   const char* name() const override { return "octree"; }
   void render(const FrameSetup& setup, const PixelCaster& caster, FrontEndReport& report) override;

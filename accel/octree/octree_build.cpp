@@ -5,7 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "accel/common/box_proxies.h"
+#include "accel/common/parallelepipeds.h"
 
 namespace igacast {
 
@@ -19,7 +19,7 @@ struct Pending {
 
 }  // namespace
 
-void buildOctree(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo,
+void buildOctree(const std::vector<Parallelepiped>& parallelepipeds, const glm::dvec3& lo,
                  const glm::dvec3& hi, int maxDepth, int leafSize, double eps, Octree& tree) {
   tree.lo = lo;
   tree.hi = hi;
@@ -29,7 +29,7 @@ void buildOctree(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo,
   // Level by level: the nodes of one level are split in parallel, then numbered in
   // order (so the tree does not depend on the threads).
   std::vector<Pending> level(1);
-  level[0] = {lo, hi, std::vector<uint32_t>(boxes.size()), 0};
+  level[0] = {lo, hi, std::vector<uint32_t>(parallelepipeds.size()), 0};
   std::iota(level[0].items.begin(), level[0].items.end(), 0u);
   for (int depth = 0; !level.empty(); ++depth) {
     std::vector<std::array<std::vector<uint32_t>, 8>> split(level.size());
@@ -47,7 +47,8 @@ void buildOctree(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo,
           chi[a] = upper ? p.hi[a] : mid[a];
         }
         for (uint32_t b : p.items)
-          if (parallelepipedOverlapsBox(boxes[b], clo, chi, eps)) split[i][k].push_back(b);
+          if (parallelepipedOverlapsBox(parallelepipeds[b], clo, chi, eps))
+            split[i][k].push_back(b);
         fewest = std::min(fewest, split[i][k].size());
       }
       if (fewest < p.items.size())

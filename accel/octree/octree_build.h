@@ -1,8 +1,8 @@
 // The octree of the octree front end: the same parallelepipeds as the grid's, in an
 // octree over the model's bounding box. A node is split into its eight octants while
-// it holds more than `leafSize` boxes, is above `maxDepth`, and splitting helps (some
-// octant holds fewer boxes than the node); a box goes to every octant it overlaps (an
-// exact separating-axis test). The builder sees only boxes.
+// it holds more than `leafSize` parallelepipeds, is above `maxDepth`, and splitting helps (some
+// octant holds fewer parallelepipeds than the node); a box goes to every octant it overlaps (an
+// exact separating-axis test). The builder sees only parallelepipeds.
 #pragma once
 
 #include <cstdint>
@@ -35,7 +35,7 @@ struct Octree {
   }
 };
 
-void buildOctree(const std::vector<Parallelepiped>& boxes, const glm::dvec3& lo,
+void buildOctree(const std::vector<Parallelepiped>& parallelepipeds, const glm::dvec3& lo,
                  const glm::dvec3& hi, int maxDepth, int leafSize, double eps, Octree& tree);
 
 // Boxes per leaf (accel/common/occupancy.h; buckets = leaves).

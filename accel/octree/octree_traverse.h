@@ -1,5 +1,5 @@
 // Front-to-back octree traversal: the traverser of the single-pass caster
-// (accel/common/single_pass.h). A stack of nodes with their boxes and ray intervals;
+// (accel/common/single_pass.h). A stack of nodes with their parallelepipeds and ray intervals;
 // an inner node pushes the octants the ray crosses so that they pop in order of entry
 // (octants are disjoint, so leaves come in ray order).
 #pragma once

@@ -28,7 +28,7 @@ NurbsPatch patchFromFunction(const std::array<int, 3>& degree,
 
 // Patch whose geometry is a tensor of 1D parameter maps: control point (i, j, k) is
 // `map(g0[i], g1[j], g2[k])` at the Greville abscissae g of open uniform knots. Exact
-// for maps linear in each parameter; used for boxes, slabs, bars.
+// for maps linear in each parameter; used for parallelepipeds, slabs, bars.
 NurbsPatch patchFromMap(const std::array<int, 3>& degree, const std::array<int, 3>& spans,
                         const std::function<glm::dvec3(double, double, double)>& map);
 

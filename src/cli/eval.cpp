@@ -47,7 +47,7 @@ int runEval(const EvalOptions& o) {
                          fmt::format("{} is outside the knot range [{}, {}]", uvw[d], r[0], r[1]));
     }
     const CellLocation loc = locateCell(m.patches[patch], uvw);
-    const auto& box = m.cells.box[loc.cell];
+    const auto& span = m.cells.spanBounds[loc.cell];
     nlohmann::json r;
     r["patch"] = patch;
     r["uvw"] = {uvw.x, uvw.y, uvw.z};
@@ -58,15 +58,15 @@ int runEval(const EvalOptions& o) {
           evaluateCellWithAttribute(m.cells.view(loc.cell, static_cast<int>(a)), loc.local);
       attrs[m.nurbs.attributeNames[a]] = s.a;
       // Local parameters span [0,1] over the cell's knot span: scale to patch units.
-      grads[m.nurbs.attributeNames[a]] = {s.da[0] / (box[0].y - box[0].x),
-                                          s.da[1] / (box[1].y - box[1].x),
-                                          s.da[2] / (box[2].y - box[2].x)};
+      grads[m.nurbs.attributeNames[a]] = {s.da[0] / (span[0].y - span[0].x),
+                                          s.da[1] / (span[1].y - span[1].x),
+                                          s.da[2] / (span[2].y - span[2].x)};
     }
     r["xyz"] = {g.x.x, g.x.y, g.x.z};
     nlohmann::json J = nlohmann::json::array();
     for (int row = 0; row < 3; ++row) {
       nlohmann::json line = nlohmann::json::array();
-      for (int c = 0; c < 3; ++c) line.push_back(g.J[c][row] / (box[c].y - box[c].x));
+      for (int c = 0; c < 3; ++c) line.push_back(g.J[c][row] / (span[c].y - span[c].x));
       J.push_back(line);
     }
     r["jacobian"] = J;

@@ -42,7 +42,7 @@ int runRender(const RenderOptions& o) {
         "%s %s %dx%d (%s, %s): build %.1f ms | generate %.1f ms, sort %.1f ms, cast %.1f ms, "
         "total %.1f ms | %.0f fragments, %u point evaluations\n",
         sceneName.c_str(), view.viewName.c_str(), view.camera.width, view.camera.height,
-        s.accel.c_str(), precisionName(s.precision), r.buildMs, r.generateMs, r.sortMs, r.castMs,
+        s.frontEnd.c_str(), precisionName(s.precision), r.buildMs, r.generateMs, r.sortMs, r.castMs,
         out.totalMs, r.counters.count("fragments") ? r.counters.at("fragments") : 0.0,
         out.counters.pointEvaluations);
     std::fprintf(stderr, "wrote %s%s%s\n", o.output.c_str(),

@@ -74,7 +74,7 @@ void extractCells(const NurbsModel& model, CellSet& cells, std::vector<PatchCell
     throw std::length_error("model has too many cells for 32-bit face ids");
   cells.patch.resize(nc);
   cells.span.resize(nc);
-  cells.box.resize(nc);
+  cells.spanBounds.resize(nc);
   cells.degree.resize(nc);
   cells.offset.resize(nc);
   cells.stride.resize(nc);
@@ -125,7 +125,7 @@ void extractCells(const NurbsModel& model, CellSet& cells, std::vector<PatchCell
     cells.span[c] = {si, sj, sk};
     const int sp[3] = {si, sj, sk};
     for (int d = 0; d < 3; ++d) {
-      cells.box[c][d] = glm::dvec2(L[d].breaks[sp[d]], L[d].breaks[sp[d] + 1]);
+      cells.spanBounds[c][d] = glm::dvec2(L[d].breaks[sp[d]], L[d].breaks[sp[d] + 1]);
       cells.degree[c][d] = static_cast<uint8_t>(dg[d]);
     }
     const int i0 = L[0].spanKnot[si] - dg[0];

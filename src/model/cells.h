@@ -20,8 +20,8 @@ namespace igacast {
 // is (2n+1)^3 instead of 27 n^3 points for n^3 quadratic cells.
 struct CellSet {
   std::vector<uint32_t> patch;
-  std::vector<std::array<int32_t, 3>> span;    // span index per direction in its patch
-  std::vector<std::array<glm::dvec2, 3>> box;  // parameter box in the patch, per direction
+  std::vector<std::array<int32_t, 3>> span;           // span index per direction in its patch
+  std::vector<std::array<glm::dvec2, 3>> spanBounds;  // the knot span [lo, hi] per direction
   std::vector<std::array<uint8_t, 3>> degree;
   std::vector<uint64_t> offset;                 // index of the cell's first control point
   std::vector<std::array<int32_t, 2>> stride;   // index steps along local v and w

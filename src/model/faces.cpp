@@ -307,13 +307,14 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
       meanSize += glm::length(hi[r] - lo[r]);
     }
     const double cellSize = std::max(meanSize / rest.size(), 1e-300);
-    std::unordered_map<Key, std::vector<uint32_t>, KeyHash> boxes;
+    std::unordered_map<Key, std::vector<uint32_t>, KeyHash> parallelepipeds;
     for (size_t r = 0; r < rest.size(); ++r) {
       const Key a = keyOf(lo[r], cellSize), b = keyOf(hi[r], cellSize);
       if ((b.x - a.x + 1) * (b.y - a.y + 1) * (b.z - a.z + 1) > 4096) continue;  // huge face
       for (int64_t z = a.z; z <= b.z; ++z)
         for (int64_t y = a.y; y <= b.y; ++y)
-          for (int64_t x = a.x; x <= b.x; ++x) boxes[{x, y, z}].push_back(static_cast<uint32_t>(r));
+          for (int64_t x = a.x; x <= b.x; ++x)
+            parallelepipeds[{x, y, z}].push_back(static_cast<uint32_t>(r));
     }
     // Probe 5x5 points of each face (the outer ones close to its edges) against the
     // faces of other cells. On a non-conforming interface every probe lies on some face
@@ -329,8 +330,8 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
       for (int q = 0; q < 25; ++q) {
         const glm::dvec2 s(at[q % 5], at[q / 5]);
         const glm::dvec3 x = evaluateCell(cells.view(cell), faceToCell(f, s)).x;
-        const auto it = boxes.find(keyOf(x, cellSize));
-        if (it == boxes.end()) continue;
+        const auto it = parallelepipeds.find(keyOf(x, cellSize));
+        if (it == parallelepipeds.end()) continue;
         for (uint32_t o : it->second) {
           const uint32_t oid = cand[rest[o]];
           if (o == r || oid / kFacesPerCell == cell) continue;

@@ -58,7 +58,7 @@ Model preprocess(NurbsModel nurbs, const PreprocessOptions& opt) {
   run("faces", [&] {
     buildFaces(m.nurbs, m.cells, m.patches, m.size, opt.faces, m.faces, m.warnings, m.notes);
   });
-  run("boxes", [&] { computeParallelepipeds(m.cells, m.faces, m.boxes); });
+  run("parallelepipeds", [&] { computeParallelepipeds(m.cells, m.faces, m.parallelepipeds); });
   run("hulls", [&] {
     std::vector<uint32_t> want;
     for (size_t s = 0; s < m.faces.surfaces.size(); ++s)
@@ -80,7 +80,7 @@ Model preprocess(NurbsModel nurbs, const PreprocessOptions& opt) {
 }
 
 std::vector<uint32_t> renderedSurfaces(const Model& m, int attribute,
-                                     const std::vector<double>& isovalues, bool withBoundary) {
+                                       const std::vector<double>& isovalues, bool withBoundary) {
   std::vector<uint8_t> need(m.faces.surfaces.size(), 0);
   if (withBoundary)
     for (size_t s = 0; s < m.faces.surfaces.size(); ++s)

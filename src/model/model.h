@@ -33,12 +33,12 @@ struct Model {
   CellSet cells;
   std::vector<PatchCells> patches;
   FaceSet faces;
-  std::vector<Parallelepiped> boxes;  // per surface
-  HullSet hulls;                      // per surface, on demand
-  std::vector<AttributeBins> bins;    // per attribute
-  glm::dvec3 lo{0.0}, hi{0.0};        // bounding box of all control points
-  double size = 0.0;                  // its diagonal: the model size
-  double flatTolerance = 0.0;         // faces this close to a plane get polygon hulls
+  std::vector<Parallelepiped> parallelepipeds;  // per surface
+  HullSet hulls;                                // per surface, on demand
+  std::vector<AttributeBins> bins;              // per attribute
+  glm::dvec3 lo{0.0}, hi{0.0};                  // bounding box of all control points
+  double size = 0.0;                            // its diagonal: the model size
+  double flatTolerance = 0.0;                   // faces this close to a plane get polygon hulls
   std::vector<glm::dvec2> attributeRange;
   std::vector<StageTime> times;
   std::vector<std::string> warnings;
@@ -53,7 +53,7 @@ Model preprocess(NurbsModel nurbs, const PreprocessOptions& options = {});
 // Surfaces a render of `attribute` at `isovalues` can need: every outer surface (if
 // withBoundary) and every surface of a cell whose attribute bounds hold an isovalue.
 std::vector<uint32_t> renderedSurfaces(const Model& model, int attribute,
-                                     const std::vector<double>& isovalues, bool withBoundary);
+                                       const std::vector<double>& isovalues, bool withBoundary);
 
 // Computes the missing hulls of `surfaces`; returns the time spent in ms.
 double ensureHulls(Model& model, const std::vector<uint32_t>& surfaces);

@@ -52,12 +52,12 @@ glm::dmat3 faceFrame(const FaceNet& net) {
 }  // namespace
 
 void computeParallelepipeds(const CellSet& cells, const FaceSet& faces,
-                            std::vector<Parallelepiped>& boxes) {
-  boxes.resize(faces.surfaces.size());
+                            std::vector<Parallelepiped>& parallelepipeds) {
+  parallelepipeds.resize(faces.surfaces.size());
   tbb::parallel_for(size_t(0), faces.surfaces.size(), [&](size_t s) {
     const uint32_t id = faces.surfaces[s];
     const FaceNet net = faceNet(cells, id / kFacesPerCell, id % kFacesPerCell);
-    Parallelepiped& b = boxes[s];
+    Parallelepiped& b = parallelepipeds[s];
     b.axis = faceFrame(net);
     glm::dvec3 lo(1e300), hi(-1e300);
     for (int q = 0; q < net.count(); ++q) {

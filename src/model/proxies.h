@@ -30,7 +30,7 @@ struct Parallelepiped {
 
 // One parallelepiped per surface (FaceSet::surfaces).
 void computeParallelepipeds(const CellSet& cells, const FaceSet& faces,
-                            std::vector<Parallelepiped>& boxes);
+                            std::vector<Parallelepiped>& parallelepipeds);
 
 // Hulls are computed on demand: a render needs those of the outer surfaces and of the
 // surfaces of cells whose attribute bounds hold an isovalue.

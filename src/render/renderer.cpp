@@ -52,10 +52,10 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
   setup.attribute = s.attribute;
   for (int i = 0; i < s.kernel.isoCount; ++i) setup.isovalues.push_back(s.kernel.iso[i].value);
   setup.boundary = s.kernel.boundary != BoundaryMode::Off;
-  setup.options = s.frontEnd;
+  setup.options = s.frontEndOptions;
   setup.options.hullGuesses = s.kernel.faces == FaceMethod::Heuristic;
   setup.progress = s.progress;
-  std::unique_ptr<FrontEnd> fe = makeFrontEnd(s.accel);
+  std::unique_ptr<FrontEnd> fe = makeFrontEnd(s.frontEnd);
   fe->build(model, setup, out.report);
 
   KernelData<T> data;

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "accel/accel.h"
+#include "kernel/camera.h"
 #include "kernel/options.h"
 #include "kernel/trace.h"
-#include "kernel/camera.h"
 #include "render/framebuffer.h"
 
 namespace igacast {
@@ -17,8 +17,8 @@ namespace igacast {
 enum class Precision { Float = 0, Double = 1 };  // render/names.h spells them
 
 struct RenderSettings {
-  std::string accel = defaultFrontEnd();
-  FrontEndOptions frontEnd;
+  std::string frontEnd = defaultFrontEnd();  // its name (--accel)
+  FrontEndOptions frontEndOptions;
   KernelOptions<double> kernel;  // converted for the float kernel
   Precision precision = Precision::Double;
   int attribute = -1;                 // index into the model's attributes, -1: none

@@ -14,7 +14,7 @@ nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera
                  {"target", {cam.target.x, cam.target.y, cam.target.z}},
                  {"up", {cam.up.x, cam.up.y, cam.up.z}},
                  {"fov_y_deg", cam.fovYDeg}};
-  j["front_end"] = s.accel;
+  j["front_end"] = s.frontEnd;
   j["options"] = ctx.options;
   j["image"] = {{"width", cam.width}, {"height", cam.height}};
   j["threads"] = ctx.threads;

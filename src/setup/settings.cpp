@@ -94,8 +94,8 @@ ResolvedRender resolveRender(const Scene* s, const Model& m, const ViewOptions& 
   RenderSettings& rs = r.settings;
   rs = k.render;
   try {
-    sortMethod(rs.frontEnd.sort);
-    makeFrontEnd(rs.accel);
+    sortMethod(rs.frontEndOptions.sort);
+    makeFrontEnd(rs.frontEnd);
   } catch (const std::invalid_argument& e) {
     throw ModelError("command line", -1, "--accel/--sort", e.what());
   }
@@ -206,7 +206,7 @@ std::map<std::string, std::string> exrInfo(const std::string& scene, const Resol
   return {{"producer", producer},
           {"scene", scene},
           {"view", r.viewName},
-          {"accel", truth ? "truth" : r.settings.accel},
+          {"accel", truth ? "truth" : r.settings.frontEnd},
           {"attribute", r.attributeName},
           {"isovalues", isoValuesText(r.settings)},
           {"precision", truth ? "double" : precisionName(r.settings.precision)}};

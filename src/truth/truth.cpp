@@ -187,8 +187,8 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
     if (inv == Inversion::Inside) return {true, prev.patch, u, 0.0};
     r.u = u;
   }
-  // Then the spans whose boxes hold p, deepest inside its box first, at most three per
-  // patch: where many boxes overlap (collapsed corners, apexes) more spans of one patch
+  // Then the spans whose parallelepipeds hold p, deepest inside its box first, at most three per
+  // patch: where many parallelepipeds overlap (collapsed corners, apexes) more spans of one patch
   // find nothing new.
   struct Cand {
     int span;
@@ -314,7 +314,7 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
                                                 uint64_t* evalCount) const {
   uint64_t evals = 0;
   std::vector<TruthEvent> events;
-  // Spans whose boxes the ray crosses, by entry depth, merged into ranges to march.
+  // Spans whose parallelepipeds the ray crosses, by entry depth, merged into ranges to march.
   struct Hit {
     double t0, t1;
     int span;
@@ -369,7 +369,7 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
     events.insert(events.end(), found.begin(), found.end());
   };
   while (next < hits.size() && !stop) {
-    // A range of overlapping boxes.
+    // A range of overlapping parallelepipeds.
     double a = hits[next].t0, b = hits[next].t1;
     size_t j = next;
     while (j < hits.size() && hits[j].t0 <= b) b = std::max(b, hits[j].t1), ++j;

@@ -14,9 +14,9 @@
 #include <glm/glm.hpp>
 
 #include "accel/accel.h"
+#include "kernel/camera.h"
 #include "kernel/options.h"
 #include "model/nurbs.h"
-#include "kernel/camera.h"
 #include "render/framebuffer.h"
 
 namespace igacast {
@@ -59,7 +59,7 @@ class TruthRenderer {
   struct Span {
     int patch;
     uint32_t cell;
-    glm::dvec3 plo, phi;  // parameter box of the span
+    glm::dvec3 plo, phi;  // parameter range of the span
     glm::dvec3 lo, hi;    // world box of its control points (convex-hull property)
   };
   struct Inside {

@@ -11,22 +11,22 @@
 #include <glm/glm.hpp>
 
 #include "accel/accel.h"
-#include "accel/common/box_proxies.h"
+#include "accel/common/parallelepipeds.h"
 
 namespace igacast {
 
-class BoxFrontEnd : public FrontEnd {
+class ParallelepipedFrontEnd : public FrontEnd {
  public:
   void build(Model& model, const FrameSetup& setup, FrontEndReport& report) final;
 
  protected:
-  // The structure over model.boxes inside [lo, hi] (every box's bounds grown by eps).
+  // The structure over model.parallelepipeds inside [lo, hi] (every box's bounds grown by eps).
   virtual void buildStructure(const Model& model, const glm::dvec3& lo, const glm::dvec3& hi,
                               double eps, const FrontEndOptions& options) = 0;
   // Its counters and memory.
   virtual void reportStructure(FrontEndReport& report) const = 0;
 
-  BoxProxies proxies_;
+  ParallelepipedProxies proxies_;
   std::vector<uint8_t> rendered_;  // per surface: renderedSurfaceMask
 };
 

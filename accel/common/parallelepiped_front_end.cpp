@@ -1,4 +1,4 @@
-#include "accel/common/box_front_end.h"
+#include "accel/common/parallelepiped_front_end.h"
 
 #include <chrono>
 
@@ -7,12 +7,12 @@
 
 namespace igacast {
 
-void BoxFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
+void ParallelepipedFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
-  buildBoxProxies(model, setup, proxies_);
+  buildParallelepipedProxies(model, setup, proxies_);
   const double eps = 1e-9 * model.size;
   glm::dvec3 lo, hi;
-  allBoxBounds(model.boxes, eps, lo, hi);
+  parallelepipedBounds(model.parallelepipeds, eps, lo, hi);
   buildStructure(model, lo, hi, eps, setup.options);
   rendered_ = renderedSurfaceMask(model, setup);
   report.buildMs += msSince(t0);
@@ -21,7 +21,7 @@ void BoxFrontEnd::build(Model& model, const FrameSetup& setup, FrontEndReport& r
   reportSurfaces(kept, model, report);
   reportStructure(report);
   report.memory["box_proxies"] =
-      static_cast<double>(proxies_.bytes() + model.boxes.size() * sizeof(Parallelepiped));
+      static_cast<double>(proxies_.bytes() + model.parallelepipeds.size() * sizeof(Parallelepiped));
 }
 
 }  // namespace igacast

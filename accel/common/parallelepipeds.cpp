@@ -1,4 +1,4 @@
-#include "accel/common/box_proxies.h"
+#include "accel/common/parallelepipeds.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,19 +60,20 @@ bool hullCrossings(const HullSet& hulls, uint32_t surface, const glm::dvec3& o, 
 
 }  // namespace
 
-void buildBoxProxies(Model& model, const FrameSetup& setup, BoxProxies& proxies) {
+void buildParallelepipedProxies(Model& model, const FrameSetup& setup,
+                                ParallelepipedProxies& proxies) {
   proxies.model = &model;
-  proxies.boxes = &model.boxes;
+  proxies.parallelepipeds = &model.parallelepipeds;
   proxies.hulls = nullptr;
   if (setup.options.hullGuesses) {
     ensureHulls(model, renderedSurfaces(model, setup));
     proxies.hulls = &model.hulls;
   }
-  proxies.st.assign(model.boxes.size(), StMap{});
-  tbb::parallel_for(size_t(0), model.boxes.size(), [&](size_t s) {
+  proxies.st.assign(model.parallelepipeds.size(), StMap{});
+  tbb::parallel_for(size_t(0), model.parallelepipeds.size(), [&](size_t s) {
     const uint32_t id = model.faces.surfaces[s];
     const FaceNet net = faceNet(model.cells, id / kFacesPerCell, id % kFacesPerCell);
-    const Parallelepiped& b = model.boxes[s];
+    const Parallelepiped& b = model.parallelepipeds[s];
     // Least squares over the control points, whose parameters are (i / ns, j / nt).
     const int n = net.count();
     glm::dvec2 cm(0.0), sm(0.0);
@@ -101,9 +102,10 @@ void buildBoxProxies(Model& model, const FrameSetup& setup, BoxProxies& proxies)
   });
 }
 
-Interval boxInterval(const BoxProxies& p, uint32_t surface, const glm::dvec3& o,
-                     const glm::dvec3& d, const BoxHit& h) {
-  const Parallelepiped& b = p.box(surface);
+Interval parallelepipedInterval(const ParallelepipedProxies& p, uint32_t surface,
+                                const glm::dvec3& o, const glm::dvec3& d,
+                                const ParallelepipedHit& h) {
+  const Parallelepiped& b = p.parallelepiped(surface);
   const StMap& m = p.st[surface];
   glm::dvec2 sIn, sOut;
   if (!(p.hulls && hullCrossings(*p.hulls, surface, o, d, sIn, sOut))) {
@@ -155,17 +157,17 @@ void parallelepipedBounds(const Parallelepiped& b, glm::dvec3& lo, glm::dvec3& h
   hi = b.center + r;
 }
 
-void allBoxBounds(const std::vector<Parallelepiped>& boxes, double eps, glm::dvec3& lo,
-                  glm::dvec3& hi) {
+void parallelepipedBounds(const std::vector<Parallelepiped>& parallelepipeds, double eps,
+                          glm::dvec3& lo, glm::dvec3& hi) {
   lo = glm::dvec3(HUGE_VAL);
   hi = glm::dvec3(-HUGE_VAL);
-  for (const Parallelepiped& b : boxes) {
+  for (const Parallelepiped& b : parallelepipeds) {
     glm::dvec3 a, z;
     parallelepipedBounds(b, a, z);
     lo = glm::min(lo, a);
     hi = glm::max(hi, z);
   }
-  if (boxes.empty()) lo = hi = glm::dvec3(0.0);
+  if (parallelepipeds.empty()) lo = hi = glm::dvec3(0.0);
   lo -= glm::dvec3(eps);
   hi += glm::dvec3(eps);
 }

@@ -22,31 +22,32 @@ struct StMap {
   glm::dvec2 b{0.0};
 };
 
-struct BoxProxies {
+struct ParallelepipedProxies {
   const Model* model = nullptr;
-  const std::vector<Parallelepiped>* boxes = nullptr;
+  const std::vector<Parallelepiped>* parallelepipeds = nullptr;
   const HullSet* hulls = nullptr;  // guesses from the hulls (FrontEndOptions::hullGuesses)
   std::vector<StMap> st;           // per surface
 
-  size_t size() const { return boxes->size(); }
-  const Parallelepiped& box(uint32_t s) const { return (*boxes)[s]; }
+  size_t size() const { return parallelepipeds->size(); }
+  const Parallelepiped& parallelepiped(uint32_t s) const { return (*parallelepipeds)[s]; }
   size_t bytes() const { return st.size() * sizeof(StMap); }
 };
 
 // Fits the parameter maps of every surface (TBB over surfaces). With hull guesses,
 // computes the hulls of the surfaces the setup renders.
-void buildBoxProxies(Model& model, const FrameSetup& setup, BoxProxies& proxies);
+void buildParallelepipedProxies(Model& model, const FrameSetup& setup,
+                                ParallelepipedProxies& proxies);
 
 // Where the ray o + t d is inside the box: [t0, t1], false if it misses (or the
 // interval ends before 0). Slabs in the box's frame.
-struct BoxHit {
+struct ParallelepipedHit {
   double t0, t1;
   bool hit;
 };
-inline BoxHit intersectRayParallelepiped(const Parallelepiped& b, const glm::dvec3& o,
-                                         const glm::dvec3& d) {
+inline ParallelepipedHit intersectRayParallelepiped(const Parallelepiped& b, const glm::dvec3& o,
+                                                    const glm::dvec3& d) {
   const glm::dvec3 q = o - b.center;
-  BoxHit r{0.0, 1e300, false};
+  ParallelepipedHit r{0.0, 1e300, false};
   for (int k = 0; k < 3; ++k) {
     const double ok = glm::dot(q, b.axis[k]), dk = glm::dot(d, b.axis[k]);
     if (dk == 0.0) {
@@ -68,8 +69,9 @@ inline BoxHit intersectRayParallelepiped(const Parallelepiped& b, const glm::dve
 // the fitted face parameters of the entry and exit points (Uffinger et al.), or with
 // hull guesses, those of the ray's first and last crossing of the surface's hull
 // (the fit where the ray passes the hull, as it may on an edge).
-Interval boxInterval(const BoxProxies& p, uint32_t surface, const glm::dvec3& o,
-                     const glm::dvec3& d, const BoxHit& h);
+Interval parallelepipedInterval(const ParallelepipedProxies& p, uint32_t surface,
+                                const glm::dvec3& o, const glm::dvec3& d,
+                                const ParallelepipedHit& h);
 
 // Whether the box overlaps the axis-aligned box [lo, hi] (separating axes: the three
 // world axes, the box's three, and their nine cross products), both grown by eps.
@@ -79,10 +81,10 @@ bool parallelepipedOverlapsBox(const Parallelepiped& b, const glm::dvec3& lo, co
 // The axis-aligned bounding box of a parallelepiped.
 void parallelepipedBounds(const Parallelepiped& b, glm::dvec3& lo, glm::dvec3& hi);
 
-// The bounds of all the boxes, grown by eps: the domain of a grid or octree, so that
+// The bounds of all the parallelepipeds, grown by eps: the domain of a grid or octree, so that
 // every crossing of a box lies inside it (an oriented box sticks out of the model's
 // bounding box at its corners).
-void allBoxBounds(const std::vector<Parallelepiped>& boxes, double eps, glm::dvec3& lo,
-                  glm::dvec3& hi);
+void parallelepipedBounds(const std::vector<Parallelepiped>& parallelepipeds, double eps,
+                          glm::dvec3& lo, glm::dvec3& hi);
 
 }  // namespace igacast
