@@ -41,19 +41,7 @@ TEST_P(RenderVsTruth, LowResolutionRenderMatchesTheTruth) {
   const TruthRenderer truth(m.nurbs, setup::truthSettings(settings, c.truthStepPx));
   const Framebuffer ref = truth.render(cam);
   const DiffReport d = compareImages(toImage(out.fb), toImage(ref), cam);
-  const double budget = 0.001 * d.pixels;
-  EXPECT_EQ(d.nanPixels, 0u);
-  EXPECT_EQ(d.kindMismatchInterior, 0u);
-  EXPECT_LE(double(d.kindMismatchSilhouette + d.silhouetteDepthOutliers), budget);
-  EXPECT_LE(d.depthPx.p99, 0.1);
-  EXPECT_LE(d.isoPx.p99, 0.1);
-  EXPECT_LE(d.depthInteriorPx.max, 1.0);
-  EXPECT_LE(d.isoInteriorPx.max, 1.0);
-  EXPECT_LE(double(d.isoOnlyA + d.isoOnlyB), budget) << "isosurface hits in one image only";
-  EXPECT_GT(d.depth.count, 300u) << "the view shows too little of the model to test anything";
-  if (settings.kernel.isoCount > 0 && settings.kernel.boundary != BoundaryMode::Opaque) {
-    EXPECT_GT(d.iso.count, 20u) << "the isosurface is barely visible";
-  }
+  test::expectMatchesTheTruth(d, settings);
   RecordProperty("report", d.json().dump());
 }
 

@@ -44,6 +44,7 @@ inline std::string sourcePath(const std::string& rel) {
 
 #include "model/io/model_io.h"
 #include "model/nurbs.h"
+#include "render/compare.h"
 #include "setup/settings.h"
 
 namespace igacast::test {
@@ -51,6 +52,15 @@ namespace igacast::test {
 // What `igacast render SCENE [--view VIEW] [--size WxH]` renders, through the same
 // path (setup::resolveRender) with the command line's defaults otherwise. An empty
 // view is the scene's default view; size 0 keeps the scene's size.
+// A render compared with the brute-force truth (d = compareImages(render, truth)) meets
+// the tolerances of the render-vs-truth tests: no NaN; no kind mismatch away from
+// silhouettes and at most 0.1% of the pixels at them (kind, or a depth error over one
+// footprint where a corner sliver thinner than the truth's sampling is a matter of
+// sampling); Z and Ziso p99 <= 0.1 footprint, max <= 1 footprint away from
+// silhouettes; isosurface hits in one image only within the same 0.1%; and enough of
+// the model (300 hits) and of a visible isosurface (20 hits) in view to mean anything.
+void expectMatchesTheTruth(const DiffReport& d, const RenderSettings& settings);
+
 setup::ResolvedRender sceneRender(const Scene& scene, const Model& model,
                                   const std::string& view = "", int width = 0, int height = 0);
 

@@ -51,18 +51,7 @@ void crossTriangle(const BruteTriangle& tri, const Hoisted& h, const glm::dvec3&
   const double w = 1.0 - u - v;
   const glm::dvec2 st = w * tri.uv[0] + u * tri.uv[1] + v * tri.uv[2];
   // Leaving the hull where the outward normal faces along the ray (embree's rule).
-  const bool back = !tri.flat && det < 0.0;
-  // Conservative float depth as the rasterizer's and embree's: entries rounded down,
-  // exits up.
-  float tf = static_cast<float>(t);
-  if (!back && static_cast<double>(tf) > t) tf = std::nextafter(tf, -INFINITY);
-  if (back && static_cast<double>(tf) < t) tf = std::nextafter(tf, INFINITY);
-  uint32_t flags = tri.surface;
-  if (tri.flat)
-    flags |= Fragment::kFlat;
-  else if (back)
-    flags |= Fragment::kBack;
-  out.push_back({tf, flags, static_cast<float>(st.x), static_cast<float>(st.y)});
+  out.push_back(crossingFragment(t, det < 0.0, tri.flat, tri.surface, st.x, st.y));
 }
 
 }  // namespace

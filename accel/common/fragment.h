@@ -2,6 +2,7 @@
 // embree front end traces it (paper section 7).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace igacast {
@@ -20,5 +21,19 @@ struct Fragment {
   bool flat() const { return (surfaceAndFlags & kFlat) != 0; }
 };
 static_assert(sizeof(Fragment) == 16);
+
+// The fragment of a ray's crossing at depth t (double) of a hull triangle of
+// `surface` at face parameters st: the depth conservative in float as the rasterizer
+// stores it (entries rounded down, exits up), a flat hull's crossing neither front nor
+// back. For the front ends that find crossings by ray (embree, brute).
+inline Fragment crossingFragment(double t, bool back, bool flat, uint32_t surface, double s,
+                                 double u) {
+  back = back && !flat;
+  float tf = static_cast<float>(t);
+  if (!back && static_cast<double>(tf) > t) tf = std::nextafter(tf, -INFINITY);
+  if (back && static_cast<double>(tf) < t) tf = std::nextafter(tf, INFINITY);
+  const uint32_t flags = surface | (flat ? Fragment::kFlat : back ? Fragment::kBack : 0u);
+  return {tf, flags, static_cast<float>(s), static_cast<float>(u)};
+}
 
 }  // namespace igacast

@@ -47,17 +47,7 @@ void embreeCollectFilter(const RTCFilterFunctionNArguments* args) {
     }
     const double w = 1.0 - u - v;
     const glm::dvec2 st = w * hulls.uv[tri.v[0]] + u * hulls.uv[tri.v[1]] + v * hulls.uv[tri.v[2]];
-    const bool back = !tri.flat && denom > 0.0;
-    // Conservative float depth as the rasterizer's: entries rounded down, exits up.
-    float tf = static_cast<float>(t);
-    if (!back && static_cast<double>(tf) > t) tf = std::nextafter(tf, -INFINITY);
-    if (back && static_cast<double>(tf) < t) tf = std::nextafter(tf, INFINITY);
-    uint32_t flags = tri.surface;
-    if (tri.flat)
-      flags |= Fragment::kFlat;
-    else if (back)
-      flags |= Fragment::kBack;
-    c->out->push_back({tf, flags, static_cast<float>(st.x), static_cast<float>(st.y)});
+    c->out->push_back(crossingFragment(t, denom > 0.0, tri.flat, tri.surface, st.x, st.y));
   }
 }
 
