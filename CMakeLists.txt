@@ -34,6 +34,7 @@ endif()
 # Invariants are asserted in debug and sanitizer builds; release builds define NDEBUG.
 
 add_subdirectory(src)
+add_subdirectory(src/gpu)
 add_subdirectory(accel)
 add_subdirectory(scenes)
 add_subdirectory(src/setup)

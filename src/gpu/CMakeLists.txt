@@ -1,0 +1,20 @@
+# The GPU twin's host side (Vulkan 1.3 through the system loader) and its shaders,
+# compiled and embedded at build time (shaders.cmake). No CGAL here, nor anything
+# from the model: the passes get plain arrays.
+include(${CMAKE_CURRENT_SOURCE_DIR}/shaders.cmake)
+
+add_library(igacast_gpu STATIC
+  error.cpp
+  instance.cpp
+  devices.cpp
+  context.cpp
+  buffer.cpp
+  compute.cpp
+  shader_registry.cpp
+)
+target_include_directories(igacast_gpu PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(igacast_gpu PUBLIC Vulkan::Vulkan PRIVATE fmt::fmt igacast_warnings)
+
+# One entry per module; embeddedShader("selftest_float") etc. finds them at run time.
+igacast_add_scalar_shaders(SOURCE selftest.comp)
+igacast_embed_shaders(TARGET igacast_gpu)
