@@ -72,6 +72,11 @@ struct TraceOptions {
 int runTrace(const TraceOptions& o);
 std::string formatTraceRecord(const TraceRecord& r);
 
+struct DevicesOptions {
+  std::string gpu;  // --gpu NAME: show which device that would choose
+};
+int runDevices(const DevicesOptions& o);
+
 using bench::BenchOptions;
 using bench::runBench;
 

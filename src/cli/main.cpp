@@ -107,6 +107,11 @@ int main(int argc, char** argv) {
   cBench->add_option("--commit", bench.commit, "commit recorded in results.json");
   cBench->add_flag("--quiet,-q", bench.quiet, "no progress output on stderr");
 
+  igacast::cli::DevicesOptions devices;
+  CLI::App* cDevices = app.add_subcommand(
+      "devices", "Vulkan devices and the features and limits the GPU twin needs");
+  cDevices->add_option("--gpu", devices.gpu, "mark the device --gpu NAME would choose");
+
   // A bad command line is bad input like any other: CLI11's message, exit 2.
   try {
     app.parse(argc, argv);
@@ -121,6 +126,7 @@ int main(int argc, char** argv) {
     if (cDiff->parsed()) return igacast::cli::runDiff(diff);
     if (cTrace->parsed()) return igacast::cli::runTrace(trace);
     if (cBench->parsed()) return igacast::cli::runBench(bench);
+    if (cDevices->parsed()) return igacast::cli::runDevices(devices);
   } catch (const igacast::ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return igacast::cli::kExitBadInput;
