@@ -117,8 +117,8 @@ void ComputePipeline::bind(std::span<Buffer* const> buffers) {
   vkUpdateDescriptorSets(device_, bindings_, writes.data(), 0, nullptr);
 }
 
-void ComputePipeline::dispatch(VkCommandBuffer cmd, uint32_t groupsX, uint32_t groupsY,
-                               uint32_t groupsZ, const void* push, std::size_t pushBytes) const {
+void ComputePipeline::record(VkCommandBuffer cmd, const void* push, std::size_t pushBytes,
+                             uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) const {
   if (pushBytes > pushBytes_)
     throw GpuError(fmt::format("shader '{}': {} bytes of push constants given, its layout has {}",
                                shader_, pushBytes, pushBytes_));

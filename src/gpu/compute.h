@@ -39,14 +39,20 @@ class ComputePipeline {
     bind(std::span<Buffer* const>(buffers.begin(), buffers.size()));
   }
 
-  // Binds pipeline, set and push constants, and dispatches.
-  void dispatch(VkCommandBuffer cmd, uint32_t groupsX, uint32_t groupsY = 1, uint32_t groupsZ = 1,
-                const void* push = nullptr, std::size_t pushBytes = 0) const;
+  // Binds pipeline and set, pushes `push` (a struct matching the shader's
+  // push_constant block), and dispatches. Two names, not overloads: with integer
+  // push constants an overload set would silently pick the wrong one.
   template <class Push>
-  void dispatch(VkCommandBuffer cmd, const Push& push, uint32_t groupsX, uint32_t groupsY = 1,
-                uint32_t groupsZ = 1) const {
-    dispatch(cmd, groupsX, groupsY, groupsZ, &push, sizeof(Push));
+  void dispatchWith(VkCommandBuffer cmd, const Push& push, uint32_t groupsX, uint32_t groupsY = 1,
+                    uint32_t groupsZ = 1) const {
+    record(cmd, &push, sizeof(Push), groupsX, groupsY, groupsZ);
   }
+  void dispatch(VkCommandBuffer cmd, uint32_t groupsX, uint32_t groupsY = 1,
+                uint32_t groupsZ = 1) const {
+    record(cmd, nullptr, 0, groupsX, groupsY, groupsZ);
+  }
+  void record(VkCommandBuffer cmd, const void* push, std::size_t pushBytes, uint32_t groupsX,
+              uint32_t groupsY, uint32_t groupsZ) const;
 
   const std::string& shader() const { return shader_; }
 

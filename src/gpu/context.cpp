@@ -24,10 +24,13 @@ Context::Context(ContextOptions options) : fenceTimeoutSeconds_(options.fenceTim
   }
   vkGetPhysicalDeviceMemoryProperties(d.handle, &memory_);
 
-  // Exactly the needed features (devices.h kNeededFeatures), plus synchronization2,
-  // which 1.3 makes mandatory and the barriers and timestamps here use.
+  // Exactly the needed features (devices.h kNeededFeatures), plus two that 1.3 makes
+  // mandatory: synchronization2 (the barriers and timestamps here) and maintenance4,
+  // because glslc --target-env=vulkan1.3 declares the workgroup size with LocalSizeId,
+  // which validation rejects without it (VUID-RuntimeSpirv-LocalSizeId-06434).
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   f13.synchronization2 = VK_TRUE;
+  f13.maintenance4 = VK_TRUE;
   VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   f12.pNext = &f13;
   f12.shaderBufferInt64Atomics = VK_TRUE;
