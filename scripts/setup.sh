@@ -6,9 +6,9 @@ set -euo pipefail
 packages=(
   libembree-dev libcgal-dev libtbb-dev libglm-dev libopenexr-dev libbenchmark-dev
   libgtest-dev cmake ninja-build pkg-config glslc glslang-tools spirv-tools
-  mesa-vulkan-drivers libvulkan-dev vulkan-tools libcli11-dev nlohmann-json3-dev
-  libeigen3-dev libfmt-dev clang-format clang-tidy g++ zlib1g-dev python3-matplotlib
-  python3-numpy
+  mesa-vulkan-drivers libvulkan-dev vulkan-tools vulkan-validationlayers libcli11-dev
+  nlohmann-json3-dev libeigen3-dev libfmt-dev clang-format clang-tidy g++ zlib1g-dev
+  python3-matplotlib python3-numpy
 )
 
 missing=()
