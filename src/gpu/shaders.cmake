@@ -16,7 +16,8 @@
 # checked by spirv-val, and only then renamed into place: a module that fails
 # validation never looks up to date to the next build.
 
-find_package(Vulkan REQUIRED COMPONENTS glslc)
+# Not COMPONENTS glslc: a missing glslc should get the message below, not FindVulkan's.
+find_package(Vulkan REQUIRED)
 find_program(IGACAST_GLSLC NAMES glslc HINTS ${Vulkan_GLSLC_EXECUTABLE})
 find_program(IGACAST_SPIRV_VAL NAMES spirv-val)
 if(NOT IGACAST_GLSLC)
