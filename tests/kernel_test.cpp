@@ -360,17 +360,18 @@ TEST(IsoSearch, AdaptiveAndEquidistantFindTheSameRoots) {
     RayCounters scratch;
     const InvertResult<double> start = invertPoint(v, rayPoint(ray, 0.5), u0, 1e-12, 50, scratch);
     ASSERT_EQ(start.status, InvertStatus::Converged);
-    auto collect = [](std::vector<double>& out) {
-      return [&out](double t, int, const IsoSample<double>&) {
-        out.push_back(t);
-        return true;
-      };
-    };
     // Search from the sample point to where the ray leaves the cell (the kernel stops
-    // there by itself).
-    searchIsosurface(v, ray, 0.5, 1.0, start.u, m.cells.size[c], adaptive, na, trace, 0,
-                     collect(ta));
-    searchIsosurface(v, ray, 0.5, 1.0, start.u, m.cells.size[c], fine, nf, trace, 0, collect(tf));
+    // there by itself), taking every batch of crossings.
+    const auto search = [&](const KernelOptions<double>& o, RayCounters& n,
+                            std::vector<double>& out) {
+      IsoSearch<double> s =
+          isoSearchBegin(v, ray, 0.5, 1.0, start.u, m.cells.size[c], o, n, trace, 0);
+      IsoHits<double> hits;
+      while (isoSearchNext(s, ray, o, n, trace, hits))
+        for (int h = 0; h < hits.count; ++h) out.push_back(hits.hit[h].t);
+    };
+    search(adaptive, na, ta);
+    search(fine, nf, tf);
     ASSERT_EQ(ta.size(), tf.size()) << "ray " << k;
     // Both place a root to the Newton tolerance of 1e-3 footprints (the bisection goes
     // further): agreement within 1e-2 footprints.

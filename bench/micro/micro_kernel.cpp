@@ -165,11 +165,10 @@ void BM_IsoSearch(benchmark::State& state) {
   size_t i = 0, roots = 0;
   for (auto _ : state) {
     const Case& k = cases[i];
-    searchIsosurface(v, k.ray, T(0.5), T(1.5), k.u0, T(1.7), opt, counters, trace, 0,
-                     [&](T, int, const IsoSample<T>&) {
-                       ++roots;
-                       return true;
-                     });
+    IsoSearch<T> s =
+        isoSearchBegin(v, k.ray, T(0.5), T(1.5), k.u0, T(1.7), opt, counters, trace, 0);
+    IsoHits<T> hits;
+    while (isoSearchNext(s, k.ray, opt, counters, trace, hits)) roots += hits.count;
     i = (i + 1) & 255;
   }
   const double calls = double(state.iterations());

@@ -182,6 +182,58 @@ inline RootSample<T> rootSample(const CellView<T>& cell, int f, const Ray<T>& ra
   return s;
 }
 
+// Newton on the face from st (clamped to the face grown by a half), to the Newton
+// tolerance at the interval's start.
+template <class T, class Trace>
+inline FaceNewtonResult<T> faceNewton(const CellView<T>& cell, int f, const Ray<T>& ray, Vec2<T> st,
+                                      T tIn, const KernelOptions<T>& opt, RayCounters& counters,
+                                      Trace& trace) {
+  st = glm::clamp(st, Vec2<T>(T(-0.5)), Vec2<T>(T(1.5)));
+  return intersectRayFace(cell, f, ray, st, newtonTolerance(ray, tIn, opt.epsPx), opt.maxNewton,
+                          counters, trace);
+}
+
+// Newton from the linearly interpolated root of a sign change between two samples.
+// The root must lie in the bracket: if Newton lands outside it (it found another
+// root), outside the face, or fails, the bracket is split on g and Newton starts
+// again from the better guess, a few times (near collapsed edges the ray's
+// parameters change fast and the linear guess is poor).
+template <class T, class Trace>
+inline void refineBracket(const CellView<T>& cell, int f, const Ray<T>& ray, RootSample<T> a,
+                          RootSample<T> b, T tIn, T tOut, T slackT, T dupT,
+                          const KernelOptions<T>& opt, RayCounters& counters, Trace& trace,
+                          int surface, FaceHits<T>& hits) {
+  for (int refine = 0;; ++refine) {
+    T w = a.g / (a.g - b.g);
+    const Vec3<T> u = a.u + w * (b.u - a.u);
+    const FaceNewtonResult<T> r =
+        faceNewton(cell, f, ray, cellToFace(f, u), tIn, opt, counters, trace);
+    const T pad = T(1e-3) * (b.t - a.t) + T(1e-4) * footprint(ray, a.t);
+    const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
+    if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
+      if (inBracket) addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
+      return;
+    }
+    if constexpr (Trace::enabled)
+      trace(TraceEvent::FaceReject, r.hit.t, r.residual, surface, 1, Vec3<T>(r.hit.st, T(0)));
+    // Split where the line through the samples crosses zero, but never too close to
+    // an end (so that the bracket shrinks).
+    w = std::clamp(w, T(0.2), T(0.8));
+    const T tm = a.t + w * (b.t - a.t);
+    const RootSample<T> m =
+        rootSample(cell, f, ray, tm, a.u + w * (b.u - a.u), opt, counters, trace, surface);
+    if (!m.ok) return;
+    // The crossing of the face's parameter plane lies outside the face: no hit here.
+    const Vec2<T> st = cellToFace(f, m.u);
+    const T out = T(0.25);
+    if (st.x < -out || st.x > T(1) + out || st.y < -out || st.y > T(1) + out) return;
+    if ((m.g < T(0)) == (a.g < T(0)))
+      a = m;
+    else
+      b = m;
+  }
+}
+
 }  // namespace detail
 
 // All hits of the ray with face f of the cell inside the hull interval [tIn, tOut],
@@ -223,63 +275,23 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   const T fpIn = footprint(ray, tIn);
   const T slackT = fpIn + T(1e-3) * (tOut - tIn);
   const T dupT = T(4) * opt.epsPx * fpIn + T(1e-9) * tOut;
-  auto newton = [&](Vec2<T> st) {
-    st = glm::clamp(st, Vec2<T>(T(-0.5)), Vec2<T>(T(1.5)));
-    return intersectRayFace(cell, f, ray, st, newtonTolerance(ray, tIn, opt.epsPx), opt.maxNewton,
-                            counters, trace);
-  };
   if (opt.faces == FaceMethod::Heuristic) {
-    detail::addFaceHit(hits, newton(startIn), tIn, tOut, slackT, dupT, opt, counters, trace,
-                       surface);
-    detail::addFaceHit(hits, newton(startOut), tIn, tOut, slackT, dupT, opt, counters, trace,
-                       surface);
+    detail::addFaceHit(hits, detail::faceNewton(cell, f, ray, startIn, tIn, opt, counters, trace),
+                       tIn, tOut, slackT, dupT, opt, counters, trace, surface);
+    detail::addFaceHit(hits, detail::faceNewton(cell, f, ray, startOut, tIn, opt, counters, trace),
+                       tIn, tOut, slackT, dupT, opt, counters, trace, surface);
     return;
   }
   // Flat-hull shortcut (a top view of a flat hull holds at most one hit): no sampling,
   // Newton from the mean of the two fragments' guesses.
   if (tOut - tIn < fpIn) {
-    detail::addFaceHit(hits, newton(T(0.5) * (stIn + stOut)), tIn, tOut, slackT, dupT, opt,
-                       counters, trace, surface);
+    detail::addFaceHit(
+        hits, detail::faceNewton(cell, f, ray, T(0.5) * (stIn + stOut), tIn, opt, counters, trace),
+        tIn, tOut, slackT, dupT, opt, counters, trace, surface);
     return;
   }
   const int n = std::max(std::max(cell.degree[faceAxisS(f)], cell.degree[faceAxisT(f)]), 1);
   const T maxStep = (tOut - tIn) / T(n);  // section 8: S / n for the sampled interval
-  // Newton from the linearly interpolated root of a sign change between two samples.
-  // The root must lie in the bracket: if Newton lands outside it (it found another
-  // root), outside the face, or fails, the bracket is split on g and Newton starts
-  // again from the better guess, a few times (near collapsed edges the ray's
-  // parameters change fast and the linear guess is poor).
-  auto bracket = [&](detail::RootSample<T> a, detail::RootSample<T> b) {
-    for (int refine = 0;; ++refine) {
-      T w = a.g / (a.g - b.g);
-      const Vec3<T> u = a.u + w * (b.u - a.u);
-      const FaceNewtonResult<T> r = newton(cellToFace(f, u));
-      const T pad = T(1e-3) * (b.t - a.t) + T(1e-4) * footprint(ray, a.t);
-      const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
-      if ((inBracket && detail::acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
-        if (inBracket)
-          detail::addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
-        return;
-      }
-      if constexpr (Trace::enabled)
-        trace(TraceEvent::FaceReject, r.hit.t, r.residual, surface, 1, Vec3<T>(r.hit.st, T(0)));
-      // Split where the line through the samples crosses zero, but never too close to
-      // an end (so that the bracket shrinks).
-      w = std::clamp(w, T(0.2), T(0.8));
-      const T tm = a.t + w * (b.t - a.t);
-      const detail::RootSample<T> m = detail::rootSample(cell, f, ray, tm, a.u + w * (b.u - a.u),
-                                                         opt, counters, trace, surface);
-      if (!m.ok) return;
-      // The crossing of the face's parameter plane lies outside the face: no hit here.
-      const Vec2<T> st = cellToFace(f, m.u);
-      const T out = T(0.25);
-      if (st.x < -out || st.x > T(1) + out || st.y < -out || st.y > T(1) + out) return;
-      if ((m.g < T(0)) == (a.g < T(0)))
-        a = m;
-      else
-        b = m;
-    }
-  };
   detail::RootSample<T> prev =
       detail::rootSample(cell, f, ray, tIn, faceToCell(f, stIn), opt, counters, trace, surface);
   int samples = 1;
@@ -306,7 +318,8 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
         detail::rootSample(cell, f, ray, t, guess, opt, counters, trace, surface);
     if (prev.ok && cur.ok) {
       if ((prev.g < T(0)) != (cur.g < T(0))) {
-        bracket(prev, cur);
+        detail::refineBracket(cell, f, ray, prev, cur, tIn, tOut, slackT, dupT, opt, counters,
+                              trace, surface, hits);
       } else if (opt.cubicCheck) {
         const T h = cur.t - prev.t;
         const T s = cubicMissedCrossing(prev.g, prev.dg, cur.g, cur.dg, h);
@@ -316,8 +329,10 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
                                  counters, trace, surface);
           ++samples;
           if (mid.ok && (mid.g < T(0)) != (prev.g < T(0))) {
-            bracket(prev, mid);
-            bracket(mid, cur);
+            detail::refineBracket(cell, f, ray, prev, mid, tIn, tOut, slackT, dupT, opt, counters,
+                                  trace, surface, hits);
+            detail::refineBracket(cell, f, ray, mid, cur, tIn, tOut, slackT, dupT, opt, counters,
+                                  trace, surface, hits);
           }
         }
       }

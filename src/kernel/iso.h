@@ -72,123 +72,208 @@ inline T isoStep(const IsoSample<T>& s, T tmin, T tmax, const KernelOptions<T>& 
 
 }  // namespace detail
 
-// Searches [ta, tb] (inside the cell, entered at parameters ua) for crossings of every
-// isovalue, front to back. onHit(t, isoIndex, sample) is called per crossing and
-// returns false to stop (the pixel is saturated). Returns false if stopped.
-template <class T, class Trace, class OnHit>
-inline bool searchIsosurface(const CellView<T>& cell, const Ray<T>& ray, T ta, T tb,
-                             const Vec3<T>& ua, T cellSize, const KernelOptions<T>& opt,
-                             RayCounters& counters, Trace& trace, int cellId, OnHit&& onHit) {
-  if (opt.isoCount == 0 || !(tb > ta)) return true;
-  const int n = std::max(std::max(cell.degree[0], cell.degree[1]), std::max(cell.degree[2], 1));
-  const T tmax = opt.tmaxScale * cellSize / T(n);  // t_max = S / n (section 6.5)
-  // A sample belongs to the cell if its parameters are within 1e-3 of [0,1]^3 or it is
-  // within a tenth of a pixel of the cell (rays grazing a face shared by two cells
-  // find the crossing a hair outside either: either cell gives it to 0.1 px).
-  auto inCell = [&](const IsoSample<T>& x) {
-    T excess = T(0);
-    for (int d = 0; d < 3; ++d) excess = std::max(excess, std::max(-x.u[d], x.u[d] - T(1)));
-    return excess <= T(1e-3) || excess * cellSize <= T(0.1) * footprint(ray, x.t);
-  };
-  IsoSample<T> prev = isoSample(cell, ray, ta, ua, opt, counters, trace, cellId);
-  int samples = 1;
-  NoTrace silent;  // bisection samples are traced as steps, not as samples
-  // The crossing of isovalue i between samples a and b: bisection (6.5) to a bracket
-  // of bisectPx footprints, then the linear interpolation inside it.
-  auto bisect = [&](IsoSample<T> a, IsoSample<T> b, int i) {
+// The search of one segment [ta, tb] of a cell: the samples so far and what is left.
+// The caller asks for the crossings batch by batch (isoSearchNext), nearest first, and
+// stops asking when the pixel is saturated: no callback, the same steps as a loop.
+template <class T>
+struct IsoSearch {
+  const CellView<T>* cell;
+  T tb;               // end of the segment
+  T cellSize;         // S
+  T tmax;             // t_max = tmaxScale S / n (section 6.5)
+  int cellId;         // for the trace
+  IsoSample<T> prev;  // the last sample
+  int samples;        // taken so far (bounded by maxSamples)
+  bool active;        // samples are left to take
+  bool split;         // a cubic check's second half (mid, cur) is still to search
+  IsoSample<T> mid, cur;
+};
+
+// The crossings found between two samples, nearest first (at most one per isovalue).
+template <class T>
+struct IsoHits {
+  IsoSample<T> hit[kMaxIsovalues];
+  int iso[kMaxIsovalues];
+  int count;
+};
+
+namespace detail {
+
+// A sample belongs to the cell if its parameters are within 1e-3 of [0,1]^3 or it is
+// within a tenth of a pixel of the cell (rays grazing a face shared by two cells
+// find the crossing a hair outside either: either cell gives it to 0.1 px).
+template <class T>
+inline bool isoSampleInCell(const IsoSample<T>& x, const Ray<T>& ray, T cellSize) {
+  T excess = T(0);
+  for (int d = 0; d < 3; ++d) excess = std::max(excess, std::max(-x.u[d], x.u[d] - T(1)));
+  return excess <= T(1e-3) || excess * cellSize <= T(0.1) * footprint(ray, x.t);
+}
+
+// The crossing of isovalue i between samples a and b: bisection (6.5) to a bracket
+// of bisectPx footprints, then the linear interpolation inside it, then a Newton
+// polish. Bisection samples are traced as steps, not as samples.
+template <class T, class Trace>
+inline IsoSample<T> bisectIsoCrossing(const CellView<T>& cell, const Ray<T>& ray, IsoSample<T> a,
+                                      IsoSample<T> b, int i, const KernelOptions<T>& opt,
+                                      RayCounters& counters, Trace& trace, int cellId) {
+  NoTrace silent;
+  const T rho = opt.iso[i].value;
+  for (int k = 0; k < opt.maxBisection && b.t - a.t > opt.bisectPx * footprint(ray, a.t); ++k) {
+    ++counters.bisectionSteps;
+    if constexpr (Trace::enabled) trace(TraceEvent::Bisection, a.t, b.t, cellId, i, a.u);
+    const T tm = T(0.5) * (a.t + b.t);
+    const IsoSample<T> m =
+        isoSample(cell, ray, tm, T(0.5) * (a.u + b.u), opt, counters, silent, cellId);
+    if ((m.s.a < rho) == (a.s.a < rho))
+      a = m;
+    else
+      b = m;
+  }
+  const T fa = a.s.a - rho, fb = b.s.a - rho;
+  const T w = (fa != fb) ? fa / (fa - fb) : T(0.5);
+  IsoSample<T> m = isoSample(cell, ray, a.t + w * (b.t - a.t), a.u + w * (b.u - a.u), opt, counters,
+                             silent, cellId, T(0));
+  // Polish: Newton on Psi(t) - rho (points inverted to the scalar's resolution) while
+  // it stays inside the bracket and the value shrinks, so that the root does not
+  // depend on where the samples fell (front ends must give the same image).
+  for (int k = 0; k < 3 && m.ok && m.dPsi != T(0); ++k) {
+    const T tn = m.t - (m.s.a - rho) / m.dPsi;
+    // The bracket's ends carry the looser tolerance: their values are off by the
+    // attribute's change over the Newton tolerance, which can put the root a little
+    // outside; a step of up to one pixel footprint beyond the bracket is allowed.
+    const T reach = std::max(b.t - a.t, footprint(ray, a.t));
+    if (!(tn >= a.t - reach && tn <= b.t + reach)) break;
+    const IsoSample<T> next =
+        isoSample(cell, ray, tn, m.u + m.du * (tn - m.t), opt, counters, silent, cellId, T(0));
+    if (!next.ok || !(std::abs(next.s.a - rho) < std::abs(m.s.a - rho))) break;
+    m = next;
+  }
+  return m;
+}
+
+// Every crossing between two consecutive samples that lies in the cell, nearest first.
+template <class T, class Trace>
+inline void isoCrossings(const IsoSearch<T>& s, const Ray<T>& ray, const IsoSample<T>& a,
+                         const IsoSample<T>& b, const KernelOptions<T>& opt, RayCounters& counters,
+                         Trace& trace, IsoHits<T>& out) {
+  out.count = 0;
+  for (int i = 0; i < opt.isoCount; ++i) {
     const T rho = opt.iso[i].value;
-    for (int k = 0; k < opt.maxBisection && b.t - a.t > opt.bisectPx * footprint(ray, a.t); ++k) {
-      ++counters.bisectionSteps;
-      if constexpr (Trace::enabled) trace(TraceEvent::Bisection, a.t, b.t, cellId, i, a.u);
-      const T tm = T(0.5) * (a.t + b.t);
-      const IsoSample<T> m =
-          isoSample(cell, ray, tm, T(0.5) * (a.u + b.u), opt, counters, silent, cellId);
-      if ((m.s.a < rho) == (a.s.a < rho))
-        a = m;
-      else
-        b = m;
+    if ((a.s.a < rho) == (b.s.a < rho)) continue;
+    const IsoSample<T> r = bisectIsoCrossing(*s.cell, ray, a, b, i, opt, counters, trace, s.cellId);
+    if (!isoSampleInCell(r, ray, s.cellSize)) continue;  // outside the cell: not its isosurface
+    int k = out.count++;
+    while (k > 0 && out.hit[k - 1].t > r.t) {
+      out.hit[k] = out.hit[k - 1];
+      out.iso[k] = out.iso[k - 1];
+      --k;
     }
-    const T fa = a.s.a - rho, fb = b.s.a - rho;
-    const T w = (fa != fb) ? fa / (fa - fb) : T(0.5);
-    IsoSample<T> m = isoSample(cell, ray, a.t + w * (b.t - a.t), a.u + w * (b.u - a.u), opt,
-                               counters, silent, cellId, T(0));
-    // Polish: Newton on Psi(t) - rho (points inverted to the scalar's resolution) while
-    // it stays inside the bracket and the value shrinks, so that the root does not
-    // depend on where the samples fell (front ends must give the same image).
-    for (int k = 0; k < 3 && m.ok && m.dPsi != T(0); ++k) {
-      const T tn = m.t - (m.s.a - rho) / m.dPsi;
-      // The bracket's ends carry the looser tolerance: their values are off by the
-      // attribute's change over the Newton tolerance, which can put the root a little
-      // outside; a step of up to one pixel footprint beyond the bracket is allowed.
-      const T reach = std::max(b.t - a.t, footprint(ray, a.t));
-      if (!(tn >= a.t - reach && tn <= b.t + reach)) break;
-      const IsoSample<T> next =
-          isoSample(cell, ray, tn, m.u + m.du * (tn - m.t), opt, counters, silent, cellId, T(0));
-      if (!next.ok || !(std::abs(next.s.a - rho) < std::abs(m.s.a - rho))) break;
-      m = next;
-    }
-    return m;
-  };
-  // Reports every crossing between two consecutive samples, nearest first.
-  auto crossings = [&](const IsoSample<T>& a, const IsoSample<T>& b) {
-    IsoSample<T> found[kMaxIsovalues];
-    int index[kMaxIsovalues];
-    int count = 0;
-    for (int i = 0; i < opt.isoCount; ++i) {
-      const T rho = opt.iso[i].value;
-      if ((a.s.a < rho) == (b.s.a < rho)) continue;
-      const IsoSample<T> r = bisect(a, b, i);
-      if (!inCell(r)) continue;  // outside the cell: not its isosurface
-      int k = count++;
-      while (k > 0 && found[k - 1].t > r.t) found[k] = found[k - 1], index[k] = index[k - 1], --k;
-      found[k] = r;
-      index[k] = i;
-    }
-    for (int k = 0; k < count; ++k) {
-      ++counters.isoHits;
-      if constexpr (Trace::enabled)
-        trace(TraceEvent::IsoHit, found[k].t, T(0), cellId, index[k], found[k].u);
-      if (!onHit(found[k].t, index[k], found[k])) return false;
-    }
-    return true;
-  };
-  while (prev.t < tb) {
-    if (++samples > opt.maxSamples) {
+    out.hit[k] = r;
+    out.iso[k] = i;
+  }
+}
+
+// After the crossings of (prev, cur): the segment ends where the ray leaves the cell.
+template <class T>
+inline void isoAdvance(IsoSearch<T>& s, const Ray<T>& ray, const IsoSample<T>& cur) {
+  if (cur.ok && !isoSampleInCell(cur, ray, s.cellSize))
+    s.active = false;  // left the cell: the segment ends
+  else
+    s.prev = cur;
+}
+
+}  // namespace detail
+
+// Counts and traces crossing k of a batch as taken by the caller.
+template <class T, class Trace>
+inline void isoHitTaken(const IsoSearch<T>& s, const IsoHits<T>& hits, int k, RayCounters& counters,
+                        Trace& trace) {
+  ++counters.isoHits;
+  if constexpr (Trace::enabled)
+    trace(TraceEvent::IsoHit, hits.hit[k].t, T(0), s.cellId, hits.iso[k], hits.hit[k].u);
+}
+
+// Starts the search of [ta, tb] (inside the cell, entered at parameters ua) for
+// crossings of every isovalue: the first sample.
+template <class T, class Trace>
+inline IsoSearch<T> isoSearchBegin(const CellView<T>& cell, const Ray<T>& ray, T ta, T tb,
+                                   const Vec3<T>& ua, T cellSize, const KernelOptions<T>& opt,
+                                   RayCounters& counters, Trace& trace, int cellId) {
+  IsoSearch<T> s;
+  s.cell = &cell;
+  s.tb = tb;
+  s.cellSize = cellSize;
+  s.cellId = cellId;
+  s.samples = 1;
+  s.split = false;
+  s.active = opt.isoCount > 0 && tb > ta;
+  const int n = std::max(std::max(cell.degree[0], cell.degree[1]), std::max(cell.degree[2], 1));
+  s.tmax = opt.tmaxScale * cellSize / T(n);  // t_max = S / n (section 6.5)
+  if (s.active) s.prev = isoSample(cell, ray, ta, ua, opt, counters, trace, cellId);
+  return s;
+}
+
+// The next batch of crossings (count >= 1), front to back; false when the segment
+// holds no more. The caller takes them in order (isoHitTaken for each), until the
+// pixel is saturated.
+template <class T, class Trace>
+inline bool isoSearchNext(IsoSearch<T>& s, const Ray<T>& ray, const KernelOptions<T>& opt,
+                          RayCounters& counters, Trace& trace, IsoHits<T>& out) {
+  const CellView<T>& cell = *s.cell;
+  if (s.split) {  // the second half of a cubic check's pair of crossings
+    s.split = false;
+    detail::isoCrossings(s, ray, s.mid, s.cur, opt, counters, trace, out);
+    detail::isoAdvance(s, ray, s.cur);
+    if (out.count > 0) return true;
+  }
+  while (s.active && s.prev.t < s.tb) {
+    if (++s.samples > opt.maxSamples) {
       ++counters.anomalies;
+      s.active = false;
       break;
     }
+    const IsoSample<T>& prev = s.prev;
     const T tmin = footprint(ray, prev.t);  // one pixel (6.5)
-    const T t = std::min(prev.t + detail::isoStep(prev, tmin, tmax, opt), tb);
+    const T t = std::min(prev.t + detail::isoStep(prev, tmin, s.tmax, opt), s.tb);
     const IsoSample<T> cur =
-        isoSample(cell, ray, t, prev.u + prev.du * (t - prev.t), opt, counters, trace, cellId);
+        isoSample(cell, ray, t, prev.u + prev.du * (t - prev.t), opt, counters, trace, s.cellId);
+    out.count = 0;
     if (prev.ok && cur.ok) {
       bool any = false;
       for (int i = 0; i < opt.isoCount; ++i)
         any = any || ((prev.s.a < opt.iso[i].value) != (cur.s.a < opt.iso[i].value));
       if (any) {
-        if (!crossings(prev, cur)) return false;
+        detail::isoCrossings(s, ray, prev, cur, opt, counters, trace, out);
       } else if (opt.cubicCheck) {
         // Thin features: an extremum of the cubic through both samples' values and
         // derivatives that crosses an isovalue means a pair of crossings in between.
         const T h = cur.t - prev.t;
         for (int i = 0; i < opt.isoCount; ++i) {
           const T rho = opt.iso[i].value;
-          const T s = cubicMissedCrossing(prev.s.a - rho, prev.dPsi, cur.s.a - rho, cur.dPsi, h);
-          if (s < T(0)) continue;
-          const IsoSample<T> mid = isoSample(cell, ray, prev.t + s * h, prev.u + prev.du * (s * h),
-                                             opt, counters, trace, cellId);
-          ++samples;
+          const T sc = cubicMissedCrossing(prev.s.a - rho, prev.dPsi, cur.s.a - rho, cur.dPsi, h);
+          if (sc < T(0)) continue;
+          const IsoSample<T> mid =
+              isoSample(cell, ray, prev.t + sc * h, prev.u + prev.du * (sc * h), opt, counters,
+                        trace, s.cellId);
+          ++s.samples;
           if (mid.ok && (mid.s.a < rho) != (prev.s.a < rho)) {
-            if (!crossings(prev, mid) || !crossings(mid, cur)) return false;
+            detail::isoCrossings(s, ray, prev, mid, opt, counters, trace, out);
+            s.mid = mid;
+            s.cur = cur;
+            s.split = true;
+            if (out.count > 0) return true;
+            // none in the first half: the second half now
+            s.split = false;
+            detail::isoCrossings(s, ray, mid, cur, opt, counters, trace, out);
           }
           break;
         }
       }
     }
-    if (cur.ok && !inCell(cur)) break;  // left the cell: the segment ends
-    prev = cur;
+    detail::isoAdvance(s, ray, cur);
+    if (out.count > 0) return true;
   }
-  return true;
+  return false;
 }
 
 }  // namespace igacast

@@ -129,23 +129,32 @@ inline void shadeBoundary(RayState<T>& st, const KernelScene<T>& sc, const Kerne
   composite(st, opt, trace, color, alpha, h.t, kPixelBoundary, n, cell, uvw);
 }
 
+// An isosurface hit of isovalue i: its normal is the world gradient of Psi,
+// J^{-T} grad_u Psi (the ray's reverse where that is singular).
+template <class T, class Trace>
+inline void shadeIsoHit(RayState<T>& st, const KernelOptions<T>& opt, Trace& trace, uint32_t cell,
+                        int i, const IsoSample<T>& s) {
+  Vec3<T> n = -st.ray.d;
+  Vec3<T> g;
+  if (solve3(glm::transpose(s.s.J), s.s.da, g)) n = g;
+  const Vec3<T> color = headlight(opt.iso[i].color, n, st.ray.d);
+  if (!(st.result.ziso <= s.t)) st.result.ziso = s.t;
+  composite(st, opt, trace, color, opt.iso[i].opacity, s.t, kPixelIso, n, cell, s.u);
+}
+
 template <class T, class Trace>
 inline void searchSegment(RayState<T>& st, const KernelScene<T>& sc, const KernelOptions<T>& opt,
                           Trace& trace, uint32_t cell, T ta, T tb, const Vec3<T>& ua) {
   if constexpr (Trace::enabled) trace(TraceEvent::Segment, ta, tb, static_cast<int>(cell), 0, ua);
   const CellView<T> view = sc.cell(cell);
-  searchIsosurface(view, st.ray, ta, tb, ua, sc.cellSize[cell], opt, st.counters, trace,
-                   static_cast<int>(cell), [&](T t, int i, const IsoSample<T>& s) {
-                     // Isosurface normal: the world gradient of Psi, J^{-T} grad_u Psi.
-                     Vec3<T> n = -st.ray.d;
-                     Vec3<T> g;
-                     if (solve3(glm::transpose(s.s.J), s.s.da, g)) n = g;
-                     const Vec3<T> color = headlight(opt.iso[i].color, n, st.ray.d);
-                     if (!(st.result.ziso <= t)) st.result.ziso = t;
-                     composite(st, opt, trace, color, opt.iso[i].opacity, t, kPixelIso, n, cell,
-                               s.u);
-                     return !st.done;
-                   });
+  IsoSearch<T> search = isoSearchBegin(view, st.ray, ta, tb, ua, sc.cellSize[cell], opt,
+                                       st.counters, trace, static_cast<int>(cell));
+  IsoHits<T> hits;
+  while (!st.done && isoSearchNext(search, st.ray, opt, st.counters, trace, hits))
+    for (int k = 0; k < hits.count && !st.done; ++k) {
+      isoHitTaken(search, hits, k, st.counters, trace);
+      shadeIsoHit(st, opt, trace, cell, hits.iso[k], hits.hit[k]);
+    }
 }
 
 template <class T>
