@@ -2,6 +2,10 @@
 add_library(igacast_kernel INTERFACE)
 target_include_directories(igacast_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(igacast_kernel INTERFACE glm::glm)
+# The scalar kernel is the reference the GLSL twin is diffed against, and lavapipe does
+# not fuse multiply-add: no contraction of a*b+c into fma anywhere the kernel is
+# compiled, so float renders can agree to the last bit (DESIGN.md "The GPU twin").
+target_compile_options(igacast_kernel INTERFACE -ffp-contract=off)
 
 # CGAL lives in this one small library, linked PRIVATE (TOOLCHAIN.md: -frounding-math
 # and GMP/MPFR must not spread to everything else).
