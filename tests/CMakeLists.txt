@@ -31,10 +31,15 @@ add_test(NAME Layers.IncludesPointDown COMMAND ${PROJECT_SOURCE_DIR}/scripts/che
 # The GPU twin on lavapipe (ctest -L gpu). Its own executable, so that the label and
 # the Vulkan dependency stay off the CPU suite; IGACAST_SKIP_GPU=1 skips its tests.
 add_executable(igacast_gpu_tests gpu_test.cpp)
-target_link_libraries(igacast_gpu_tests PRIVATE igacast_gpu GTest::gtest_main igacast_warnings)
+# igacast_scenes (and through it the model and render/kernel_data.h): the kernel twins'
+# tests evaluate the scenes' cells on both sides.
+target_link_libraries(igacast_gpu_tests PRIVATE igacast_gpu igacast_scenes GTest::gtest_main
+                      igacast_warnings)
 # The CPU side of the bit-for-bit comparisons rounds a*b and then +c, like the reference.
 target_compile_options(igacast_gpu_tests PRIVATE -ffp-contract=off)
-target_compile_definitions(igacast_gpu_tests PRIVATE IGACAST_BINARY="$<TARGET_FILE:igacast>")
+target_compile_definitions(igacast_gpu_tests PRIVATE
+  IGACAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IGACAST_BINARY="$<TARGET_FILE:igacast>")
 add_dependencies(igacast_gpu_tests igacast)
 gtest_discover_tests(igacast_gpu_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
                      PROPERTIES LABELS gpu)
