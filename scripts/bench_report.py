@@ -136,11 +136,12 @@ class Report:
                "resolve only about 1e-5 footprints at 128x128). "
                "Regenerate with `scripts/bench.sh` (full) or `scripts/bench.sh --quick`.")
 
-    def frontends(self):
-        rs = self.group("frontends")
+    def frontends(self, group="frontends", title="Front ends: frame time per view (Fig. 15 analogue)",
+                  figure="fig15_frontends.png"):
+        rs = self.group(group)
         if not rs:
             return
-        self.h("Front ends: frame time per view (Fig. 15 analogue)")
+        self.h(title)
         views = []
         for r in rs:
             if self.view_key(r) not in views:
@@ -164,7 +165,7 @@ class Report:
         ax.set_yscale("log")
         ax.legend(fontsize=8)
         ax.set_title("Frame time per view, {}".format(rs[0]["size"]))
-        self.save(fig, "fig15_frontends.png", "frame time per view and front end")
+        self.save(fig, figure, "frame time per view and front end")
         rows = []
         others = [f for f in labels if f != base]
         for v in views:
@@ -196,6 +197,13 @@ class Report:
                "kernel, and error against the truth:")
         self.table(["view", "front end", "build ms", "evaluations (M)", "intervals (M)",
                     "wrong-kind px", "p99 depth err (px)"], rows)
+
+    def reference(self):
+        # Every front end beside the slow reference without any structure (brute), on
+        # images small enough for it: the same images, so any time difference is the
+        # front end's own.
+        self.frontends("reference", "Front ends against the brute reference (small images)",
+                       "fig15_reference.png")
 
     def passes(self):
         # The multi-pass front ends (a single-pass one reports everything as cast), and
@@ -538,7 +546,7 @@ class Report:
 
     def write(self):
         self.header()
-        for s in (self.frontends, self.passes, self.sampling, self.tmax, self.faces,
+        for s in (self.frontends, self.reference, self.passes, self.sampling, self.tmax, self.faces,
                   self.memory, self.speed_vs_error, self.threads, self.precision,
                   self.micro_section):
             s()
