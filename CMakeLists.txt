@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(igacast VERSION 0.1.0 LANGUAGES CXX)
 
 # Everything comes from Debian's packages (scripts/setup.sh installs them); see
-# ../shared/TOOLCHAIN.md for the package names and the pitfalls found so far.
+# docs/toolchain.md for the package names and the pitfalls found so far.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

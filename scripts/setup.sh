@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian packages igacast needs (../shared/TOOLCHAIN.md) when any is
+# Installs the Debian packages igacast needs (docs/toolchain.md) when any is
 # missing. Idempotent: with everything installed it returns in about a second.
 set -euo pipefail
 

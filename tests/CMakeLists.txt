@@ -43,3 +43,5 @@ target_compile_definitions(igacast_gpu_tests PRIVATE
 add_dependencies(igacast_gpu_tests igacast)
 gtest_discover_tests(igacast_gpu_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
                      PROPERTIES LABELS gpu)
+# The repository needs nothing beside it (scripts/check_self_contained.sh).
+add_test(NAME Repository.NamesNothingBesideIt COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_self_contained.sh)

@@ -11,13 +11,10 @@
 
 namespace igacast::test {
 
-// The reference data: $IGACAST_DATA_DIR if set, else ../shared/data beside the project
-// root, else shared/data inside it.
+// The reference data: $IGACAST_DATA_DIR if set, else the repository's data/.
 inline std::string dataDir() {
-  if (const char* env = std::getenv("IGACAST_DATA_DIR")) return env;
-  const std::string beside = std::string(IGACAST_SOURCE_DIR) + "/../shared/data";
-  if (std::filesystem::exists(beside)) return beside;
-  return std::string(IGACAST_SOURCE_DIR) + "/shared/data";
+  if (const char* env = std::getenv("IGACAST_DATA_DIR"); env && *env) return env;
+  return std::string(IGACAST_SOURCE_DIR) + "/data";
 }
 
 // <data>/<rel>. A missing file fails the test with its path: a test never passes
@@ -65,7 +62,7 @@ setup::ResolvedRender sceneRender(const Scene& scene, const Model& model,
                                   const std::string& view = "", int width = 0, int height = 0);
 
 // Every model the project knows: the generators with their default parameters (the
-// turbine small) and every file in ../shared/data.
+// turbine small) and every file in data/.
 struct NamedModel {
   std::string name;
   std::function<NurbsModel()> load;
