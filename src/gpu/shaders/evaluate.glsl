@@ -2,10 +2,10 @@
 // position, Jacobian, and optionally one attribute with its parameter gradient.
 //
 // The same names and the same operations in the same order as the C++, for the
-// generic loop path (contractCellN with N0..N2 = -1): the C++'s unrolled tri-quadratic
-// and tri-cubic contractions do the same operations in the same order, so the one
-// generic loop here gives their bits too. withAttr is a run-time bool here (a template
-// parameter there). Not yet here: contractFace / evaluateFace.
+// generic loop paths (contractCellN with N0..N2 = -1, contractFace with NA, NB = -1):
+// the C++'s unrolled tri-quadratic and tri-cubic contractions do the same operations
+// in the same order, so the one generic loop here gives their bits too. withAttr is a
+// run-time bool here (a template parameter there).
 //
 // Reads the control points from cell.glsl's sceneCtrl / sceneAttr (layout there).
 // Vector arithmetic is glm's component-wise arithmetic, which GLSL's is too; no dot,
@@ -15,6 +15,7 @@
 
 #include "bernstein.glsl"
 #include "cell.glsl"
+#include "face.glsl"
 
 struct CellPoint {
   SCALAR3 x;     // world point C(u)
@@ -87,6 +88,33 @@ void contractCell(CellView cell, SCALAR3 uvw, bool withAttr, out SCALAR4 H[4], o
   }
 }
 
+// The face's net contracted in s, then t (detail::contractFace<T, -1, -1>).
+void contractFace(CellView cell, int f, SCALAR2 st, out SCALAR4 h, out SCALAR4 hs, out SCALAR4 ht) {
+  const int a = faceAxisS(f), b = faceAxisT(f), d = faceDirection(f);
+  const int na = cell.degree[a];
+  const int nb = cell.degree[b];
+  SCALAR bs[kMaxOrder], ds[kMaxOrder], bt[kMaxOrder], dt[kMaxOrder];
+  bernsteinBasis(na, st.x, bs, ds);
+  bernsteinBasis(nb, st.y, bt, dt);
+  // Index strides of the net along the cell's three local directions.
+  const int strides[3] = {1, cell.stride[0], cell.stride[1]};
+  const int sa = strides[a], sb = strides[b];
+  const uint P = cell.ctrl + 4u * uint(faceSide(f) * cell.degree[d] * strides[d]);
+  h = hs = ht = SCALAR4(SCALAR(0));
+  for (int j = 0; j <= nb; ++j) {
+    SCALAR4 hj = SCALAR4(SCALAR(0)), hsj = SCALAR4(SCALAR(0));
+    for (int i = 0; i <= na; ++i) {
+      const uint q = P + 4u * uint(i * sa + j * sb);
+      const SCALAR4 p = SCALAR4(sceneCtrl[q], sceneCtrl[q + 1u], sceneCtrl[q + 2u], sceneCtrl[q + 3u]);
+      hj += bs[i] * p;
+      hsj += ds[i] * p;
+    }
+    h += bt[j] * hj;
+    hs += bt[j] * hsj;
+    ht += dt[j] * hj;
+  }
+}
+
 // Position and Jacobian at local parameters uvw in [0,1]^3 (extrapolates outside).
 CellPoint evaluateCell(CellView cell, SCALAR3 uvw) {
   SCALAR4 H[4];
@@ -115,6 +143,27 @@ CellSample evaluateCellWithAttribute(CellView cell, SCALAR3 uvw) {
     r.J[c] = (H[c + 1].xyz - r.x * H[c + 1].w) * inv;
     r.da[c] = (A[c + 1] - r.a * H[c + 1].w) * inv;
   }
+  return r;
+}
+
+// A point of face f (face.glsl) and its two tangents: the cell's net restricted to the
+// face's control points and contracted in s, then t.
+struct FacePoint {
+  SCALAR3 x;   // C(s, t)
+  SCALAR3 Cs;  // d C / d s
+  SCALAR3 Ct;  // d C / d t
+  SCALAR w;
+};
+
+FacePoint evaluateFace(CellView cell, int f, SCALAR2 st) {
+  SCALAR4 h, hs, ht;
+  contractFace(cell, f, st, h, hs, ht);
+  FacePoint r;
+  r.w = h.w;
+  const SCALAR inv = SCALAR(1) / r.w;
+  r.x = h.xyz * inv;
+  r.Cs = (hs.xyz - r.x * hs.w) * inv;
+  r.Ct = (ht.xyz - r.x * ht.w) * inv;
   return r;
 }
 

@@ -1,0 +1,39 @@
+// GLSL twin of src/kernel/linalg.h: the 3x3 solve of the Newton steps, with the damped
+// least-squares fall-back for near-singular Jacobians. determinant, length, inverse,
+// transpose and the matrix products are glm's, written out in glm's order (glm.glsl).
+// Not yet here: solve2. SCALAR: scalar.glsl.
+#ifndef IGACAST_LINALG_GLSL
+#define IGACAST_LINALG_GLSL
+
+#include "glm.glsl"
+#include "scalar.glsl"
+
+// Solves J x = b. Near-singular J (|det| below 1e-12 of the column norms' product)
+// takes the damped least-squares step (J^T J + lambda I) x = J^T b instead.
+// Returns false if even that is degenerate; x is then left as it was (inout, as the
+// C++'s reference).
+bool solve3(SCALARMAT3 J, SCALAR3 b, inout SCALAR3 x) {
+  const SCALAR det = glmDeterminant(J);
+  const SCALAR scale = glmLength(J[0]) * glmLength(J[1]) * glmLength(J[2]);
+  if (abs(det) > SCALAR(1e-12LF) * scale && scale > SCALAR(0)) {
+    x = glmMul(glmInverse(J), b);
+    return true;
+  }
+  const SCALARMAT3 JtJ = glmMul(glmTranspose(J), J);
+  const SCALAR lambda = SCALAR(1e-6LF) * (JtJ[0][0] + JtJ[1][1] + JtJ[2][2]);
+  if (!(lambda > SCALAR(0))) return false;
+  // JtJ + Mat3(lambda): glm adds the whole diagonal matrix, so the off-diagonal
+  // entries are x + 0, which IEEE rounds to +0 for x = -0 (a zero column of J gives
+  // -0 entries in J^T J). lavapipe's code generator drops an addition of a constant 0
+  // whether or not it is `precise` (x + 0 -> x), so the twin writes x + 0 out as
+  // glmPlusZero (glm.glsl); without it solve3's x came out -0 where the C++'s is +0
+  // (Gpu.Solve3*).
+  SCALARMAT3 A;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) A[c][r] = c == r ? JtJ[c][r] + lambda : glmPlusZero(JtJ[c][r]);
+  if (!(abs(glmDeterminant(A)) > SCALAR(0))) return false;
+  x = glmMul(glmInverse(A), glmMul(glmTranspose(J), b));
+  return true;
+}
+
+#endif  // IGACAST_LINALG_GLSL
