@@ -18,4 +18,8 @@ target_link_libraries(igacast_gpu PUBLIC Vulkan::Vulkan PRIVATE fmt::fmt igacast
 # One entry per module; embeddedShader("selftest_float") etc. finds them at run time.
 igacast_add_scalar_shaders(SOURCE selftest.comp)
 igacast_add_scalar_shaders(SOURCE eval_test.comp)
+igacast_add_scalar_shaders(SOURCE face_test.comp)
+igacast_add_scalar_shaders(SOURCE invert_test.comp)
+igacast_add_scalar_shaders(SOURCE camera_test.comp)
+igacast_add_scalar_shaders(SOURCE linalg_test.comp)
 igacast_embed_shaders(TARGET igacast_gpu)
