@@ -37,6 +37,17 @@ set(IGACAST_EMBED_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/embed_spv.cmake)
 # once where the CPU reference (-ffp-contract=off) rounds twice. Unoptimized SPIR-V
 # keeps the source's operations; the driver's compiler optimizes it anyway.
 set(IGACAST_GLSLC_FLAGS --target-env=vulkan1.3 -std=460 -O0 -Werror)
+# The kernel's limits have one definition, src/kernel/types.h; every shader gets them
+# as macros (types.glsl), and a change there reconfigures.
+set(_types_h ${PROJECT_SOURCE_DIR}/src/kernel/types.h)
+file(STRINGS ${_types_h} _max_degree REGEX "inline constexpr int kMaxDegree = [0-9]+")
+string(REGEX MATCH "kMaxDegree = ([0-9]+)" _match "${_max_degree}")
+set(IGACAST_MAX_DEGREE "${CMAKE_MATCH_1}")
+if(NOT IGACAST_MAX_DEGREE MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "igacast: no 'inline constexpr int kMaxDegree = N;' in ${_types_h}")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_types_h})
+list(APPEND IGACAST_GLSLC_FLAGS -DIGACAST_MAX_DEGREE=${IGACAST_MAX_DEGREE})
 
 function(igacast_add_shader)
   cmake_parse_arguments(arg "" "SOURCE;NAME" "DEFINES" ${ARGN})

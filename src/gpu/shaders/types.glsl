@@ -5,9 +5,12 @@
 
 #include "scalar.glsl"
 
-// Highest polynomial degree per direction the kernel's fixed-size arrays hold
-// (kernel/types.h kMaxDegree: change both together).
-const int kMaxDegree = 7;
+// Highest polynomial degree per direction the kernel's fixed-size arrays hold: the
+// build passes kernel/types.h's kMaxDegree as IGACAST_MAX_DEGREE (shaders.cmake).
+#ifndef IGACAST_MAX_DEGREE
+#error "IGACAST_MAX_DEGREE comes from src/kernel/types.h through src/gpu/shaders.cmake"
+#endif
+const int kMaxDegree = IGACAST_MAX_DEGREE;
 const int kMaxOrder = kMaxDegree + 1;
 
 #endif  // IGACAST_TYPES_GLSL
