@@ -257,40 +257,8 @@ const std::vector<EvalScene>& evalScenes() {
   return scenes;
 }
 
-// eval_test.comp's output: 30 values per case, evaluateCell's then
-// evaluateCellWithAttribute's.
-constexpr std::size_t kEvalOut = 30;
-enum EvalGroup { kX, kJ, kW, kA, kDa, kGroups };
-constexpr const char* kGroupName[kGroups] = {"x", "J", "w", "a", "da"};
-constexpr EvalGroup kEvalGroup[kEvalOut] = {kX, kX, kX, kJ, kJ, kJ, kJ, kJ,  kJ,  kJ,
-                                            kJ, kJ, kW, kX, kX, kX, kJ, kJ,  kJ,  kJ,
-                                            kJ, kJ, kJ, kJ, kJ, kW, kA, kDa, kDa, kDa};
-
-template <class T>
-void evalValues(const CellPoint<T>& p, const CellSample<T>& s, T* v) {
-  for (int r = 0; r < 3; ++r) v[r] = p.x[r];
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) v[3 + 3 * c + r] = p.J[c][r];
-  v[12] = p.w;
-  for (int r = 0; r < 3; ++r) v[13 + r] = s.x[r];
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) v[16 + 3 * c + r] = s.J[c][r];
-  v[25] = s.w;
-  v[26] = s.a;
-  for (int r = 0; r < 3; ++r) v[27 + r] = s.da[r];
-}
-
-struct EvalCounts {
-  std::size_t cases = 0, values = 0, identical = 0;
-  std::size_t groupValues[kGroups] = {}, groupIdentical[kGroups] = {};
-  std::size_t quadratic = 0, cubic = 0, generic = 0;  // cases per C++ contraction path
-  double maxUlps = 0;
-  std::string firstDifference, worst;
-  double dispatchMs = 0;
-};
-
 // The distance of the GPU's value g from the CPU's c in units in the last place of
-// `scale` (>= |c|): the tolerance's yardstick, see checkEval.
+// `scale` (>= |c|): the tolerance's yardstick, stated with each test.
 template <class T>
 double ulpsOf(T g, T c, T scale) {
   if (sameBits(g, c)) return 0;
@@ -299,159 +267,9 @@ double ulpsOf(T g, T c, T scale) {
   return std::abs(double(g) - double(c)) / double(ulp);
 }
 
-template <class T>
-void runEval(Context& ctx, const char* shader, const EvalScene& es, std::size_t n, uint64_t seed,
-             EvalCounts& counts) {
-  const Model& m = es.model;
-  const CellSet& cells = m.cells;
-  const std::size_t count = cells.count();
-  KernelData<T> kd;
-  makeKernelData(m, es.attribute, kd);
-  const KernelScene<T>& ks = kd.scene;
-  // The KernelScene's arrays as they are (scene.glsl): no conversion on the way.
-  Buffer ctrl = Buffer::of<T>(ctx, std::span<const T>(ks.ctrl, cells.ctrl.size()), "ctrl");
-  Buffer attr =
-      Buffer::of<T>(ctx, std::span<const T>(ks.attr, cells.attr[es.attribute].size()), "attr");
-  Buffer offset =
-      Buffer::of<uint64_t>(ctx, std::span<const uint64_t>(ks.cellOffset, count), "cellOffset");
-  Buffer stride =
-      Buffer::of<int32_t>(ctx, std::span<const int32_t>(ks.cellStride, 2 * count), "cellStride");
-  Buffer degree =
-      Buffer::of<uint8_t>(ctx, std::span<const uint8_t>(ks.cellDegree, 3 * count), "cellDegree");
-  ASSERT_LT(cells.ctrl.size(), std::size_t(1) << 32) << "scene.glsl reads 32-bit offsets";
-
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<std::size_t> pick(0, count - 1);
-  std::uniform_real_distribution<double> unit(0, 1);
-  std::vector<uint32_t> caseCell(n);
-  std::vector<T> caseUvw(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    caseCell[i] = static_cast<uint32_t>(pick(rng));
-    for (int k = 0; k < 3; ++k) caseUvw[3 * i + k] = static_cast<T>(unit(rng));
-  }
-  Buffer bCell = Buffer::of<uint32_t>(ctx, caseCell, "caseCell");
-  Buffer bUvw = Buffer::of<T>(ctx, caseUvw, "caseUvw");
-  Buffer out(ctx, kEvalOut * n * sizeof(T), "out");
-  ComputePipeline pipe(ctx, shader, 8, sizeof(uint32_t));
-  pipe.bind({&ctrl, &attr, &offset, &stride, &degree, &bCell, &bUvw, &out});
-  TimestampQueries times(ctx, 2);
-  const uint32_t n32 = static_cast<uint32_t>(n);
-  ctx.submitAndWait([&](VkCommandBuffer cmd) {
-    times.reset(cmd);
-    times.write(cmd, 0);
-    pipe.dispatchWith(cmd, n32, groupsFor(n, 64));
-    times.write(cmd, 1);
-    computeToHostBarrier(cmd);
-  });
-  counts.dispatchMs += times.millis(times.ticks(), 0, 1);
-
-  const std::span<const T> gpu = out.as<const T>();
-  const T modelSize = static_cast<T>(m.size);
-  for (std::size_t i = 0; i < n; ++i) {
-    const CellView<T> cv = ks.cell(caseCell[i]);
-    const Vec3<T> uvw(caseUvw[3 * i], caseUvw[3 * i + 1], caseUvw[3 * i + 2]);
-    const int* d = cv.degree;
-    if (d[0] == 2 && d[1] == 2 && d[2] == 2)
-      ++counts.quadratic;
-    else if (d[0] == 3 && d[1] == 3 && d[2] == 3)
-      ++counts.cubic;
-    else
-      ++counts.generic;
-    T cpu[kEvalOut];
-    evalValues(evaluateCell(cv, uvw), evaluateCellWithAttribute(cv, uvw), cpu);
-    const T* g = gpu.data() + kEvalOut * i;
-    // Yardsticks per value (checkEval): the model size for positions; the value's own
-    // magnitude for w and a; for a derivative (a J column, da), the largest component
-    // magnitude of that vector.
-    auto colMax = [&](int first) {
-      return std::max({std::abs(cpu[first]), std::abs(cpu[first + 1]), std::abs(cpu[first + 2])});
-    };
-    for (std::size_t v = 0; v < kEvalOut; ++v) {
-      const EvalGroup grp = kEvalGroup[v];
-      T scale = std::abs(cpu[v]);
-      if (grp == kX) scale = std::max(scale, modelSize);
-      if (grp == kJ) scale = colMax(v < 13 ? 3 + 3 * int((v - 3) / 3) : 16 + 3 * int((v - 16) / 3));
-      if (grp == kDa) scale = colMax(27);
-      const bool same = sameBits(g[v], cpu[v]);
-      ++counts.values;
-      ++counts.groupValues[grp];
-      counts.identical += same;
-      counts.groupIdentical[grp] += same;
-      if (same) continue;
-      const double u = ulpsOf(g[v], cpu[v], scale);
-      char line[512];
-      std::snprintf(line, sizeof line,
-                    "%s cell %u (degrees %d %d %d) uvw (%.9g, %.9g, %.9g) value %zu (%s): gpu "
-                    "%.17g cpu %.17g, %.2f ulp",
-                    es.name.c_str(), caseCell[i], d[0], d[1], d[2], double(uvw.x), double(uvw.y),
-                    double(uvw.z), v, kGroupName[grp], double(g[v]), double(cpu[v]), u);
-      if (counts.firstDifference.empty()) counts.firstDifference = line;
-      if (u > counts.maxUlps || counts.worst.empty()) {
-        counts.maxUlps = std::max(counts.maxUlps, u);
-        counts.worst = line;
-      }
-    }
-  }
-  counts.cases += n;
-}
-
-// At least 10,000 random (cell, u, v, w) cases over every scene, evaluated by
-// eval_test.comp and by evaluateCell / evaluateCellWithAttribute in the same precision
-// (this file: -ffp-contract=off, like the reference renderer). The aim is agreement to
-// the last bit, and the counts say how far it is reached. The test fails past 4 ulp,
-// measured against a yardstick that is not the value itself where the value can be a
-// cancellation: a position coordinate near 0 carries the rounding errors of control
-// points of the model's size, so positions in ulp of max(|x|, model size); a Jacobian
-// column and the attribute gradient are sums of differences of their vector's
-// magnitude, so each component in ulp of its vector's largest component; w (a sum of
-// positive terms) and a in ulp of themselves.
-template <class T>
-void checkEval(Context& ctx, const char* shader) {
-  constexpr std::size_t kPerScene = 1500;
-  const std::vector<EvalScene>& scenes = evalScenes();
-  ASSERT_GE(scenes.size(), 8u);
-  EvalCounts counts;
-  for (std::size_t k = 0; k < scenes.size(); ++k) {
-    SCOPED_TRACE(scenes[k].name);
-    runEval<T>(ctx, shader, scenes[k], kPerScene, 20240601 + k, counts);
-  }
-  ASSERT_GE(counts.cases, 10000u);
-  std::printf(
-      "%s: %zu cases (%zu tri-quadratic, %zu tri-cubic, %zu other degrees) over %zu "
-      "scenes, dispatch %.1f ms; %zu of %zu values bit-identical to the CPU's\n",
-      shader, counts.cases, counts.quadratic, counts.cubic, counts.generic, scenes.size(),
-      counts.dispatchMs, counts.identical, counts.values);
-  for (int g = 0; g < kGroups; ++g)
-    std::printf("  %-2s %zu of %zu bit-identical\n", kGroupName[g], counts.groupIdentical[g],
-                counts.groupValues[g]);
-  if (!counts.firstDifference.empty())
-    std::printf("  first difference: %s\n  largest: %s\n", counts.firstDifference.c_str(),
-                counts.worst.c_str());
-  ::testing::Test::RecordProperty("cases", std::to_string(counts.cases));
-  ::testing::Test::RecordProperty("values", std::to_string(counts.values));
-  ::testing::Test::RecordProperty("bit_identical", std::to_string(counts.identical));
-  ::testing::Test::RecordProperty("max_ulps", std::to_string(counts.maxUlps));
-  EXPECT_GT(counts.quadratic + counts.cubic, 0u);  // the C++'s unrolled paths are covered
-  EXPECT_GT(counts.generic, 0u);                   // and its generic loop
-  EXPECT_LE(counts.maxUlps, 4.0) << counts.worst;
-}
-
-TEST_F(Gpu, EvaluateCellFloatMatchesTheCpu) {
-  Context ctx(options());
-  checkEval<float>(ctx, "eval_test_float");
-}
-
-TEST_F(Gpu, EvaluateCellDoubleMatchesTheCpu) {
-  Context ctx(options());
-  checkEval<double>(ctx, "eval_test_double");
-}
-
-// ---- the other twins: face.glsl and evaluateFace, invert.glsl (with linalg.glsl and
-// glm.glsl), camera.glsl and ray.glsl -------------------------------------------------
-
-// Agreement counts per named group of values, as checkEval prints them: how many are
-// bit-identical to the CPU's, and the largest distance in ulp of each value's yardstick
-// (given by the caller, stated with each test). Integers (statuses, counts, indices)
+// Agreement counts per named group of values: how many are bit-identical to the CPU's,
+// and the largest distance in ulp of each value's yardstick (given by the caller,
+// stated with each test). Integers (statuses, counts, indices)
 // must be equal: one that differs counts as infinitely many ulp.
 struct Agreement {
   explicit Agreement(std::vector<std::string> names)
@@ -507,7 +325,8 @@ struct Agreement {
   std::string firstDifference, worst;
 };
 
-// A scene's KernelScene arrays in bindings 0..4, as scene.glsl reads them (runEval).
+// A scene's KernelScene arrays in bindings 0..4, as scene.glsl reads them (no conversion
+// on the way).
 template <class T>
 struct SceneOnGpu {
   SceneOnGpu(Context& ctx, const EvalScene& es) {
@@ -549,6 +368,139 @@ void dispatchCases(Context& ctx, const char* shader, std::vector<Buffer*> bindin
   });
   ms += times.millis(times.ticks(), 0, 1);
 }
+
+// eval_test.comp's output: 30 values per case, evaluateCell's then
+// evaluateCellWithAttribute's.
+constexpr std::size_t kEvalOut = 30;
+enum EvalGroup { kX, kJ, kW, kA, kDa, kGroups };
+constexpr const char* kGroupName[kGroups] = {"x", "J", "w", "a", "da"};
+constexpr EvalGroup kEvalGroup[kEvalOut] = {kX, kX, kX, kJ, kJ, kJ, kJ, kJ,  kJ,  kJ,
+                                            kJ, kJ, kW, kX, kX, kX, kJ, kJ,  kJ,  kJ,
+                                            kJ, kJ, kJ, kJ, kJ, kW, kA, kDa, kDa, kDa};
+
+template <class T>
+void evalValues(const CellPoint<T>& p, const CellSample<T>& s, T* v) {
+  for (int r = 0; r < 3; ++r) v[r] = p.x[r];
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) v[3 + 3 * c + r] = p.J[c][r];
+  v[12] = p.w;
+  for (int r = 0; r < 3; ++r) v[13 + r] = s.x[r];
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) v[16 + 3 * c + r] = s.J[c][r];
+  v[25] = s.w;
+  v[26] = s.a;
+  for (int r = 0; r < 3; ++r) v[27 + r] = s.da[r];
+}
+
+// Cases per C++ contraction path (the unrolled tri-quadratic and tri-cubic ones, the
+// generic loop): the test must cover each.
+struct EvalPaths {
+  std::size_t quadratic = 0, cubic = 0, generic = 0;
+};
+
+template <class T>
+void runEval(Context& ctx, const char* shader, const EvalScene& es, std::size_t n, uint64_t seed,
+             Agreement& agree, EvalPaths& paths) {
+  SceneOnGpu<T> sg(ctx, es);
+  const std::size_t count = es.model.cells.count();
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, count - 1);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<uint32_t> caseCell(n);
+  std::vector<T> caseUvw(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    caseCell[i] = static_cast<uint32_t>(pick(rng));
+    for (int k = 0; k < 3; ++k) caseUvw[3 * i + k] = static_cast<T>(unit(rng));
+  }
+  Buffer bCell = Buffer::of<uint32_t>(ctx, caseCell, "caseCell");
+  Buffer bUvw = Buffer::of<T>(ctx, caseUvw, "caseUvw");
+  Buffer out(ctx, kEvalOut * n * sizeof(T), "out");
+  std::vector<Buffer*> bind;
+  for (Buffer& b : sg.buffers) bind.push_back(&b);
+  for (Buffer* b : {&bCell, &bUvw, &out}) bind.push_back(b);
+  dispatchCases(ctx, shader, bind, static_cast<uint32_t>(n), n, agree.dispatchMs);
+
+  const std::span<const T> gpu = out.as<const T>();
+  const T modelSize = static_cast<T>(es.model.size);
+  for (std::size_t i = 0; i < n; ++i) {
+    const CellView<T> cv = sg.scene().cell(caseCell[i]);
+    const Vec3<T> uvw(caseUvw[3 * i], caseUvw[3 * i + 1], caseUvw[3 * i + 2]);
+    const int* d = cv.degree;
+    if (d[0] == 2 && d[1] == 2 && d[2] == 2)
+      ++paths.quadratic;
+    else if (d[0] == 3 && d[1] == 3 && d[2] == 3)
+      ++paths.cubic;
+    else
+      ++paths.generic;
+    T cpu[kEvalOut];
+    evalValues(evaluateCell(cv, uvw), evaluateCellWithAttribute(cv, uvw), cpu);
+    const T* g = gpu.data() + kEvalOut * i;
+    auto what = [&] {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s cell %u (degrees %d %d %d) uvw (%.9g, %.9g, %.9g)",
+                    es.name.c_str(), caseCell[i], d[0], d[1], d[2], double(uvw.x), double(uvw.y),
+                    double(uvw.z));
+      return std::string(line);
+    };
+    // Yardsticks per value (checkEval): the model size for positions; the value's own
+    // magnitude for w and a; for a derivative (a J column, da), the largest component
+    // magnitude of that vector.
+    auto colMax = [&](int first) {
+      return std::max({std::abs(cpu[first]), std::abs(cpu[first + 1]), std::abs(cpu[first + 2])});
+    };
+    for (std::size_t v = 0; v < kEvalOut; ++v) {
+      const EvalGroup grp = kEvalGroup[v];
+      T scale = std::abs(cpu[v]);
+      if (grp == kX) scale = std::max(scale, modelSize);
+      if (grp == kJ) scale = colMax(v < 13 ? 3 + 3 * int((v - 3) / 3) : 16 + 3 * int((v - 16) / 3));
+      if (grp == kDa) scale = colMax(27);
+      agree.compare(grp, g[v], cpu[v], scale, what);
+    }
+  }
+  agree.cases += n;
+}
+
+// At least 10,000 random (cell, u, v, w) cases over every scene, evaluated by
+// eval_test.comp and by evaluateCell / evaluateCellWithAttribute in the same precision
+// (this file: -ffp-contract=off, like the reference renderer). The aim is agreement to
+// the last bit, and the counts say how far it is reached. The test fails past 4 ulp,
+// measured against a yardstick that is not the value itself where the value can be a
+// cancellation: a position coordinate near 0 carries the rounding errors of control
+// points of the model's size, so positions in ulp of max(|x|, model size); a Jacobian
+// column and the attribute gradient are sums of differences of their vector's
+// magnitude, so each component in ulp of its vector's largest component; w (a sum of
+// positive terms) and a in ulp of themselves.
+template <class T>
+void checkEval(Context& ctx, const char* shader) {
+  constexpr std::size_t kPerScene = 1500;
+  const std::vector<EvalScene>& scenes = evalScenes();
+  ASSERT_GE(scenes.size(), 8u);
+  Agreement agree({kGroupName, kGroupName + kGroups});
+  EvalPaths paths;
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    SCOPED_TRACE(scenes[k].name);
+    runEval<T>(ctx, shader, scenes[k], kPerScene, 20240601 + k, agree, paths);
+  }
+  ASSERT_GE(agree.cases, 10000u);
+  std::printf("%s: %zu tri-quadratic, %zu tri-cubic, %zu other degrees over %zu scenes\n", shader,
+              paths.quadratic, paths.cubic, paths.generic, scenes.size());
+  agree.report(shader, "(cell, u, v, w)");
+  EXPECT_GT(paths.quadratic + paths.cubic, 0u);  // the C++'s unrolled paths are covered
+  EXPECT_GT(paths.generic, 0u);                  // and its generic loop
+}
+
+TEST_F(Gpu, EvaluateCellFloatMatchesTheCpu) {
+  Context ctx(options());
+  checkEval<float>(ctx, "eval_test_float");
+}
+
+TEST_F(Gpu, EvaluateCellDoubleMatchesTheCpu) {
+  Context ctx(options());
+  checkEval<double>(ctx, "eval_test_double");
+}
+
+// ---- the other twins: face.glsl and evaluateFace, invert.glsl (with linalg.glsl and
+// glm.glsl), camera.glsl and ray.glsl -------------------------------------------------
 
 template <class T>
 T vecMax(const Vec3<T>& v) {
