@@ -120,12 +120,9 @@ TEST(Consistency, CullingAndSortMethodDoNotChangeTheImage) {
   }
 }
 
-// Float against double: the same kinds, depths within a hundredth of a pixel at p99.
-// Max: away from silhouettes 0.005 footprint, as both kernels converge to within
-// eps_px = 0.001 footprint of the same root (so they differ by at most 0.002, plus
-// float rounding of t, ~1e-5 footprint here; measured <= 0.0018); anywhere 0.25
-// footprint, as a grazing ray's root moves by the rounding of the face parameters over
-// the cosine of the grazing angle (measured <= 0.071, twisted's Ziso at a silhouette).
+// Float against double, with the float kernel's tolerances (test::expectFloatMatchesDouble):
+// the same kinds, depths within a hundredth of a pixel at p99, max 0.005 footprint away
+// from silhouettes and 0.25 at them.
 TEST(Consistency, FloatKernelAgreesWithDouble) {
   for (const char* scene :
        {"scenes/bridge.json", "scenes/twisted.json", "scenes/degenerate.json"}) {
@@ -135,13 +132,7 @@ TEST(Consistency, FloatKernelAgreesWithDouble) {
     l.settings.precision = Precision::Float;
     const RenderOutput f = renderFrame(l.model, l.camera, l.settings);
     const DiffReport r = compareImages(toImage(f.fb), toImage(d.fb), l.camera);
-    EXPECT_LE(r.kindMismatch, 2u);
-    EXPECT_LE(r.depthPx.p99, 0.01);
-    EXPECT_LE(r.isoPx.p99, 0.01);
-    EXPECT_LE(r.depthInteriorPx.max, 0.005);
-    EXPECT_LE(r.isoInteriorPx.max, 0.005);
-    EXPECT_LE(r.depthPx.max, 0.25);
-    EXPECT_LE(r.isoPx.max, 0.25);
+    test::expectFloatMatchesDouble(r);
   }
 }
 

@@ -237,11 +237,9 @@ TEST(FrontEndVsTruth, EveryFrontEndMatchesTheTruthOnLightViews) {
 // Every registered front end with the float kernel against the reference front end's
 // double render. Float changes the kernel's arithmetic, not the intervals (the front
 // ends build them in double and store them in float either way), so the errors are the
-// float kernel's own, with consistency_test's float-vs-double tolerances: kind equal
-// but for at most 2 pixels, all at silhouettes (a float root a rounding away from a
-// face edge); depths (Z, Ziso) p99 <= 0.01 footprint, max <= 0.005 footprint away from
-// silhouettes (both kernels converge to within eps_px = 0.001 footprint of the same
-// root) and <= 0.25 footprint anywhere (grazing rays at silhouettes).
+// float kernel's own, with its tolerances (test::expectFloatMatchesDouble), and no kind
+// mismatch away from silhouettes (a float root a rounding away from a face edge is at
+// one).
 TEST(FrontEndFloat, EveryFrontEndInFloatAgreesWithDouble) {
   for (const auto& [scene, view] : kLightViews) {
     const Scene s = loadScene(test::sourcePath(scene));
@@ -257,13 +255,7 @@ TEST(FrontEndFloat, EveryFrontEndInFloatAgreesWithDouble) {
       settings.frontEnd = fe.name;
       const DiffReport d = compareImages(toImage(renderFrame(m, cam, settings).fb), ref, cam);
       EXPECT_EQ(d.kindMismatchInterior, 0u);
-      EXPECT_LE(d.kindMismatch, 2u);
-      EXPECT_LE(d.depthPx.p99, 0.01);
-      EXPECT_LE(d.isoPx.p99, 0.01);
-      EXPECT_LE(d.depthInteriorPx.max, 0.005);
-      EXPECT_LE(d.isoInteriorPx.max, 0.005);
-      EXPECT_LE(d.depthPx.max, 0.25);
-      EXPECT_LE(d.isoPx.max, 0.25);
+      test::expectFloatMatchesDouble(d);
       EXPECT_GT(d.depth.count, 300u);
     }
   }

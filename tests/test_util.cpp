@@ -20,6 +20,16 @@ void expectMatchesTheTruth(const DiffReport& d, const RenderSettings& settings) 
   }
 }
 
+void expectFloatMatchesDouble(const DiffReport& d) {
+  EXPECT_LE(d.kindMismatch, 2u);
+  EXPECT_LE(d.depthPx.p99, 0.01);
+  EXPECT_LE(d.isoPx.p99, 0.01);
+  EXPECT_LE(d.depthInteriorPx.max, 0.005);
+  EXPECT_LE(d.isoInteriorPx.max, 0.005);
+  EXPECT_LE(d.depthPx.max, 0.25);
+  EXPECT_LE(d.isoPx.max, 0.25);
+}
+
 setup::ResolvedRender sceneRender(const Scene& scene, const Model& model, const std::string& view,
                                   int width, int height) {
   setup::ViewOptions v;

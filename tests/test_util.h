@@ -58,6 +58,16 @@ namespace igacast::test {
 // the model (300 hits) and of a visible isosurface (20 hits) in view to mean anything.
 void expectMatchesTheTruth(const DiffReport& d, const RenderSettings& settings);
 
+// A float render compared with the double render of the same frame (d =
+// compareImages(float, double)) meets the float kernel's tolerances: kind equal but for
+// at most 2 pixels; depths (Z, Ziso) p99 <= 0.01 footprint; max <= 0.005 footprint away
+// from silhouettes, as both kernels converge to within eps_px = 0.001 footprint of the
+// same root (so they differ by at most 0.002, plus float rounding of t, ~1e-5
+// footprint; measured <= 0.0018); <= 0.25 footprint anywhere, as a grazing ray's root
+// moves by the rounding of the face parameters over the cosine of the grazing angle
+// (measured <= 0.071, twisted's Ziso at a silhouette).
+void expectFloatMatchesDouble(const DiffReport& d);
+
 setup::ResolvedRender sceneRender(const Scene& scene, const Model& model,
                                   const std::string& view = "", int width = 0, int height = 0);
 
