@@ -149,11 +149,6 @@ void addKernelOptions(CLI::App* app, KernelCliOptions& k) {
                row.flag, [&k, row](const int& v) { row.set(k, v); }, help)
             ->check(CLI::Range(static_cast<int>(row.lo), static_cast<int>(row.hi)));
         break;
-      case OptionType::Real:
-        app->add_option_function<double>(
-               row.flag, [&k, row](const double& v) { row.set(k, v); }, help)
-            ->check(CLI::Range(row.lo, row.hi));
-        break;
       case OptionType::PositiveReal:
         app->add_option_function<double>(
                row.flag, [&k, row](const double& v) { row.set(k, v); }, help)

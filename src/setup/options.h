@@ -40,7 +40,7 @@ struct KernelCliOptions {
   int threads = 0;  // 0: all cores
 };
 
-enum class OptionType { Int, Real, PositiveReal, Flag, Choice };
+enum class OptionType { Int, PositiveReal, Flag, Choice };
 
 // One front-end or kernel option. A Flag row's field is the positive bool that the
 // flag (--no-...) turns off; a Choice row's value is the index of its name.
@@ -49,7 +49,7 @@ struct OptionRow {
   const char* key;   // under "options" in the stats JSON; nullptr: not recorded
   const char* help;  // what it is; the default and the choices are appended
   OptionType type;
-  double lo, hi;                          // Int, Real: accepted range (inclusive)
+  double lo, hi;                          // Int: accepted range (inclusive)
   std::vector<std::string> (*choices)();  // Choice: the names, by value
   double (*get)(const KernelCliOptions&);
   void (*set)(KernelCliOptions&, double);
