@@ -41,49 +41,11 @@
 #include "render/camera.h"
 #include "render/kernel_data.h"
 #include "scene.h"
+#include "gpu_test_util.h"
 
 namespace igacast::gpu {
 namespace {
 
-constexpr const char* kLavapipeIcd = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
-
-bool skipGpu() {
-  const char* v = std::getenv("IGACAST_SKIP_GPU");
-  return v != nullptr && std::strcmp(v, "1") == 0;
-}
-
-// Every test that touches Vulkan: lavapipe only, validation on, and afterwards (the
-// context and everything on it destroyed) not one validation message.
-class Gpu : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (skipGpu()) GTEST_SKIP() << "IGACAST_SKIP_GPU=1: GPU tests skipped";
-    // Before the first Vulkan call: the loader reads these when it scans for drivers.
-    setenv("VK_DRIVER_FILES", kLavapipeIcd, 1);
-    setenv("VK_ICD_FILENAMES", kLavapipeIcd, 1);  // loaders before 1.3.207
-    ASSERT_TRUE(std::filesystem::exists(kLavapipeIcd))
-        << kLavapipeIcd
-        << " is missing: install mesa-vulkan-drivers (or set IGACAST_SKIP_GPU=1 to skip the "
-           "GPU tests)";
-    ASSERT_TRUE(validationLayerAvailable())
-        << kValidationLayer
-        << " is not installed: install vulkan-validationlayers (or set IGACAST_SKIP_GPU=1 to "
-           "skip the GPU tests)";
-  }
-  void TearDown() override {
-    if (log_) {
-      EXPECT_EQ(log_->count(), 0u) << "validation said:\n" << log_->text();
-    }
-  }
-  ContextOptions options() {
-    ContextOptions o;
-    o.validation = true;
-    o.log = log_ = std::make_shared<ValidationLog>();
-    return o;
-  }
-
-  std::shared_ptr<ValidationLog> log_;
-};
 
 TEST_F(Gpu, ContextComesUpOnLavapipeWithValidationQuiet) {
   {
@@ -159,11 +121,6 @@ struct SelfTestCounts {
   double dispatchMs = 0;
 };
 
-template <class T>
-bool sameBits(T x, T y) {
-  using U = std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>;
-  return std::bit_cast<U>(x) == std::bit_cast<U>(y);
-}
 
 template <class T>
 SelfTestCounts<T> runSelfTest(Context& ctx, const char* shader, std::size_t n) {
@@ -227,147 +184,6 @@ TEST_F(Gpu, SelfTestDoubleIsBitIdenticalToTheCpu) {
 
 // ---- evaluate.glsl against kernel/evaluate.h -------------------------------------
 
-// Every scene of scenes/ but turbine_full (705k cells: bench only), preprocessed once
-// for the float and the double test.
-struct EvalScene {
-  std::string name;
-  Model model;
-  int attribute;              // the scene's attribute, else the first (the coordinates)
-  std::vector<Camera> views;  // the scene file's cameras, in file order
-};
-
-const std::vector<EvalScene>& evalScenes() {
-  static const std::vector<EvalScene> scenes = [] {
-    std::vector<std::string> files;
-    for (const auto& e : std::filesystem::directory_iterator(IGACAST_SOURCE_DIR "/scenes"))
-      if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
-        files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-    std::vector<EvalScene> out;
-    for (const std::string& f : files) {
-      const Scene s = loadScene(f);
-      Model m = preprocess(loadSceneModel(s));
-      const int a = s.attribute.empty() ? 0 : m.nurbs.attributeIndex(s.attribute);
-      std::vector<Camera> views;
-      for (const auto& v : s.views) views.push_back(v.second);
-      out.push_back({s.name, std::move(m), a, std::move(views)});
-    }
-    return out;
-  }();
-  return scenes;
-}
-
-// The distance of the GPU's value g from the CPU's c in units in the last place of
-// `scale` (>= |c|): the tolerance's yardstick, stated with each test.
-template <class T>
-double ulpsOf(T g, T c, T scale) {
-  if (sameBits(g, c)) return 0;
-  if (!std::isfinite(g) || !std::isfinite(c)) return std::numeric_limits<double>::infinity();
-  const T ulp = std::nextafter(scale, std::numeric_limits<T>::infinity()) - scale;
-  return std::abs(double(g) - double(c)) / double(ulp);
-}
-
-// Agreement counts per named group of values: how many are bit-identical to the CPU's,
-// and the largest distance in ulp of each value's yardstick (given by the caller,
-// stated with each test). Integers (statuses, counts, indices)
-// must be equal: one that differs counts as infinitely many ulp.
-struct Agreement {
-  explicit Agreement(std::vector<std::string> names)
-      : groups(std::move(names)), values(groups.size()), identical(groups.size()) {}
-
-  template <class T, class Describe>
-  void compare(std::size_t group, T g, T c, T scale, const Describe& describe) {
-    const bool same = sameBits(g, c);
-    ++values[group];
-    identical[group] += same;
-    if (same) return;
-    note(group, ulpsOf(g, c, scale), describe(), double(g), double(c));
-  }
-  template <class Describe>
-  void compareInt(std::size_t group, int g, int c, const Describe& describe) {
-    ++values[group];
-    identical[group] += g == c;
-    if (g != c) note(group, std::numeric_limits<double>::infinity(), describe(), g, c);
-  }
-  void note(std::size_t group, double u, const std::string& what, double g, double c) {
-    char line[640];
-    std::snprintf(line, sizeof line, "%s, %s: gpu %.17g cpu %.17g, %.2f ulp", what.c_str(),
-                  groups[group].c_str(), g, c, u);
-    if (firstDifference.empty()) firstDifference = line;
-    if (u > maxUlps || worst.empty()) {
-      maxUlps = std::max(maxUlps, u);
-      worst = line;
-    }
-  }
-  // Prints the counts and checks the tolerance: at most 4 ulp of the yardstick.
-  void report(const char* shader, const char* what) const {
-    std::size_t all = 0, same = 0;
-    for (std::size_t g = 0; g < groups.size(); ++g) all += values[g], same += identical[g];
-    std::printf(
-        "%s: %zu cases %s, dispatch %.1f ms; %zu of %zu values bit-identical to the CPU's\n",
-        shader, cases, what, dispatchMs, same, all);
-    for (std::size_t g = 0; g < groups.size(); ++g)
-      std::printf("  %-26s %zu of %zu bit-identical\n", groups[g].c_str(), identical[g], values[g]);
-    if (!firstDifference.empty())
-      std::printf("  first difference: %s\n  largest: %s\n", firstDifference.c_str(),
-                  worst.c_str());
-    ::testing::Test::RecordProperty("cases", std::to_string(cases));
-    ::testing::Test::RecordProperty("values", std::to_string(all));
-    ::testing::Test::RecordProperty("bit_identical", std::to_string(same));
-    ::testing::Test::RecordProperty("max_ulps", std::to_string(maxUlps));
-    EXPECT_LE(maxUlps, 4.0) << worst;
-  }
-
-  std::vector<std::string> groups;
-  std::vector<std::size_t> values, identical;
-  std::size_t cases = 0;
-  double maxUlps = 0, dispatchMs = 0;
-  std::string firstDifference, worst;
-};
-
-// A scene's KernelScene arrays in bindings 0..4, as scene.glsl reads them (no conversion
-// on the way).
-template <class T>
-struct SceneOnGpu {
-  SceneOnGpu(Context& ctx, const EvalScene& es) {
-    const CellSet& cells = es.model.cells;
-    const std::size_t count = cells.count();
-    makeKernelData(es.model, es.attribute, kd);
-    const KernelScene<T>& ks = kd.scene;
-    buffers.push_back(Buffer::of<T>(ctx, std::span<const T>(ks.ctrl, cells.ctrl.size()), "ctrl"));
-    buffers.push_back(
-        Buffer::of<T>(ctx, std::span<const T>(ks.attr, cells.attr[es.attribute].size()), "attr"));
-    buffers.push_back(
-        Buffer::of<uint64_t>(ctx, std::span<const uint64_t>(ks.cellOffset, count), "cellOffset"));
-    buffers.push_back(
-        Buffer::of<int32_t>(ctx, std::span<const int32_t>(ks.cellStride, 2 * count), "cellStride"));
-    buffers.push_back(
-        Buffer::of<uint8_t>(ctx, std::span<const uint8_t>(ks.cellDegree, 3 * count), "cellDegree"));
-    EXPECT_LT(cells.ctrl.size(), std::size_t(1) << 32) << "scene.glsl reads 32-bit offsets";
-  }
-  const KernelScene<T>& scene() const { return kd.scene; }
-
-  KernelData<T> kd;
-  std::vector<Buffer> buffers;
-};
-
-// One dispatch of `shader` over n cases with `bindings` and push constants `push`;
-// adds the dispatch time to `ms`.
-template <class Push>
-void dispatchCases(Context& ctx, const char* shader, std::vector<Buffer*> bindings,
-                   const Push& push, std::size_t n, double& ms) {
-  ComputePipeline pipe(ctx, shader, static_cast<uint32_t>(bindings.size()), sizeof(Push));
-  pipe.bind(std::span<Buffer* const>(bindings.data(), bindings.size()));
-  TimestampQueries times(ctx, 2);
-  ctx.submitAndWait([&](VkCommandBuffer cmd) {
-    times.reset(cmd);
-    times.write(cmd, 0);
-    pipe.dispatchWith(cmd, push, groupsFor(n, 64));
-    times.write(cmd, 1);
-    computeToHostBarrier(cmd);
-  });
-  ms += times.millis(times.ticks(), 0, 1);
-}
 
 // eval_test.comp's output: 30 values per case, evaluateCell's then
 // evaluateCellWithAttribute's.
@@ -1086,21 +902,6 @@ TEST(GpuDevices, ChoiceFollowsTheDesignOrder) {
   }
 }
 
-struct CliResult {
-  int code;
-  std::string out;  // stdout and stderr together
-};
-
-CliResult runIgacast(const std::string& env, const std::string& args) {
-  const std::string cmd = env + " " + IGACAST_BINARY + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return {-1, "popen failed"};
-  std::string out;
-  char buf[4096];
-  while (std::size_t k = std::fread(buf, 1, sizeof buf, p)) out.append(buf, k);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
 
 TEST_F(Gpu, DevicesListsLavapipeWithEveryNeededFeature) {
   const CliResult r = runIgacast(

@@ -37,17 +37,28 @@ set(IGACAST_EMBED_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/embed_spv.cmake)
 # once where the CPU reference (-ffp-contract=off) rounds twice. Unoptimized SPIR-V
 # keeps the source's operations; the driver's compiler optimizes it anyway.
 set(IGACAST_GLSLC_FLAGS --target-env=vulkan1.3 -std=460 -O0 -Werror)
-# The kernel's limits have one definition, src/kernel/types.h; every shader gets them
-# as macros (types.glsl), and a change there reconfigures.
-set(_types_h ${PROJECT_SOURCE_DIR}/src/kernel/types.h)
-file(STRINGS ${_types_h} _max_degree REGEX "inline constexpr int kMaxDegree = [0-9]+")
-string(REGEX MATCH "kMaxDegree = ([0-9]+)" _match "${_max_degree}")
-set(IGACAST_MAX_DEGREE "${CMAKE_MATCH_1}")
-if(NOT IGACAST_MAX_DEGREE MATCHES "^[0-9]+$")
-  message(FATAL_ERROR "igacast: no 'inline constexpr int kMaxDegree = N;' in ${_types_h}")
-endif()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_types_h})
-list(APPEND IGACAST_GLSLC_FLAGS -DIGACAST_MAX_DEGREE=${IGACAST_MAX_DEGREE})
+# The kernel's limits have one definition each, in src/kernel/; every shader gets them
+# as macros (types.glsl, options.glsl, face_hits.glsl, walk.glsl), and a change there
+# reconfigures. Each entry: header, constant, macro.
+set(_kernel_constants
+  types.h kMaxDegree IGACAST_MAX_DEGREE
+  options.h kMaxIsovalues IGACAST_MAX_ISOVALUES
+  face_hits.h kMaxFaceHits IGACAST_MAX_FACE_HITS
+  face_hits.h kFacePolishSteps IGACAST_FACE_POLISH_STEPS
+  walk.h kMaxPendingHits IGACAST_MAX_PENDING_HITS
+  walk.h kMaxOpenCells IGACAST_MAX_OPEN_CELLS)
+while(_kernel_constants)
+  list(POP_FRONT _kernel_constants _header _name _macro)
+  set(_file ${PROJECT_SOURCE_DIR}/src/kernel/${_header})
+  file(STRINGS ${_file} _line REGEX "inline constexpr int ${_name} = [0-9]+;")
+  string(REGEX MATCH "${_name} = ([0-9]+)" _match "${_line}")
+  set(_value "${CMAKE_MATCH_1}")  # before if(MATCHES), which sets CMAKE_MATCH_1 again
+  if(NOT _value MATCHES "^[0-9]+$")
+    message(FATAL_ERROR "igacast: no 'inline constexpr int ${_name} = N;' in ${_file}")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_file})
+  list(APPEND IGACAST_GLSLC_FLAGS -D${_macro}=${_value})
+endwhile()
 
 function(igacast_add_shader)
   cmake_parse_arguments(arg "" "SOURCE;NAME" "DEFINES" ${ARGN})
