@@ -96,6 +96,20 @@ TEST_F(Gpu, StorageBufferPastTheBindingLimitIsRefused) {
   }
   Buffer atLimit(ctx, limit, "exactly the limit");
   EXPECT_EQ(atLimit.size(), limit);
+  EXPECT_TRUE(atLimit.bindable());
+  // Past the limit by device address (the fragment pool): made, with an address, but
+  // refused as a binding.
+  Buffer pool(ctx, limit + 4, "fragment pool", BufferAccess::DeviceAddress);
+  EXPECT_NE(pool.address(), 0u);
+  EXPECT_FALSE(pool.bindable());
+  ComputePipeline pipe(ctx, "selftest_float", 6, 4);
+  Buffer small(ctx, 16, "small");
+  try {
+    pipe.bind({&pool, &small, &small, &small, &small, &small});
+    FAIL() << "a buffer past maxStorageBufferRange was bound";
+  } catch (const GpuError& e) {
+    EXPECT_NE(std::string(e.what()).find("'fragment pool'"), std::string::npos) << e.what();
+  }
 }
 
 // Inputs that tell a fused multiply-add from an unfused one: for most elements c is

@@ -182,4 +182,30 @@ bool rasterizeHull(const Model& m, const HullProjection& proj, const ScreenHull&
   return ok;
 }
 
+void forEachRasterTriangle(const Model& m, const HullProjection& proj, const ScreenHull& h, int row0,
+                           int row1, int col0, int col1,
+                           const std::function<void(const RasterTriangle&)>& f) {
+  // rasterizeHull's set-up of each triangle, step for step.
+  forEachTriangle(m, proj, h, [&](const ScreenVertex* v, const uint32_t* id, bool back) {
+    double area = cross2(v[1].x - v[0].x, v[1].y - v[0].y, v[2].x - v[0].x, v[2].y - v[0].y);
+    if (!(std::abs(area) > 0.0) || !std::isfinite(area)) return;
+    RasterTriangle t;
+    t.sign = area > 0.0 ? 1.0 : -1.0;
+    const double xmin = std::min({v[0].x, v[1].x, v[2].x}),
+                 xmax = std::max({v[0].x, v[1].x, v[2].x});
+    const double ymin = std::min({v[0].y, v[1].y, v[2].y}),
+                 ymax = std::max({v[0].y, v[1].y, v[2].y});
+    t.c0 = std::max(col0, static_cast<int>(std::ceil(xmin - 0.5)));
+    t.c1 = std::min(col1 - 1, static_cast<int>(std::floor(xmax - 0.5)));
+    t.r0 = std::max(row0, static_cast<int>(std::ceil(ymin - 0.5)));
+    t.r1 = std::min(row1 - 1, static_cast<int>(std::floor(ymax - 0.5)));
+    const int ea[3] = {1, 2, 0}, eb[3] = {2, 0, 1};
+    for (int k = 0; k < 3; ++k)
+      t.topLeft[k] = t.sign > 0 ? topLeft(v[ea[k]], v[eb[k]]) : topLeft(v[eb[k]], v[ea[k]]);
+    for (int k = 0; k < 3; ++k) t.v[k] = v[k], t.id[k] = id[k];
+    t.back = back;
+    f(t);
+  });
+}
+
 }  // namespace igacast

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -54,6 +55,28 @@ class HullProjection {
 };
 
 ScreenVertex toScreen(const CameraFrame<double>& cam, const glm::dvec3& world, const glm::dvec2& uv);
+
+// One hull triangle as rasterizeHull scan-converts it, for the GPU twin's generate pass
+// (src/gpu/lists_passes.h), which re-does the per-pixel test and fragment in its
+// fragment shader: the near-clipped vertices with their canonical ids (clipped ones get
+// ids of their own), back-facing, the winding sign, the top-left flag of edge k
+// (opposite vertex k: from vertex (k + 1) % 3 to (k + 2) % 3) and the pixel centres of
+// its screen bounding box inside the given pixel range, all as rasterizeHull computes them.
+struct RasterTriangle {
+  ScreenVertex v[3];
+  uint32_t id[3];
+  bool back;
+  double sign;
+  bool topLeft[3];
+  int c0, c1, r0, r1;  // inclusive pixel range; empty (c0 > c1 or r0 > r1) when nothing to scan
+};
+
+// Calls f for every triangle of hull h that rasterizeHull would scan in
+// [row0, row1) x [col0, col1) (those of zero or non-finite area are skipped as there),
+// in rasterizeHull's order. Changes nothing the CPU computes.
+void forEachRasterTriangle(const Model& m, const HullProjection& proj, const ScreenHull& h, int row0,
+                           int row1, int col0, int col1,
+                           const std::function<void(const RasterTriangle&)>& f);
 
 // Rasterizes one hull into the pixels of [row0, row1) x [col0, col1). Returns false
 // as soon as a fragment does not fit (the caller re-renders the tile later).

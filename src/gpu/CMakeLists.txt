@@ -1,6 +1,6 @@
 # The GPU twin's host side (Vulkan 1.3 through the system loader) and its shaders,
-# compiled and embedded at build time (shaders.cmake). No CGAL here, nor anything
-# from the model: the passes get plain arrays.
+# compiled and embedded at build time (shaders.cmake). The lists passes take the
+# preprocessed model and reuse the CPU front end's hull projection (igacast_accel).
 include(${CMAKE_CURRENT_SOURCE_DIR}/shaders.cmake)
 
 add_library(igacast_gpu STATIC
@@ -11,9 +11,10 @@ add_library(igacast_gpu STATIC
   buffer.cpp
   compute.cpp
   shader_registry.cpp
+  lists_passes.cpp
 )
 target_include_directories(igacast_gpu PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(igacast_gpu PUBLIC Vulkan::Vulkan PRIVATE fmt::fmt igacast_warnings)
+target_link_libraries(igacast_gpu PUBLIC Vulkan::Vulkan igacast_accel PRIVATE fmt::fmt igacast_warnings)
 
 # One entry per module; embeddedShader("selftest_float") etc. finds them at run time.
 igacast_add_scalar_shaders(SOURCE selftest.comp)
@@ -22,4 +23,11 @@ igacast_add_scalar_shaders(SOURCE face_test.comp)
 igacast_add_scalar_shaders(SOURCE invert_test.comp)
 igacast_add_scalar_shaders(SOURCE camera_test.comp)
 igacast_add_scalar_shaders(SOURCE linalg_test.comp)
+# The lists front end's generate and sort passes (lists_passes.h).
+igacast_add_shader(SOURCE generate.vert NAME generate_vert)
+igacast_add_shader(SOURCE generate.frag NAME generate_frag)
+igacast_add_shader(SOURCE sort.comp NAME sort_count DEFINES SORT_STEP=0)
+igacast_add_shader(SOURCE sort.comp NAME sort_fragments DEFINES SORT_STEP=1)
+igacast_add_shader(SOURCE sort.comp NAME sort_intervals DEFINES SORT_STEP=2)
+igacast_add_shader(SOURCE prefix.comp)
 igacast_embed_shaders(TARGET igacast_gpu)

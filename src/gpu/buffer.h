@@ -14,12 +14,19 @@ namespace igacast::gpu {
 
 class Context;
 
+// How shaders reach a buffer: bound to a descriptor (at most maxStorageBufferRange),
+// or by its device address (GL_EXT_buffer_reference; up to maxMemoryAllocationSize).
+enum class BufferAccess { Binding, DeviceAddress };
+
 class Buffer {
  public:
   // `bytes` is rounded up to a multiple of 4 (at least 4: Vulkan has no empty buffers).
-  // GpuError past the device's maxStorageBufferRange (one binding; lavapipe 128 MiB),
-  // naming `label` and both sizes.
-  Buffer(Context& context, std::size_t bytes, std::string label);
+  // Binding: GpuError past the device's maxStorageBufferRange (one binding; lavapipe
+  // 128 MiB), naming `label` and both sizes. DeviceAddress: a buffer with a device
+  // address, GpuError past maxMemoryAllocationSize; it can be bound only while it is
+  // within maxStorageBufferRange (ComputePipeline::bind refuses it otherwise).
+  Buffer(Context& context, std::size_t bytes, std::string label,
+         BufferAccess access = BufferAccess::Binding);
   ~Buffer();
   Buffer(Buffer&& other) noexcept;
   Buffer& operator=(Buffer&& other) noexcept;
@@ -35,6 +42,10 @@ class Buffer {
   }
 
   VkBuffer handle() const { return buffer_; }
+  // The device address (BufferAccess::DeviceAddress only; GpuError otherwise).
+  VkDeviceAddress address() const;
+  // Whether one storage-buffer binding may span it (size within maxStorageBufferRange).
+  bool bindable() const { return bindable_; }
   std::size_t size() const { return size_; }  // as asked for, before rounding
   const std::string& label() const { return label_; }
   void* data() { return mapped_; }
@@ -58,6 +69,8 @@ class Buffer {
   void* mapped_ = nullptr;
   std::size_t size_ = 0;
   std::string label_;
+  VkDeviceAddress address_ = 0;
+  bool bindable_ = true;
 };
 
 }  // namespace igacast::gpu

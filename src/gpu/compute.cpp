@@ -106,6 +106,11 @@ void ComputePipeline::bind(std::span<Buffer* const> buffers) {
   std::vector<VkDescriptorBufferInfo> infos(bindings_);
   std::vector<VkWriteDescriptorSet> writes(bindings_);
   for (uint32_t i = 0; i < bindings_; ++i) {
+    if (!buffers[i]->bindable())
+      throw GpuError(fmt::format(
+          "shader '{}': buffer '{}' ({} bytes) is past one storage-buffer binding's range "
+          "(maxStorageBufferRange); reach it by its device address",
+          shader_, buffers[i]->label(), buffers[i]->size()));
     infos[i] = {buffers[i]->handle(), 0, VK_WHOLE_SIZE};
     writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[i].dstSet = set_;

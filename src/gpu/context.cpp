@@ -31,9 +31,12 @@ Context::Context(ContextOptions options) : fenceTimeoutSeconds_(options.fenceTim
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   f13.synchronization2 = VK_TRUE;
   f13.maintenance4 = VK_TRUE;
+  // The generate pass renders with no attachments at all (docs/gpu.md).
+  f13.dynamicRendering = VK_TRUE;
   VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   f12.pNext = &f13;
   f12.shaderBufferInt64Atomics = VK_TRUE;
+  f12.bufferDeviceAddress = VK_TRUE;
   VkPhysicalDeviceFeatures2 f{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   f.pNext = &f12;
   f.features.shaderFloat64 = VK_TRUE;

@@ -88,6 +88,7 @@ DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
                           f.features.fragmentStoresAndAtomics == VK_TRUE,
                           f.features.vertexPipelineStoresAndAtomics == VK_TRUE,
                           f12.shaderBufferInt64Atomics == VK_TRUE,
+                          f12.bufferDeviceAddress == VK_TRUE,
                           lim.timestampComputeAndGraphics == VK_TRUE};
   static_assert(std::size(present) == std::size(kNeededFeatures));
   for (std::size_t i = 0; i < std::size(present); ++i) d.has[i] = present[i];

@@ -21,7 +21,8 @@ inline constexpr const char* kNeededFeatures[] = {
     "shaderInt64",                     // 64-bit fragment-list entries (depth bits, face id)
     "fragmentStoresAndAtomics",        // pass 1 appends to fragment lists from fragment shaders
     "vertexPipelineStoresAndAtomics",  // counters written from the hull vertex stage
-    "shaderBufferInt64Atomics",        // atomicMin/Exchange on 64-bit list heads
+    "shaderBufferInt64Atomics",        // atomicCompSwap on 64-bit list heads
+    "bufferDeviceAddress",             // the fragment pool past one binding's range
     "timestampComputeAndGraphics",     // per-pass times from timestamp queries
 };
 

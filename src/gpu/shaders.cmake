@@ -1,10 +1,11 @@
-# GLSL compute shaders -> SPIR-V -> a generated .cpp that embeds every module, so the
+# GLSL shaders (.comp, .vert, .frag: the stage follows the extension) -> SPIR-V -> a
+# generated .cpp that embeds every module, so the
 # executable needs no shader files at run time (docs/gpu.md "Shader build").
 #
-#   igacast_add_shader(SOURCE file.comp [NAME name] [DEFINES A=1 B=2 ...])
+#   igacast_add_shader(SOURCE file.comp|.vert|.frag [NAME name] [DEFINES A=1 B=2 ...])
 #       one SPIR-V module, found at run time as embeddedShader("name")
 #       (default name: the file's stem).
-#   igacast_add_scalar_shaders(SOURCE file.comp [DEFINES ...])
+#   igacast_add_scalar_shaders(SOURCE file.comp|.vert|.frag [DEFINES ...])
 #       the same source twice: "<stem>_float" with -DSCALAR=float -DSCALAR_IS_DOUBLE=0
 #       and "<stem>_double" with -DSCALAR=double -DSCALAR_IS_DOUBLE=1 (the preprocessor
 #       cannot compare type names, hence the second define).
@@ -77,6 +78,18 @@ function(igacast_add_shader)
     message(FATAL_ERROR "igacast_add_shader: a shader named '${arg_NAME}' exists already")
   endif()
 
+  # The stage follows the file's extension.
+  get_filename_component(ext ${src} LAST_EXT)
+  if(ext STREQUAL ".comp")
+    set(stage compute)
+  elseif(ext STREQUAL ".vert")
+    set(stage vertex)
+  elseif(ext STREQUAL ".frag")
+    set(stage fragment)
+  else()
+    message(FATAL_ERROR "igacast_add_shader: '${arg_SOURCE}' is not .comp, .vert or .frag")
+  endif()
+
   set(spv ${IGACAST_SPV_DIR}/${arg_NAME}.spv)
   set(tmp ${spv}.tmp)
   set(dep ${IGACAST_SPV_DIR}/${arg_NAME}.d)
@@ -87,7 +100,7 @@ function(igacast_add_shader)
   file(MAKE_DIRECTORY ${IGACAST_SPV_DIR})
   add_custom_command(
     OUTPUT ${spv}
-    COMMAND ${IGACAST_GLSLC} ${IGACAST_GLSLC_FLAGS} -fshader-stage=compute -I
+    COMMAND ${IGACAST_GLSLC} ${IGACAST_GLSLC_FLAGS} -fshader-stage=${stage} -I
             ${IGACAST_SHADER_DIR} ${defines} -MD -MF ${dep} -MT ${spv} -o ${tmp} ${src}
     COMMAND ${IGACAST_SPIRV_VAL} --target-env vulkan1.3 ${tmp}
     COMMAND ${CMAKE_COMMAND} -E rename ${tmp} ${spv}
