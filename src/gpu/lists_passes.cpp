@@ -23,13 +23,13 @@ namespace {
 constexpr uint32_t kTriangleInts = 12, kTriangleDoubles = 24;
 
 struct GeneratePush {
-  uint64_t pool, next;
+  uint64_t pool, next, order;
   uint32_t width, height, pageSize, gridX, gridY, pagesPerCounter;
 };
-static_assert(sizeof(GeneratePush) == 40);
+static_assert(sizeof(GeneratePush) == 48);
 
 struct SortPush {
-  uint64_t pool, next, scratch;
+  uint64_t pool, next, scratch, order;
   uint32_t pixels, pageSize, tNearBits, pad;
 };
 
@@ -238,7 +238,7 @@ struct ListsPasses::Impl {
   ComputePipeline sortCount, sortFragments, sortIntervals, prefixFragments, prefixIntervals;
   // The buffers of the last run, remade when a size changes.
   std::unique_ptr<Buffer> triInts, triDoubles, camera, heads, counters, status, pool, next,
-      count, fragBegin, blocks, scratch;
+      order, count, fragBegin, blocks, scratch;
 };
 
 ListsPasses::ListsPasses(Context& context) : ctx_(context), impl_(std::make_unique<Impl>(context)) {}
@@ -358,10 +358,13 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
     ensure(ctx_, I.pool, poolBytes, "lists fragment pool", BufferAccess::DeviceAddress, true);
     ensure(ctx_, I.next, pagesPerCounter * G * 4, "lists next page", BufferAccess::DeviceAddress,
            true);
+    ensure(ctx_, I.order, pagesPerCounter * G * P * 4, "lists fragment triangle",
+           BufferAccess::DeviceAddress, true);
     report_.listBudget = poolBytes;
     I.generate.bind({I.triInts.get(), I.triDoubles.get(), I.camera.get(), I.heads.get(),
                      I.counters.get(), I.status.get()});
-    GeneratePush push{I.pool->address(), I.next->address(), static_cast<uint32_t>(width_),
+    GeneratePush push{I.pool->address(), I.next->address(), I.order->address(),
+                      static_cast<uint32_t>(width_),
                       static_cast<uint32_t>(height_), P, gx, gy,
                       static_cast<uint32_t>(pagesPerCounter)};
     report_.uploadMs += msSince(t0);
@@ -402,7 +405,8 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
   }
 
   // Pass 2: sort.
-  SortPush sp{I.pool->address(), I.next->address(), 0, static_cast<uint32_t>(pixels), P,
+  SortPush sp{I.pool->address(), I.next->address(), 0, I.order->address(),
+              static_cast<uint32_t>(pixels), P,
               std::bit_cast<uint32_t>(static_cast<float>(setup.tNear)), 0};
   auto bindSort = [&] {
     for (ComputePipeline* p : {&I.sortCount, &I.sortFragments, &I.sortIntervals})
@@ -439,7 +443,8 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
   report_.fragments = I.status->as<uint32_t>()[kTotalFragments];
   report_.maxFragmentsPerPixel = I.status->as<uint32_t>()[kMaxPerPixel];
   t0 = std::chrono::steady_clock::now();
-  ensure(ctx_, I.scratch, report_.fragments * sizeof(Fragment), "lists sort scratch",
+  // Per fragment: the fragment and (triangle, CPU walk position, 0, 0).
+  ensure(ctx_, I.scratch, report_.fragments * 2 * sizeof(Fragment), "lists sort scratch",
          BufferAccess::DeviceAddress);
   sp.scratch = I.scratch->address();
   report_.uploadMs += msSince(t0);
@@ -483,7 +488,7 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
 
   for (const Buffer* b :
        {I.triInts.get(), I.triDoubles.get(), I.camera.get(), I.heads.get(), I.counters.get(),
-        I.status.get(), I.pool.get(), I.next.get(), I.count.get(), I.fragBegin.get(),
+        I.status.get(), I.pool.get(), I.next.get(), I.order.get(), I.count.get(), I.fragBegin.get(),
         I.blocks.get(), I.scratch.get(), intervalCount_.get(), intervalBegin_.get(),
         intervals_.get()})
     report_.bufferBytes[b->label()] = b->size();

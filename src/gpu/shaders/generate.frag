@@ -45,9 +45,12 @@ uint nextUp(uint bits) {
 // retries with the value it saw (some other append succeeded); a page taken for a swap
 // that then lost is reused by the retry or, if the retry found room, left unlinked.
 // A counter past its pages sets the overflow flag: the host renders again with more.
-void listAppend(uint row, uint col, uvec4 frag) {
+// Beside each fragment, in `order`, the triangle that wrote it (the sort pass recovers
+// the CPU's order of appends from it).
+void listAppend(uint row, uint col, uvec4 frag, uint tri) {
   FragmentPool pool = FragmentPool(pc.pool);
   UintArray next = UintArray(pc.next);
+  UintArray order = UintArray(pc.order);
   const uint p = row * pc.width + col;
   const uint c = (col % pc.gridX) + pc.gridX * (row % pc.gridY);
   const uint G = pc.gridX * pc.gridY;
@@ -59,6 +62,7 @@ void listAppend(uint row, uint col, uvec4 frag) {
       const uint64_t seen = atomicCompSwap(head[p], h, h + 1UL);
       if (seen == h) {
         pool.fragment[(page1 - 1u) * pc.pageSize + n] = frag;
+        order.value[(page1 - 1u) * pc.pageSize + n] = tri;
         return;
       }
       h = seen;
@@ -74,6 +78,7 @@ void listAppend(uint row, uint col, uvec4 frag) {
     }
     next.value[spare] = page1;
     pool.fragment[spare * pc.pageSize] = frag;
+    order.value[spare * pc.pageSize] = tri;
     const uint64_t seen = atomicCompSwap(head[p], h, makeHead(spare + 1u, 1u));
     if (seen == h) return;
     h = seen;
@@ -135,5 +140,5 @@ void main() {
   if (!back && double(uintBitsToFloat(tf)) > t) tf = nextDown(tf);
   if (back && double(uintBitsToFloat(tf)) < t) tf = nextUp(tf);
   listAppend(uint(row), uint(col),
-             uvec4(tf, flags, floatBitsToUint(float(uv.x)), floatBitsToUint(float(uv.y))));
+             uvec4(tf, flags, floatBitsToUint(float(uv.x)), floatBitsToUint(float(uv.y))), tri);
 }

@@ -24,6 +24,7 @@ layout(set = 0, binding = 5, std430) buffer Status { uint status[]; };
 layout(push_constant) uniform Push {
   uint64_t pool;  // FragmentPool
   uint64_t next;  // UintArray
+  uint64_t order;  // UintArray: per pool slot, the triangle that wrote it
   uint width, height;
   uint pageSize, gridX, gridY, pagesPerCounter;
 }

@@ -4,9 +4,16 @@
 // (SORT_STEP, one module each; prefix.comp runs between them):
 //   0 count:     the length of the pixel's list -> count[p]; the most per pixel
 //   1 fragments: the list copied to the scratch region at fragBegin[p] (an exclusive
-//                prefix sum of count), sorted there by a total order (surface, t, then
-//                the remaining bits, since the order of GPU appends is not
-//                deterministic); the pixel's distinct surfaces -> intervalCount[p]
+//                prefix sum of count), each fragment with the triangle that wrote it,
+//                and sorted there by a total order: fragmentLess (surface, t), ties by
+//                the position the fragment has in the CPU's list walk. The order of GPU
+//                appends is not deterministic, but the CPU's is: a pixel's fragments are
+//                appended in triangle order (the order of the triangle table), and
+//                FragmentLists::forEach walks them newest page first, each page in
+//                order; the CPU's stable insertion sort keeps ties in that order. So the
+//                fragments are first sorted by triangle (rank i), given the CPU's walk
+//                position of rank i, then sorted by (surface, t, position). The
+//                pixel's distinct surfaces -> intervalCount[p]
 //   2 intervals: fragments paired into intervals as fragmentsToIntervals does, written
 //                at intervalBegin[p] (the prefix sum of intervalCount) and sorted by
 //                intervalBefore (tIn, then surface: a total order, one interval per
@@ -33,24 +40,33 @@ layout(set = 0, binding = 6, std430) buffer Status { uint status[]; };
 layout(push_constant) uniform Push {
   uint64_t pool;     // FragmentPool
   uint64_t next;     // UintArray
-  uint64_t scratch;  // FragmentPool: the sorted fragments of every pixel
+  uint64_t scratch;  // FragmentPool: per fragment (fragment, (triangle, position, 0, 0))
+  uint64_t order;    // UintArray: per pool slot, the triangle that wrote it
   uint pixels;
   uint pageSize;
   uint tNearBits;  // float(tNear)
 }
 pc;
 
-// The total order: fragmentLess (surface, then t) and, for ties, the remaining bits.
-bool fragmentBefore(uvec4 a, uvec4 b) {
-  const uint sa = fragmentSurface(a), sb = fragmentSurface(b);
+// A fragment in the scratch region: its bits, and (triangle, CPU walk position).
+struct Rec {
+  uvec4 f;
+  uvec4 k;
+};
+
+// The total order: fragmentLess (surface, then t), ties by the CPU's walk position
+// (distinct within a pixel).
+bool fragmentBefore(Rec a, Rec b) {
+  const uint sa = fragmentSurface(a.f), sb = fragmentSurface(b.f);
   if (sa != sb) return sa < sb;
-  const float ta = uintBitsToFloat(a.x), tb = uintBitsToFloat(b.x);
-  if (ta != tb) return ta < tb;
-  if (a.x != b.x) return a.x < b.x;
-  if (a.y != b.y) return a.y < b.y;
-  if (a.z != b.z) return a.z < b.z;
-  return a.w < b.w;
+  const float ta = uintBitsToFloat(a.f.x), tb = uintBitsToFloat(b.f.x);
+  if (ta < tb) return true;
+  if (tb < ta) return false;
+  return a.k.y < b.k.y;
 }
+
+// By the triangle that wrote it (one fragment per triangle and pixel: distinct).
+bool triangleBefore(Rec a, Rec b) { return a.k.x < b.k.x; }
 
 // One interval as 8 words: surface, tIn, tOut, stIn, stOut, pad (all bits).
 struct Iv {
@@ -131,10 +147,19 @@ void storeIv(uint i, Iv v) {
     }                                                                \
   }
 
-uvec4 loadFrag(uint i) { return FragmentPool(pc.scratch).fragment[i]; }
-void storeFrag(uint i, uvec4 f) { FragmentPool(pc.scratch).fragment[i] = f; }
+Rec loadRec(uint i) {
+  FragmentPool s = FragmentPool(pc.scratch);
+  return Rec(s.fragment[2u * i], s.fragment[2u * i + 1u]);
+}
+void storeRec(uint i, Rec r) {
+  FragmentPool s = FragmentPool(pc.scratch);
+  s.fragment[2u * i] = r.f;
+  s.fragment[2u * i + 1u] = r.k;
+}
+uvec4 loadFrag(uint i) { return FragmentPool(pc.scratch).fragment[2u * i]; }
 
-IGACAST_SORT(sortFragments, uvec4, loadFrag, storeFrag, fragmentBefore)
+IGACAST_SORT(sortFragments, Rec, loadRec, storeRec, fragmentBefore)
+IGACAST_SORT(sortByTriangle, Rec, loadRec, storeRec, triangleBefore)
 IGACAST_SORT(sortIntervalsIv, Iv, loadIv, storeIv, intervalBeforeIv)
 
 void main() {
@@ -158,14 +183,27 @@ void main() {
 #elif SORT_STEP == 1
   UintArray next = UintArray(pc.next);
   FragmentPool pool = FragmentPool(pc.pool);
+  UintArray order = UintArray(pc.order);
   const uint b = fragBegin[p], n = count[p];
-  // Newest page first, as FragmentLists::forEach (the order does not matter here).
   const uint64_t h = head[p];
   uint page1 = headPage(h), inPage = headCount(h), k = 0u;
   while (page1 != 0u) {
-    for (uint i = 0u; i < inPage; ++i) storeFrag(b + k++, pool.fragment[(page1 - 1u) * pc.pageSize + i]);
+    for (uint i = 0u; i < inPage; ++i) {
+      const uint slot = (page1 - 1u) * pc.pageSize + i;
+      storeRec(b + k++, Rec(pool.fragment[slot], uvec4(order.value[slot], 0u, 0u, 0u)));
+    }
     page1 = next.value[page1 - 1u];
     inPage = pc.pageSize;
+  }
+  // The CPU's append order is the triangle order; rank i sits in page i / P, and
+  // forEach walks the newest page (n - (pages - 1) P fragments) first, then the older
+  // full pages: position max(0, n - (i / P + 1) P) + i mod P.
+  sortByTriangle(b, n);
+  for (uint i = 0u; i < n; ++i) {
+    Rec r = loadRec(b + i);
+    const uint newer = (i / pc.pageSize + 1u) * pc.pageSize;
+    r.k.y = (n > newer ? n - newer : 0u) + i % pc.pageSize;
+    storeRec(b + i, r);
   }
   sortFragments(b, n);
   uint surfaces = 0u;
