@@ -275,5 +275,26 @@ TEST_F(Gpu, ListsAreDeterministicAndIndependentOfPagesAndGrid) {
   expectAllEqual(c, "grids and pages");
 }
 
+// Timings (run by hand: --gtest_also_run_disabled_tests): generate and sort on every
+// bridge view at 256 and 1024 pixels square, the second of two runs.
+TEST_F(Gpu, DISABLED_ListsTimingsOnTheBridge) {
+  Context ctx(options());
+  ListsPasses passes(ctx);
+  ListsScene& bridge = sceneNamed("bridge");
+  for (int size : {256, 1024})
+    for (const auto& [name, cam] : bridge.scene.views) {
+      const FrameSetup setup = frameSetup(bridge, cam, size);
+      ListsPassesReport r;
+      gpuIntervals(passes, bridge, setup, &r);
+      gpuIntervals(passes, bridge, setup, &r);
+      std::printf("bridge/%s %dx%d: %llu triangles, %llu fragments, %llu intervals, most %llu; "
+                  "generate %.1f ms, sort %.1f ms, upload %.1f ms, extent %.1f MiB\n",
+                  name.c_str(), size, size, (unsigned long long)r.triangles,
+                  (unsigned long long)r.fragments, (unsigned long long)r.intervals,
+                  (unsigned long long)r.maxFragmentsPerPixel, r.generateMs, r.sortMs, r.uploadMs,
+                  r.listExtent / 1048576.0);
+    }
+}
+
 }  // namespace
 }  // namespace igacast::gpu
