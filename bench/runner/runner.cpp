@@ -28,6 +28,7 @@
 #include "render/stats.h"
 #include "runner.h"
 #include "setup/input.h"
+#include "setup/render.h"
 #include "setup/settings.h"
 #include "truth/truth.h"
 
@@ -306,13 +307,14 @@ int runBench(const BenchOptions& o) {
     std::map<std::string, std::vector<double>> reps;
     std::optional<RenderOutput> last;
     for (int r = 0; r < j.warmup + j.repeat; ++r) {
-      RenderOutput ro = renderFrame(m, view.camera, view.settings);
+      RenderOutput ro = setup::renderOn(m, view.camera, view.settings);
       if (r >= j.warmup) {
         reps["total"].push_back(ro.totalMs);
         reps["build"].push_back(ro.report.buildMs);
         reps["generate"].push_back(ro.report.generateMs);
         reps["sort"].push_back(ro.report.sortMs);
         reps["cast"].push_back(ro.report.castMs);
+        for (const auto& [what, ms] : ro.transferMs) reps[what].push_back(ms);
       }
       last = std::move(ro);
     }
@@ -351,7 +353,7 @@ int runBench(const BenchOptions& o) {
       const JobSettings es = parseJob(j, j.errorSize, o.matrix);
       const ResolvedRender ev =
           setup::resolveRender(in->scene ? &*in->scene : nullptr, m, es.view, es.kernel);
-      const RenderOutput eo = renderFrame(m, ev.camera, ev.settings);
+      const RenderOutput eo = setup::renderOn(m, ev.camera, ev.settings);
       const TruthResult truth = truthFor(sceneName, m, ev, sceneText, j.scene, cache);
       const DiffReport d = compareImages(toImage(eo.fb), truth.image, ev.camera);
       r["error_size"] = j.errorSize;

@@ -10,6 +10,7 @@
 #include "render/names.h"
 #include "render/progress.h"
 #include "render/stats.h"
+#include "setup/render.h"
 
 namespace igacast::cli {
 
@@ -24,7 +25,7 @@ int runRender(const RenderOptions& o) {
   RenderSettings s = view.settings;
   ProgressBar bar("render", !o.input.quiet);
   s.progress = [&](double f) { bar.update(f); };
-  const RenderOutput out = renderFrame(m, view.camera, s);
+  const RenderOutput out = setup::renderOn(m, view.camera, s);
   bar.finish();
   writeExr(o.output, out.fb, view.camera, setup::exrInfo(sceneName, view, "render"));
   if (!o.png.empty()) writePng(o.png, out.fb);
@@ -39,10 +40,11 @@ int runRender(const RenderOptions& o) {
     const FrontEndReport& r = out.report;
     std::fprintf(
         stderr,
-        "%s %s %dx%d (%s, %s): build %.1f ms | generate %.1f ms, sort %.1f ms, cast %.1f ms, "
+        "%s %s %dx%d (%s, %s, %s): build %.1f ms | generate %.1f ms, sort %.1f ms, cast %.1f ms, "
         "total %.1f ms | %.0f fragments, %u point evaluations\n",
         sceneName.c_str(), view.viewName.c_str(), view.camera.width, view.camera.height,
-        s.frontEnd.c_str(), precisionName(s.precision), r.buildMs, r.generateMs, r.sortMs, r.castMs,
+        s.frontEnd.c_str(), precisionName(s.precision),
+        out.deviceName.empty() ? out.device.c_str() : out.deviceName.c_str(), r.buildMs, r.generateMs, r.sortMs, r.castMs,
         out.totalMs, r.counters.count("fragments") ? r.counters.at("fragments") : 0.0,
         out.counters.pointEvaluations);
     std::fprintf(stderr, "wrote %s%s%s\n", o.output.c_str(),

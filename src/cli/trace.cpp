@@ -1,6 +1,9 @@
 // igacast trace SCENE|MODEL --pixel COL,ROW [options]: one ray, single thread, every
 // step of the kernel printed: the same front end and kernel code path as render.
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -8,6 +11,8 @@
 #include "cli/commands.h"
 #include "model/error.h"
 #include "render/camera.h"
+#include "render/names.h"
+#include "setup/render.h"
 
 namespace igacast::cli {
 
@@ -57,6 +62,20 @@ std::string formatTraceRecord(const TraceRecord& r) {
   return "?";
 }
 
+namespace {
+
+bool sameBits(double x, double y) {
+  return std::memcmp(&x, &y, sizeof x) == 0;
+}
+
+bool sameRecord(const TraceRecord& a, const TraceRecord& b) {
+  return a.event == b.event && a.i == b.i && a.j == b.j && sameBits(a.a, b.a) &&
+         sameBits(a.b, b.b) && sameBits(a.v.x, b.v.x) && sameBits(a.v.y, b.v.y) &&
+         sameBits(a.v.z, b.v.z);
+}
+
+}  // namespace
+
 int runTrace(const TraceOptions& o) {
   ThreadLimit threads(1);
   Input in = setup::readInput(o.input);
@@ -81,9 +100,45 @@ int runTrace(const TraceOptions& o) {
       "(%.9g, %.9g, %.9g), footprint %.4g per unit depth\n",
       col, row, view.camera.width, view.camera.height, view.viewName.c_str(), cf.eye.x, cf.eye.y,
       cf.eye.z, d.x, d.y, d.z, pixelPerT(cf));
-  const RenderOutput out = traceFrame(m, view.camera, s, row, col, [](const TraceRecord& r) {
-    std::printf("%s\n", formatTraceRecord(r).c_str());
-  });
+  RenderOutput out;
+  if (s.device == Device::Cpu) {
+    out = traceFrame(m, view.camera, s, row, col, [](const TraceRecord& r) {
+      std::printf("%s\n", formatTraceRecord(r).c_str());
+    });
+  } else {
+    // The GPU's steps beside the CPU's (the reference, --device cpu), and the first
+    // step where they differ: event, integers and values to the last bit.
+    std::vector<TraceRecord> cpu, gpu;
+    RenderSettings cs = s;
+    cs.device = Device::Cpu;
+    const RenderOutput ref =
+        traceFrame(m, view.camera, cs, row, col, [&](const TraceRecord& r) { cpu.push_back(r); });
+    out = setup::traceOn(m, view.camera, s, row, col,
+                         [&](const TraceRecord& r) { gpu.push_back(r); });
+    std::printf("%s on %s beside the CPU's (lines marked '!' differ):\n", deviceName(s.device),
+                out.deviceName.c_str());
+    const size_t n = std::max(cpu.size(), gpu.size());
+    size_t first = n;
+    for (size_t k = 0; k < n; ++k) {
+      const bool same = k < cpu.size() && k < gpu.size() && sameRecord(cpu[k], gpu[k]);
+      if (!same && first == n) first = k;
+      if (k < cpu.size()) std::printf("%c cpu %4zu %s\n", same ? ' ' : '!', k, formatTraceRecord(cpu[k]).c_str());
+      if (!same && k < gpu.size()) std::printf("! gpu %4zu %s\n", k, formatTraceRecord(gpu[k]).c_str());
+    }
+    if (first == n)
+      std::printf("every one of the %zu steps is the same on the GPU, to the last bit\n", n);
+    else
+      std::printf("first difference: step %zu of %zu (cpu %zu steps, gpu %zu)\n", first, n,
+                  cpu.size(), gpu.size());
+    const Framebuffer& rf = ref.fb;
+    std::printf(
+        "cpu result: kind %g  Z %.12g  Ziso %.12g  RGBA (%.4f %.4f %.4f %.4f)  cell %g  uvw "
+        "(%.6f %.6f %.6f)\n",
+        rf.at(kKind, row, col), rf.at(kZ, row, col), rf.at(kZiso, row, col), rf.at(kR, row, col),
+        rf.at(kG, row, col), rf.at(kB, row, col), rf.at(kA, row, col), rf.at(kCell, row, col),
+        rf.at(kU, row, col), rf.at(kV, row, col), rf.at(kW, row, col));
+    std::printf("gpu ");
+  }
   const Framebuffer& fb = out.fb;
   std::printf(
       "result: kind %g  Z %.12g  Ziso %.12g  RGBA (%.4f %.4f %.4f %.4f)  cell %g  uvw (%.6f %.6f "

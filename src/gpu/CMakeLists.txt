@@ -12,9 +12,11 @@ add_library(igacast_gpu STATIC
   compute.cpp
   shader_registry.cpp
   lists_passes.cpp
+  renderer.cpp
 )
 target_include_directories(igacast_gpu PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(igacast_gpu PUBLIC Vulkan::Vulkan igacast_accel PRIVATE fmt::fmt igacast_warnings)
+target_link_libraries(igacast_gpu PUBLIC Vulkan::Vulkan igacast_render igacast_accel
+                      PRIVATE fmt::fmt igacast_warnings)
 
 # One entry per module; embeddedShader("selftest_float") etc. finds them at run time.
 igacast_add_scalar_shaders(SOURCE selftest.comp)
@@ -30,4 +32,7 @@ igacast_add_shader(SOURCE sort.comp NAME sort_count DEFINES SORT_STEP=0)
 igacast_add_shader(SOURCE sort.comp NAME sort_fragments DEFINES SORT_STEP=1)
 igacast_add_shader(SOURCE sort.comp NAME sort_intervals DEFINES SORT_STEP=2)
 igacast_add_shader(SOURCE prefix.comp)
+# Pass 3, cast: the kernel's walk; its trace variant records one pixel's events.
+igacast_add_scalar_shaders(SOURCE cast.comp)
+igacast_add_scalar_shaders(SOURCE cast.comp NAME cast_trace DEFINES IGACAST_TRACE=1)
 igacast_embed_shaders(TARGET igacast_gpu)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "gpu/compute.h"
 #include "gpu/error.h"
 
 namespace igacast::gpu {
@@ -75,9 +76,23 @@ Context::Context(ContextOptions options) : fenceTimeoutSeconds_(options.fenceTim
 Context::~Context() {
   if (device_ != VK_NULL_HANDLE) {
     vkDeviceWaitIdle(device_);
+    pipelines_.clear();
     vkDestroyCommandPool(device_, pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
   }
+}
+
+ComputePipeline& Context::pipeline(const std::string& shader, uint32_t storageBuffers,
+                                   uint32_t pushConstantBytes) {
+  const std::string key =
+      fmt::format("{}/{}/{}", shader, storageBuffers, pushConstantBytes);
+  auto it = pipelines_.find(key);
+  if (it == pipelines_.end())
+    it = pipelines_
+             .emplace(key, std::make_unique<ComputePipeline>(*this, shader, storageBuffers,
+                                                             pushConstantBytes))
+             .first;
+  return *it->second;
 }
 
 uint32_t Context::hostMemoryType(uint32_t typeBits) const {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,8 @@
 #include "gpu/instance.h"
 
 namespace igacast::gpu {
+
+class ComputePipeline;
 
 struct ContextOptions {
   bool validation = validationFromEnvironment();
@@ -49,6 +52,14 @@ class Context {
   // Records a command buffer with `record`, submits it and waits for its fence.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
+  // The compute pipeline of `shader` (ComputePipeline's arguments), made on first use
+  // and kept for the context's life: a driver may compile a large shader for a long
+  // time (lavapipe takes about a minute for the cast pass, docs/gpu.md), so a context
+  // that renders several frames compiles each once. Its descriptor set is shared: bind
+  // before each dispatch, one submit at a time.
+  ComputePipeline& pipeline(const std::string& shader, uint32_t storageBuffers,
+                            uint32_t pushConstantBytes);
+
   // Names an object in validation messages (no-op without validation).
   void setName(VkObjectType type, uint64_t handle, const std::string& name) const {
     instance_->setName(device_, type, handle, name);
@@ -63,6 +74,7 @@ class Context {
   VkQueue queue_ = VK_NULL_HANDLE;
   VkCommandPool pool_ = VK_NULL_HANDLE;
   double fenceTimeoutSeconds_;
+  std::map<std::string, std::unique_ptr<ComputePipeline>> pipelines_;
 };
 
 }  // namespace igacast::gpu

@@ -5,10 +5,11 @@
 #   igacast_add_shader(SOURCE file.comp|.vert|.frag [NAME name] [DEFINES A=1 B=2 ...])
 #       one SPIR-V module, found at run time as embeddedShader("name")
 #       (default name: the file's stem).
-#   igacast_add_scalar_shaders(SOURCE file.comp|.vert|.frag [DEFINES ...])
+#   igacast_add_scalar_shaders(SOURCE file.comp|.vert|.frag [NAME name] [DEFINES ...])
 #       the same source twice: "<stem>_float" with -DSCALAR=float -DSCALAR_IS_DOUBLE=0
 #       and "<stem>_double" with -DSCALAR=double -DSCALAR_IS_DOUBLE=1 (the preprocessor
-#       cannot compare type names, hence the second define).
+#       cannot compare type names, hence the second define); NAME replaces the stem
+#       (a variant of the same source with other DEFINES).
 #   igacast_embed_shaders(TARGET target)
 #       after every add: generates embedded_shaders.cpp and adds it to `target`.
 #
@@ -113,8 +114,11 @@ function(igacast_add_shader)
 endfunction()
 
 function(igacast_add_scalar_shaders)
-  cmake_parse_arguments(arg "" "SOURCE" "DEFINES" ${ARGN})
+  cmake_parse_arguments(arg "" "SOURCE;NAME" "DEFINES" ${ARGN})
   get_filename_component(stem ${arg_SOURCE} NAME_WE)
+  if(arg_NAME)
+    set(stem ${arg_NAME})
+  endif()
   igacast_add_shader(SOURCE ${arg_SOURCE} NAME ${stem}_float
                      DEFINES SCALAR=float SCALAR_IS_DOUBLE=0 ${arg_DEFINES})
   igacast_add_shader(SOURCE ${arg_SOURCE} NAME ${stem}_double

@@ -15,6 +15,7 @@ inline constexpr const char* kFaceMethodNames[] = {"rootiso", "heuristic"};
 inline constexpr const char* kSamplingMethodNames[] = {"adaptive", "equidistant"};
 inline constexpr const char* kBoundaryModeNames[] = {"opaque", "transparent", "off"};
 inline constexpr const char* kPrecisionNames[] = {"float", "double"};
+inline constexpr const char* kDeviceNames[] = {"cpu", "vulkan"};
 
 template <size_t N>
 inline const char* nameOf(const char* const (&names)[N], int value) {
@@ -43,6 +44,9 @@ inline const char* boundaryName(BoundaryMode b) {
 }
 inline const char* precisionName(Precision p) {
   return nameOf(kPrecisionNames, static_cast<int>(p));
+}
+inline const char* deviceName(Device d) {
+  return nameOf(kDeviceNames, static_cast<int>(d));
 }
 
 }  // namespace igacast

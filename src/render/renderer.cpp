@@ -12,49 +12,10 @@ namespace igacast {
 
 namespace {
 
-template <class T>
-KernelOptions<T> convertOptions(const KernelOptions<double>& o) {
-  KernelOptions<T> r;
-  r.faces = o.faces;
-  r.cubicCheck = o.cubicCheck;
-  r.sampling = o.sampling;
-  r.tmaxScale = T(o.tmaxScale);
-  r.stepPx = T(o.stepPx);
-  r.epsPx = T(o.epsPx);
-  r.bisectPx = T(o.bisectPx);
-  r.domainSlack = T(o.domainSlack);
-  r.maxNewton = o.maxNewton;
-  r.maxBisection = o.maxBisection;
-  r.maxSamples = o.maxSamples;
-  r.boundary = o.boundary;
-  r.boundaryOpacity = T(o.boundaryOpacity);
-  r.opacityCutoff = T(o.opacityCutoff);
-  r.isoCount = o.isoCount;
-  for (int i = 0; i < o.isoCount; ++i) {
-    r.iso[i].value = T(o.iso[i].value);
-    r.iso[i].color = Vec3<T>(o.iso[i].color);
-    r.iso[i].opacity = T(o.iso[i].opacity);
-  }
-  r.legendLo = T(o.legendLo);
-  r.legendHi = T(o.legendHi);
-  r.haveAttribute = o.haveAttribute;
-  return r;
-}
-
 template <class T, class Trace>
 RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Trace& trace) {
   RenderOutput out;
-  FrameSetup setup;
-  setup.model = &model;
-  setup.camera = cameraFrame(camera);
-  setup.tNear = nearPlaneDepth(setup.camera, model.size, 0.5 * (model.lo + model.hi));
-  setup.window = s.window.value_or(PixelWindow::image(camera.width, camera.height));
-  setup.attribute = s.attribute;
-  for (int i = 0; i < s.kernel.isoCount; ++i) setup.isovalues.push_back(s.kernel.iso[i].value);
-  setup.boundary = s.kernel.boundary != BoundaryMode::Off;
-  setup.options = s.frontEndOptions;
-  setup.options.hullGuesses = s.kernel.faces == FaceMethod::Heuristic;
-  setup.progress = s.progress;
+  const FrameSetup setup = makeFrameSetup(model, camera, s);
   std::unique_ptr<FrontEnd> fe = makeFrontEnd(s.frontEnd);
   fe->build(model, setup, out.report);
 
@@ -75,6 +36,21 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
 }
 
 }  // namespace
+
+FrameSetup makeFrameSetup(Model& model, const Camera& camera, const RenderSettings& s) {
+  FrameSetup setup;
+  setup.model = &model;
+  setup.camera = cameraFrame(camera);
+  setup.tNear = nearPlaneDepth(setup.camera, model.size, 0.5 * (model.lo + model.hi));
+  setup.window = s.window.value_or(PixelWindow::image(camera.width, camera.height));
+  setup.attribute = s.attribute;
+  for (int i = 0; i < s.kernel.isoCount; ++i) setup.isovalues.push_back(s.kernel.iso[i].value);
+  setup.boundary = s.kernel.boundary != BoundaryMode::Off;
+  setup.options = s.frontEndOptions;
+  setup.options.hullGuesses = s.kernel.faces == FaceMethod::Heuristic;
+  setup.progress = s.progress;
+  return setup;
+}
 
 RenderOutput renderFrame(Model& model, const Camera& camera, const RenderSettings& s) {
   NoTrace none;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,12 +16,17 @@
 namespace igacast {
 
 enum class Precision { Float = 0, Double = 1 };  // render/names.h spells them
+// Where the frame is rendered: the CPU reference, or the GPU twin on a Vulkan device
+// (gpu/renderer.h; setup/render.h picks). render/names.h spells them.
+enum class Device { Cpu = 0, Vulkan = 1 };
 
 struct RenderSettings {
   std::string frontEnd = defaultFrontEnd();  // its name (--accel)
   FrontEndOptions frontEndOptions;
   KernelOptions<double> kernel;  // converted for the float kernel
   Precision precision = Precision::Double;
+  Device device = Device::Cpu;  // --device
+  std::string gpu;              // --gpu NAME: the Vulkan device whose name contains it
   int attribute = -1;                 // index into the model's attributes, -1: none
   std::optional<PixelWindow> window;  // default: the whole image
   std::function<void(double)> progress;
@@ -32,7 +38,46 @@ struct RenderOutput {
   RayCounters counters;
   double totalMs = 0;  // the frame: generate + sort + cast (as measured around them)
   size_t rays = 0;
+  // Where it ran: "cpu", or "vulkan" with the device's name and the times of the
+  // transfers (upload, readback; ms), which the stats add to the pass timings.
+  std::string device = "cpu";
+  std::string deviceName;
+  std::map<std::string, double> transferMs;
 };
+
+// The kernel's options in its scalar (the settings hold them in double).
+template <class T>
+inline KernelOptions<T> convertOptions(const KernelOptions<double>& o) {
+  KernelOptions<T> r;
+  r.faces = o.faces;
+  r.cubicCheck = o.cubicCheck;
+  r.sampling = o.sampling;
+  r.tmaxScale = T(o.tmaxScale);
+  r.stepPx = T(o.stepPx);
+  r.epsPx = T(o.epsPx);
+  r.bisectPx = T(o.bisectPx);
+  r.domainSlack = T(o.domainSlack);
+  r.maxNewton = o.maxNewton;
+  r.maxBisection = o.maxBisection;
+  r.maxSamples = o.maxSamples;
+  r.boundary = o.boundary;
+  r.boundaryOpacity = T(o.boundaryOpacity);
+  r.opacityCutoff = T(o.opacityCutoff);
+  r.isoCount = o.isoCount;
+  for (int i = 0; i < o.isoCount; ++i) {
+    r.iso[i].value = T(o.iso[i].value);
+    r.iso[i].color = Vec3<T>(o.iso[i].color);
+    r.iso[i].opacity = T(o.iso[i].opacity);
+  }
+  r.legendLo = T(o.legendLo);
+  r.legendHi = T(o.legendHi);
+  r.haveAttribute = o.haveAttribute;
+  return r;
+}
+
+// The frame every device renders: camera frame, near plane, window, isovalues and the
+// front end's options, from the settings (one definition for the CPU and the GPU).
+FrameSetup makeFrameSetup(Model& model, const Camera& camera, const RenderSettings& settings);
 
 // Renders with no trace. Throws std::invalid_argument for an unknown front end.
 RenderOutput renderFrame(Model& model, const Camera& camera, const RenderSettings& settings);

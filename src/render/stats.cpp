@@ -36,6 +36,9 @@ nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera
                      {"sort", r.sortMs},
                      {"cast", r.castMs},
                      {"total", out.totalMs}};
+  for (const auto& [k, v] : out.transferMs) j["timings_ms"][k] = v;
+  j["device"] = out.device;
+  if (!out.deviceName.empty()) j["device_name"] = out.deviceName;
   nlohmann::json c = {{"rays", out.rays},
                       {"intervals_cast", out.counters.intervals},
                       {"point_evaluations", out.counters.pointEvaluations},

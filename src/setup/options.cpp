@@ -26,6 +26,9 @@ std::vector<std::string> samplingNames() {
 std::vector<std::string> precisionNames() {
   return names(kPrecisionNames);
 }
+std::vector<std::string> deviceNames() {
+  return names(kDeviceNames);
+}
 std::vector<std::string> sortNames() {
   return names(kSortMethodNames);
 }
@@ -87,6 +90,8 @@ const std::vector<OptionRow> kOptionTable = {
    IGACAST_FIELD(render.kernel.maxNewton)},
   {"--precision", "precision", "kernel scalar", OptionType::Choice, 0, 0, precisionNames,
    IGACAST_FIELD(render.precision)},
+  {"--device", "device", "where to render (vulkan: the GPU twin, --accel lists)",
+   OptionType::Choice, 0, 0, deviceNames, IGACAST_FIELD(render.device)},
   {"--threads", nullptr, "worker threads (0: all cores; 1: the calling thread)",
    OptionType::Int, 0, 4096, nullptr, IGACAST_FIELD(threads)},
 };
@@ -141,6 +146,9 @@ std::string optionHelp(const OptionRow& row) {
 }
 
 void addKernelOptions(CLI::App* app, KernelCliOptions& k) {
+  app->add_option("--gpu", k.render.gpu,
+                  "--device vulkan: the device whose name contains NAME (default: the first "
+                  "discrete, else integrated, else CPU device; igacast devices lists them)");
   for (const OptionRow& row : kOptionTable) {
     const std::string help = optionHelp(row);
     switch (row.type) {

@@ -39,39 +39,53 @@ CellSample evaluateFor(CellView cell, SCALAR3 u, bool withAttr) {
 // detail::invert<T, withAttr>: Newton from `guess` until |C(u) - p| <= eps or
 // maxIterations. A step that increases the residual is halved (up to 4 times);
 // parameter steps are capped at 1.
+//
+// The same evaluations in the same order as the C++, written as one loop around the
+// one call of evaluateFor: Mesa inlines every call, so each call site of an evaluation
+// is a copy of it, and a shader with the walk's hundreds of copies does not compile in
+// reasonable time or memory. The loop's first pass is the C++'s evaluation at the
+// guess; each later pass one try of the step-halving loop.
 InvertResult invert(CellView cell, SCALAR3 p, SCALAR3 guess, SCALAR eps, int maxIterations,
                     bool withAttr, inout RayCounters counters) {
   InvertResult r;
   r.u = guess;
-  r.point = evaluateFor(cell, r.u, withAttr);
-  ++counters.pointEvaluations;
-  r.residual = glmLength(r.point.x - p);
   r.iterations = 0;
   r.status = InvertStatus_NotConverged;
-  while (r.residual > eps && r.iterations < maxIterations) {
+  bool first = true;
+  SCALAR3 step = SCALAR3(SCALAR(0));  // the C++ leaves it uninitialised; solve3 sets it
+  SCALAR scale = SCALAR(1);
+  int k = 0;
+  for (;;) {
+    const SCALAR3 u = first ? r.u : r.u - scale * step;
+    const CellSample q = evaluateFor(cell, u, withAttr);
+    ++counters.pointEvaluations;
+    const SCALAR res = glmLength(q.x - p);
+    if (first) {
+      r.point = q;
+      r.residual = res;
+      first = false;
+    } else if (res < r.residual || k == 4) {
+      r.u = u;
+      r.point = q;
+      r.residual = res;
+    } else {
+      scale *= SCALAR(0.5LF);
+      ++k;
+      continue;
+    }
+    // The C++'s while: the next Newton iteration, if any.
+    if (!(r.residual > eps && r.iterations < maxIterations)) break;
     ++r.iterations;
     ++counters.newtonIterations;
-    SCALAR3 step = SCALAR3(SCALAR(0));  // the C++ leaves it uninitialised; solve3 sets it
+    step = SCALAR3(SCALAR(0));
     if (!solve3(r.point.J, r.point.x - p, step)) {
       r.status = InvertStatus_Singular;
       return r;
     }
     const SCALAR len = glmLength(step);
     if (len > SCALAR(1)) step *= SCALAR(1) / len;
-    SCALAR scale = SCALAR(1);
-    for (int k = 0; k < 5; ++k) {
-      const SCALAR3 u = r.u - scale * step;
-      const CellSample q = evaluateFor(cell, u, withAttr);
-      ++counters.pointEvaluations;
-      const SCALAR res = glmLength(q.x - p);
-      if (res < r.residual || k == 4) {
-        r.u = u;
-        r.point = q;
-        r.residual = res;
-        break;
-      }
-      scale *= SCALAR(0.5);
-    }
+    scale = SCALAR(1);
+    k = 0;
   }
   if (r.residual <= eps) r.status = InvertStatus_Converged;
   return r;

@@ -13,6 +13,10 @@
 
 #include "scalar.glsl"
 
+#ifndef IGACAST_SCENE_SET
+#define IGACAST_SCENE_SET 0
+#endif
+
 #ifndef IGACAST_MAX_ISOVALUES
 #error "IGACAST_MAX_ISOVALUES comes from src/kernel/options.h through src/gpu/shaders.cmake"
 #endif

@@ -19,6 +19,10 @@
 
 #include "scalar.glsl"
 
+#ifndef IGACAST_SCENE_SET
+#define IGACAST_SCENE_SET 0
+#endif
+
 // enum class TraceEvent, in its order.
 const int TraceEvent_Interval = 0;     // a = tIn, b = tOut, i = surface
 const int TraceEvent_RootSample = 1;   // a = t, b = signed distance g, v = cell params

@@ -1,0 +1,302 @@
+#include "gpu/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "accel/common/surfaces.h"
+#include "gpu/buffer.h"
+#include "gpu/compute.h"
+#include "gpu/error.h"
+#include "gpu/kernel_options.h"
+#include "gpu/lists_passes.h"
+#include "render/kernel_data.h"
+
+namespace igacast::gpu {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// cast.comp's bindings 0..23 (its header says what each holds).
+constexpr uint32_t kCastBindings = 24;
+constexpr uint32_t kTraceCapacity = 1u << 16;  // events of the traced pixel
+
+struct CastPush {
+  int32_t width, height;
+  int32_t row0, row1, col0, col1;
+  uint32_t hasAttr;
+  int32_t traceRow, traceCol;
+};
+
+// A packed array of bytes as scene.glsl reads it: 4 to a word, padded to a word.
+std::vector<uint32_t> packBytes(const uint8_t* bytes, std::size_t n) {
+  std::vector<uint32_t> w((n + 3) / 4 + 1, 0u);
+  for (std::size_t i = 0; i < n; ++i) w[i / 4] |= uint32_t(bytes[i]) << (8 * (i % 4));
+  return w;
+}
+
+template <class T>
+Buffer arrayBuffer(Context& ctx, const T* data, std::size_t n, const char* label) {
+  if (data == nullptr || n == 0) {
+    const T zero{};
+    return Buffer::of<T>(ctx, std::span<const T>(&zero, 1), label);
+  }
+  return Buffer::of<T>(ctx, std::span<const T>(data, n), label);
+}
+
+// Where the cast pass's intervals come from: the GPU's generate and sort passes, or
+// (castIntervalsVulkan) intervals given by the host.
+struct GivenIntervals {
+  const std::vector<uint32_t>* begin;
+  const std::vector<uint32_t>* count;
+  const std::vector<Interval>* intervals;
+};
+
+template <class T>
+RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderSettings& s,
+                 const TraceSink* sink, int traceRow, int traceCol, const GivenIntervals* given) {
+  if (s.frontEnd != "lists")
+    throw std::invalid_argument(fmt::format(
+        "--device vulkan renders with the paper's passes, --accel lists (got --accel {})",
+        s.frontEnd));
+  RenderOutput out;
+  out.device = "vulkan";
+  out.deviceName = ctx.device().name;
+  const FrameSetup setup = makeFrameSetup(model, camera, s);
+  FrontEndReport& report = out.report;
+
+  // Build, as ListsFrontEnd::build: the surfaces to rasterize and their hulls.
+  auto t0 = Clock::now();
+  const std::vector<uint32_t> surfaces = renderedSurfaces(model, setup);
+  const double hullMs = ensureHulls(model, surfaces);
+  report.buildMs += msSince(t0);
+  reportSurfaces(surfaces.size(), model, report);
+  report.counters["hull_ms"] = hullMs;
+
+  // Upload: the scene's KernelScene arrays, the options, the frame.
+  t0 = Clock::now();
+  KernelData<T> data;
+  makeKernelData(model, s.attribute, data);
+  const KernelScene<T>& ks = data.scene;
+  const CellSet& cells = model.cells;
+  const std::size_t nc = cells.count(), nf = kFacesPerCell * nc;
+  const std::size_t ns = model.faces.surfaces.size();
+  const bool hasAttr = ks.attr != nullptr;
+  std::vector<Buffer> scene;
+  scene.push_back(arrayBuffer(ctx, ks.ctrl, cells.ctrl.size(), "ctrl"));
+  scene.push_back(arrayBuffer(ctx, ks.attr, hasAttr ? cells.attr[s.attribute].size() : 0, "attr"));
+  scene.push_back(arrayBuffer(ctx, ks.cellOffset, nc, "cellOffset"));
+  scene.push_back(arrayBuffer(ctx, ks.cellStride, 2 * nc, "cellStride"));
+  const std::vector<uint32_t> degree = packBytes(ks.cellDegree, 3 * nc);
+  scene.push_back(arrayBuffer(ctx, degree.data(), degree.size(), "cellDegree"));
+  scene.push_back(arrayBuffer(ctx, ks.cellSize, nc, "cellSize"));
+  scene.push_back(arrayBuffer(ctx, ks.attrBounds, hasAttr ? 2 * nc : 0, "attrBounds"));
+  const std::vector<uint32_t> orientation =
+      packBytes(reinterpret_cast<const uint8_t*>(ks.cellOrientation), nc);
+  scene.push_back(arrayBuffer(ctx, orientation.data(), orientation.size(), "cellOrientation"));
+  scene.push_back(arrayBuffer(ctx, ks.cellLo, 3 * nc, "cellLo"));
+  scene.push_back(arrayBuffer(ctx, ks.cellHi, 3 * nc, "cellHi"));
+  scene.push_back(arrayBuffer(ctx, ks.surfaceFace, ns, "surfaceFace"));
+  const std::vector<uint32_t> kind = packBytes(ks.faceKind, nf);
+  scene.push_back(arrayBuffer(ctx, kind.data(), kind.size(), "faceKind"));
+  scene.push_back(arrayBuffer(ctx, ks.faceTwin, nf, "faceTwin"));
+  const std::vector<uint32_t> twinO = packBytes(ks.twinOrientation, nf);
+  scene.push_back(arrayBuffer(ctx, twinO.data(), twinO.size(), "twinOrientation"));
+  const PackedKernelOptions<T> packed = packKernelOptions(convertOptions<T>(s.kernel));
+  Buffer options = Buffer::of<PackedKernelOptions<T>>(
+      ctx, std::span<const PackedKernelOptions<T>>(&packed, 1), "kernelOptions");
+  const CameraFrame<double>& k = setup.camera;
+  const double frameValues[15] = {k.eye.x, k.eye.y, k.eye.z, k.f.x, k.f.y, k.f.z,
+                                  k.r.x,   k.r.y,   k.r.z,   k.u.x, k.u.y, k.u.z,
+                                  k.tanHalf, k.aspect, setup.tNear};
+  Buffer frame = Buffer::of<double>(ctx, std::span<const double>(frameValues, 15), "frame");
+  const std::size_t pixels = static_cast<std::size_t>(camera.width) * camera.height;
+  Buffer outChannels(ctx, pixels * kChannelCount * sizeof(float), "outChannels");
+  Buffer outDepth(ctx, pixels * 2 * sizeof(T), "outDepth");
+  Buffer outCounters(ctx, pixels * 8 * sizeof(uint32_t), "outCounters");
+  Buffer traceInts(ctx, sink ? 16 + 12 * std::size_t(kTraceCapacity) : 16, "traceInts");
+  Buffer traceValues(ctx, sink ? 5 * sizeof(T) * kTraceCapacity : 8, "traceValues");
+  if (sink) {
+    uint32_t* head = traceInts.as<uint32_t>().data();
+    head[0] = 0, head[1] = kTraceCapacity, head[2] = 0;
+  }
+  double uploadMs = msSince(t0);
+
+  // Generate and sort (or the given intervals).
+  std::optional<ListsPasses> lists;
+  std::vector<Buffer> givenBuffers;
+  Buffer* intervalBegin = nullptr;
+  Buffer* intervalCount = nullptr;
+  Buffer* intervals = nullptr;
+  double passesWallMs = 0;
+  if (given == nullptr) {
+    lists.emplace(ctx);
+    const auto p0 = Clock::now();
+    const ListsPassesReport& lr = lists->run(model, setup, surfaces);
+    passesWallMs = msSince(p0);
+    uploadMs += lr.uploadMs;
+    report.generateMs = lr.generateMs;
+    report.sortMs = lr.sortMs;
+    // The CPU lists front end's counter names, where they mean the same.
+    report.counters["fragments"] = double(lr.fragments);
+    report.counters["intervals"] = double(lr.intervals);
+    report.counters["max_fragments_per_pixel"] = double(lr.maxFragmentsPerPixel);
+    report.counters["hull_triangles"] = double(lr.triangles);
+    report.counters["list_rerenders"] = double(lr.reRenders);
+    report.counters["passes_wall_ms"] = passesWallMs;
+    report.memory["list_budget"] = double(lr.listBudget);
+    report.memory["list_extent"] = double(lr.listExtent);
+    if (lr.fragments > 0 && lr.reRenders == 0)
+      report.counters["list_memory_overhead"] =
+          double(lr.listExtent) / (double(lr.fragments) * 16.0) - 1.0;
+    for (const auto& [label, bytes] : lr.bufferBytes) report.memory["gpu_" + label] = double(bytes);
+    intervalBegin = &lists->intervalBegin();
+    intervalCount = &lists->intervalCount();
+    intervals = &lists->intervals();
+  } else {
+    const auto u0 = Clock::now();
+    std::vector<GpuInterval> records;
+    records.reserve(given->intervals->size());
+    for (const Interval& iv : *given->intervals)
+      records.push_back({iv.surface, iv.tIn, iv.tOut, {iv.stIn[0], iv.stIn[1]},
+                         {iv.stOut[0], iv.stOut[1]}, 0u});
+    givenBuffers.push_back(arrayBuffer(ctx, given->begin->data(), given->begin->size(), "intervalBegin"));
+    givenBuffers.push_back(arrayBuffer(ctx, given->count->data(), given->count->size(), "intervalCount"));
+    givenBuffers.push_back(arrayBuffer(ctx, records.data(), records.size(), "intervals"));
+    intervalBegin = &givenBuffers[0];
+    intervalCount = &givenBuffers[1];
+    intervals = &givenBuffers[2];
+    uploadMs += msSince(u0);
+  }
+
+  // Cast.
+  static_assert(kChannelCount == 15, "cast.comp writes 15 channels per pixel");
+  const char* shader = sink ? (sizeof(T) == 4 ? "cast_trace_float" : "cast_trace_double")
+                            : (sizeof(T) == 4 ? "cast_float" : "cast_double");
+  ComputePipeline& cast = ctx.pipeline(shader, kCastBindings, sizeof(CastPush));
+  std::vector<Buffer*> bind;
+  for (Buffer& b : scene) bind.push_back(&b);
+  bind.push_back(&options);
+  bind.push_back(&traceInts);
+  bind.push_back(&traceValues);
+  bind.push_back(&frame);
+  bind.push_back(intervalBegin);
+  bind.push_back(intervalCount);
+  bind.push_back(intervals);
+  bind.push_back(&outChannels);
+  bind.push_back(&outDepth);
+  bind.push_back(&outCounters);
+  cast.bind(std::span<Buffer* const>(bind.data(), bind.size()));
+  const PixelWindow& w = setup.window;
+  const CastPush push{camera.width, camera.height, w.row0, w.row1, w.col0, w.col1,
+                      hasAttr ? 1u : 0u, traceRow, traceCol};
+  TimestampQueries times(ctx, 2);
+  const auto c0 = Clock::now();
+  ctx.submitAndWait([&](VkCommandBuffer cmd) {
+    times.reset(cmd);
+    times.write(cmd, 0);
+    cast.dispatchWith(cmd, push, groupsFor(uint64_t(w.col1 - w.col0), 8),
+                      groupsFor(uint64_t(w.row1 - w.row0), 8));
+    // lavapipe writes a timestamp when the command is reached, not when the dispatch
+    // before it has finished, unless a barrier makes it wait (seen: 0.0 ms casts).
+    computeToComputeBarrier(cmd);
+    times.write(cmd, 1);
+    computeToHostBarrier(cmd);
+  });
+  const double castWallMs = msSince(c0);
+  report.castMs = times.millis(times.ticks(), 0, 1);
+
+  // Readback: the pixels that had intervals (the others stay misses, as on the CPU).
+  t0 = Clock::now();
+  out.fb.resize(camera.width, camera.height);
+  const std::span<const uint32_t> count = intervalCount->as<uint32_t>();
+  const std::span<const float> ch = outChannels.as<float>();
+  const std::span<const T> depth = outDepth.as<T>();
+  const std::span<const uint32_t> cnt = outCounters.as<uint32_t>();
+  for (int r = w.row0; r < w.row1; ++r)
+    for (int c = w.col0; c < w.col1; ++c) {
+      const std::size_t p = static_cast<std::size_t>(r) * camera.width + c;
+      if (count[p] == 0) continue;
+      for (int q = 0; q < kChannelCount; ++q)
+        out.fb.at(static_cast<Channel>(q), r, c) = ch[kChannelCount * p + q];
+      out.fb.depth[p] = static_cast<double>(depth[2 * p]);
+      out.fb.depthIso[p] = static_cast<double>(depth[2 * p + 1]);
+      const uint32_t* n = &cnt[8 * p];
+      RayCounters rc;
+      rc.intervals = n[0], rc.pointEvaluations = n[1], rc.newtonIterations = n[2];
+      rc.samples = n[3], rc.faceRoots = n[4], rc.bisectionSteps = n[5], rc.isoHits = n[6];
+      rc.anomalies = n[7];
+      out.counters.add(rc);
+    }
+  if (sink) {
+    const std::span<const uint32_t> head = traceInts.as<uint32_t>();
+    const std::span<const int32_t> ints = traceInts.as<int32_t>();
+    const std::span<const T> vals = traceValues.as<T>();
+    const uint32_t n = std::min(head[0], kTraceCapacity);
+    for (uint32_t e = 0; e < n; ++e) {
+      const int32_t* ie = &ints[3 + 3 * std::size_t(e)];
+      const T* v = &vals[5 * std::size_t(e)];
+      (*sink)({static_cast<TraceEvent>(ie[0]), double(v[0]), double(v[1]), ie[1], ie[2],
+               glm::dvec3(double(v[2]), double(v[3]), double(v[4]))});
+    }
+    if (head[2] > 0) report.counters["trace_events_dropped"] = head[2];
+  }
+  const double readbackMs = msSince(t0);
+
+  out.transferMs["upload"] = uploadMs;
+  out.transferMs["readback"] = readbackMs;
+  out.totalMs = passesWallMs + castWallMs;
+  report.counters["cast_wall_ms"] = castWallMs;
+  for (const Buffer& b : scene) report.memory["gpu_" + b.label()] = double(b.size());
+  for (const Buffer* b : {&options, &frame, &outChannels, &outDepth, &outCounters})
+    report.memory["gpu_" + b->label()] = double(b->size());
+  if (sink) {
+    report.memory["gpu_traceInts"] = double(traceInts.size());
+    report.memory["gpu_traceValues"] = double(traceValues.size());
+  }
+  out.rays = static_cast<std::size_t>(w.row1 - w.row0) * static_cast<std::size_t>(w.col1 - w.col0);
+  return out;
+}
+
+}  // namespace
+
+RenderOutput renderFrameVulkan(Context& context, Model& model, const Camera& camera,
+                               const RenderSettings& settings) {
+  if (settings.precision == Precision::Float)
+    return run<float>(context, model, camera, settings, nullptr, -1, -1, nullptr);
+  return run<double>(context, model, camera, settings, nullptr, -1, -1, nullptr);
+}
+
+RenderOutput traceFrameVulkan(Context& context, Model& model, const Camera& camera,
+                              const RenderSettings& settings, int row, int col,
+                              const TraceSink& sink) {
+  RenderSettings s = settings;
+  s.window = PixelWindow::pixel(row, col);
+  s.progress = nullptr;
+  if (s.precision == Precision::Float)
+    return run<float>(context, model, camera, s, &sink, row, col, nullptr);
+  return run<double>(context, model, camera, s, &sink, row, col, nullptr);
+}
+
+RenderOutput castIntervalsVulkan(Context& context, Model& model, const Camera& camera,
+                                 const RenderSettings& settings,
+                                 const std::vector<uint32_t>& intervalBegin,
+                                 const std::vector<uint32_t>& intervalCount,
+                                 const std::vector<Interval>& intervals) {
+  const GivenIntervals given{&intervalBegin, &intervalCount, &intervals};
+  if (settings.precision == Precision::Float)
+    return run<float>(context, model, camera, settings, nullptr, -1, -1, &given);
+  return run<double>(context, model, camera, settings, nullptr, -1, -1, &given);
+}
+
+}  // namespace igacast::gpu

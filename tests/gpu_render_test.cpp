@@ -1,0 +1,287 @@
+// `--device vulkan` against the CPU reference: every scene's views at 256x256 in float
+// and double, pixel by pixel (the GPU twin's passes and the kernel's walk in GLSL,
+// on lavapipe), against the truth at 96x96 within the CPU's own tolerances, a list
+// budget that overflows, determinism, and the trace's first difference.
+//
+// Tolerances (issue 10): the kind of at least 99.99% of the pixels equal; where kinds
+// agree, |Z_gpu - Z_cpu| <= 1e-5 Z in float and 1e-12 Z in double (the same for Ziso).
+// The goal is every pixel bit-identical; the test prints how many are.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "gpu/error.h"
+#include "gpu/renderer.h"
+#include "gpu_test_util.h"
+#include "render/compare.h"
+#include "render/image_io.h"
+#include "render/names.h"
+#include "setup/render.h"
+#include "test_util.h"
+#include "truth/truth.h"
+
+namespace igacast::gpu {
+namespace {
+
+struct ViewCase {
+  std::string scene, view;
+};
+
+// Every view of every scene in scenes/ but turbine_full (705k cells), and the
+// default view of every shared data model's scene (scenes/data/: each has an
+// isosurface). `scene` is the path below scenes/ without ".json".
+std::vector<ViewCase> sceneViews() {
+  std::vector<ViewCase> out;
+  for (const char* dir : {"", "data/"}) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes/") + dir))
+      if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
+        names.push_back(dir + e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    for (const std::string& n : names) {
+      const Scene s = loadScene(test::sourcePath("scenes/" + n + ".json"));
+      if (*dir == 0)
+        for (const auto& v : s.views) out.push_back({n, v.first});
+      else
+        out.push_back({n, ""});
+    }
+  }
+  return out;
+}
+
+struct ImageAgreement {
+  std::size_t pixels = 0, identical = 0, kindEqual = 0, depthChecked = 0;
+  double maxRelZ = 0, maxRelZiso = 0;
+  std::string firstDifference;
+};
+
+bool sameFloat(float a, float b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+double relDiff(double g, double c) {
+  if (g == c || (std::isinf(g) && std::isinf(c))) return 0;
+  return std::abs(g - c) / std::max(std::abs(c), 1e-300);
+}
+
+ImageAgreement compareFrames(const Framebuffer& gpu, const Framebuffer& cpu) {
+  ImageAgreement a;
+  a.pixels = static_cast<std::size_t>(cpu.width) * cpu.height;
+  for (int r = 0; r < cpu.height; ++r)
+    for (int c = 0; c < cpu.width; ++c) {
+      const std::size_t p = static_cast<std::size_t>(r) * cpu.width + c;
+      bool same = gpu.depth[p] == cpu.depth[p] || (std::isnan(gpu.depth[p]) && std::isnan(cpu.depth[p]));
+      for (int q = 0; q < kChannelCount && same; ++q)
+        same = sameFloat(gpu.at(Channel(q), r, c), cpu.at(Channel(q), r, c));
+      a.identical += same;
+      if (!same && a.firstDifference.empty()) {
+        char line[256];
+        std::snprintf(line, sizeof line,
+                      "pixel col %d row %d: kind gpu %g cpu %g, Z gpu %.9g cpu %.9g, R gpu %.9g cpu "
+                      "%.9g, evals gpu %g cpu %g",
+                      c, r, gpu.at(kKind, r, c), cpu.at(kKind, r, c), gpu.depth[p], cpu.depth[p],
+                      gpu.at(kR, r, c), cpu.at(kR, r, c), gpu.at(kEvals, r, c), cpu.at(kEvals, r, c));
+        a.firstDifference = line;
+      }
+      if (gpu.at(kKind, r, c) != cpu.at(kKind, r, c)) continue;
+      ++a.kindEqual;
+      ++a.depthChecked;
+      a.maxRelZ = std::max(a.maxRelZ, relDiff(gpu.depth[p], cpu.depth[p]));
+      a.maxRelZiso = std::max(a.maxRelZiso, relDiff(gpu.depthIso[p], cpu.depthIso[p]));
+    }
+  return a;
+}
+
+// Records every interval the front end hands each pixel (done() never true), so that
+// the GPU can cast exactly the CPU's intervals.
+class RecordingWalker : public PixelWalker {
+ public:
+  RecordingWalker(std::vector<std::vector<Interval>>& perPixel, int width)
+      : perPixel_(perPixel), width_(width) {}
+  void begin(int row, int col) override { p_ = static_cast<std::size_t>(row) * width_ + col; }
+  void add(const Interval& iv) override { perPixel_[p_].push_back(iv); }
+  void flush(double) override {}
+  bool done() const override { return false; }
+  void end() override {}
+
+ private:
+  std::vector<std::vector<Interval>>& perPixel_;
+  int width_;
+  std::size_t p_ = 0;
+};
+
+class RecordingCaster : public PixelCaster {
+ public:
+  RecordingCaster(int width, int height)
+      : perPixel(static_cast<std::size_t>(width) * height), width_(width) {}
+  std::unique_ptr<PixelWalker> walker() const override {
+    return std::make_unique<RecordingWalker>(perPixel, width_);
+  }
+  mutable std::vector<std::vector<Interval>> perPixel;
+
+ private:
+  int width_;
+};
+
+struct FlatIntervals {
+  std::vector<uint32_t> begin, count;
+  std::vector<Interval> intervals;
+};
+
+// The CPU lists front end's intervals of every pixel of the frame.
+FlatIntervals cpuListsIntervals(Model& m, const Camera& camera, const RenderSettings& s) {
+  const FrameSetup setup = makeFrameSetup(m, camera, s);
+  std::unique_ptr<FrontEnd> fe = makeFrontEnd("lists");
+  FrontEndReport report;
+  fe->build(m, setup, report);
+  RecordingCaster rec(camera.width, camera.height);
+  fe->render(setup, rec, report);
+  FlatIntervals f;
+  for (const auto& px : rec.perPixel) {
+    f.begin.push_back(static_cast<uint32_t>(f.intervals.size()));
+    f.count.push_back(static_cast<uint32_t>(px.size()));
+    f.intervals.insert(f.intervals.end(), px.begin(), px.end());
+  }
+  return f;
+}
+
+class GpuRender : public Gpu {
+ protected:
+  // Per view: pass 3 alone on the CPU lists front end's intervals (which tells the
+  // cast's differences from the first two passes'), then all three passes. One test
+  // per precision, so that the cast pipeline is compiled once (about a minute on
+  // lavapipe: docs/gpu.md).
+  void renderAndCompare(Precision precision, double relTol) {
+    Context ctx(options());
+    std::size_t pixels = 0, identical[2] = {0, 0};
+    for (const ViewCase& vc : sceneViews()) {
+      const Scene scene = loadScene(test::sourcePath("scenes/" + vc.scene + ".json"));
+      Model m = preprocess(loadSceneModel(scene));
+      setup::ResolvedRender view = test::sceneRender(scene, m, vc.view, 256, 256);
+      view.settings.precision = precision;
+      const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
+      const FlatIntervals f = cpuListsIntervals(m, view.camera, view.settings);
+      const RenderOutput cast =
+          castIntervalsVulkan(ctx, m, view.camera, view.settings, f.begin, f.count, f.intervals);
+      const RenderOutput gpu = renderFrameVulkan(ctx, m, view.camera, view.settings);
+      const char* what[2] = {"cast of the CPU's intervals", "three passes"};
+      const RenderOutput* outs[2] = {&cast, &gpu};
+      for (int k = 0; k < 2; ++k) {
+        const ImageAgreement a = compareFrames(outs[k]->fb, cpu.fb);
+        std::printf(
+            "%s/%s %s, %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel dZ %.3g "
+            "dZiso %.3g; generate %.1f sort %.1f cast %.1f ms\n",
+            vc.scene.c_str(), vc.view.c_str(), precisionName(precision), what[k], a.identical,
+            a.pixels, a.kindEqual, a.maxRelZ, a.maxRelZiso, outs[k]->report.generateMs,
+            outs[k]->report.sortMs, outs[k]->report.castMs);
+        if (!a.firstDifference.empty())
+          std::printf("  first difference: %s\n", a.firstDifference.c_str());
+        std::fflush(stdout);
+        EXPECT_GE(double(a.kindEqual), 0.9999 * double(a.pixels))
+            << vc.scene << "/" << vc.view << " " << what[k];
+        EXPECT_LE(a.maxRelZ, relTol) << vc.scene << "/" << vc.view << " " << what[k];
+        EXPECT_LE(a.maxRelZiso, relTol) << vc.scene << "/" << vc.view << " " << what[k];
+        identical[k] += a.identical;
+      }
+      pixels += static_cast<std::size_t>(cpu.fb.width) * cpu.fb.height;
+    }
+    std::printf(
+        "all views %s: %zu of %zu pixels bit-identical to the CPU's (cast of the CPU's "
+        "intervals), %zu (three passes)\n",
+        precisionName(precision), identical[0], pixels, identical[1]);
+    ::testing::Test::RecordProperty("pixels", std::to_string(pixels));
+    ::testing::Test::RecordProperty("bit_identical_cast", std::to_string(identical[0]));
+    ::testing::Test::RecordProperty("bit_identical", std::to_string(identical[1]));
+  }
+};
+
+TEST_F(GpuRender, EverySceneViewFloatMatchesTheCpu) {
+  renderAndCompare(Precision::Float, 1e-5);
+}
+
+TEST_F(GpuRender, EverySceneViewDoubleMatchesTheCpu) {
+  renderAndCompare(Precision::Double, 1e-12);
+}
+
+// The GPU render meets the CPU's tolerances against the brute-force truth (96x96).
+TEST_F(GpuRender, MatchesTheTruth) {
+  Context ctx(options());
+  // The hard cases: faces met more than twice, the degenerate apex, sheets under a
+  // pixel apart (whose truth samples finer, as in render_test.cpp).
+  struct Case {
+    const char* scene;
+    const char* view;
+    double truthStepPx;
+  };
+  for (const Case& c : {Case{"tricubic", "grazing", TruthSettings().stepPx},
+                        Case{"degenerate", "apex", TruthSettings().stepPx},
+                        Case{"thin", "", 0.02}}) {
+    const Scene scene = loadScene(test::sourcePath(std::string("scenes/") + c.scene + ".json"));
+    Model m = preprocess(loadSceneModel(scene));
+    const setup::ResolvedRender view = test::sceneRender(scene, m, c.view, 96, 96);
+    const RenderOutput gpu = renderFrameVulkan(ctx, m, view.camera, view.settings);
+    const TruthRenderer truth(m.nurbs, setup::truthSettings(view.settings, c.truthStepPx));
+    const Framebuffer ref = truth.render(view.camera);
+    SCOPED_TRACE(std::string(c.scene) + "/" + c.view);
+    test::expectMatchesTheTruth(compareImages(toImage(gpu.fb), toImage(ref), view.camera),
+                                view.settings);
+  }
+}
+
+// A list budget too small for the bridge closeup's fragments: the overflow is seen and
+// the generate pass rendered again with more room; the image is the default budget's.
+TEST_F(GpuRender, BudgetOverflowGivesTheDefaultImage) {
+  Context ctx(options());
+  const Scene scene = loadScene(test::sourcePath("scenes/bridge.json"));
+  Model m = preprocess(loadSceneModel(scene));
+  setup::ResolvedRender view = test::sceneRender(scene, m, "closeup", 256, 256);
+  view.settings.precision = Precision::Float;
+  const RenderOutput ref = renderFrameVulkan(ctx, m, view.camera, view.settings);
+  RenderSettings small = view.settings;
+  small.frontEndOptions.listBudgetMb = 0.05;
+  const RenderOutput over = renderFrameVulkan(ctx, m, view.camera, small);
+  EXPECT_GT(over.report.counters.at("list_rerenders"), 0.0);
+  const ImageAgreement a = compareFrames(over.fb, ref.fb);
+  EXPECT_EQ(a.identical, a.pixels) << a.firstDifference;
+}
+
+// Two GPU runs write byte-identical EXR files.
+TEST_F(GpuRender, TwoRunsWriteIdenticalExr) {
+  Context ctx(options());
+  const Scene scene = loadScene(test::sourcePath("scenes/twisted.json"));
+  Model m = preprocess(loadSceneModel(scene));
+  const setup::ResolvedRender view = test::sceneRender(scene, m, "default", 128, 128);
+  std::string bytes[2];
+  for (int k = 0; k < 2; ++k) {
+    const RenderOutput out = renderFrameVulkan(ctx, m, view.camera, view.settings);
+    const std::string path = test::tempPath("twice" + std::to_string(k) + ".exr");
+    writeExr(path, out.fb, view.camera, {});
+    std::ifstream f(path, std::ios::binary);
+    bytes[k].assign(std::istreambuf_iterator<char>(f), {});
+  }
+  EXPECT_FALSE(bytes[0].empty());
+  EXPECT_TRUE(bytes[0] == bytes[1]);
+}
+
+// With no Vulkan driver visible, `render --device vulkan` is one message and exit 2.
+TEST_F(Gpu, RenderWithoutADriverIsOneMessageAndExitCodeTwo) {
+  const std::string icd = test::tempPath("empty_icd.json");
+  std::ofstream(icd).close();
+  const CliResult r = runIgacast("VK_DRIVER_FILES=" + icd + " VK_ICD_FILENAMES=" + icd,
+                                 std::string("render ") + IGACAST_SOURCE_DIR +
+                                     "/scenes/twisted.json --size 32x32 --quiet --device vulkan "
+                                     "-o " + test::tempPath("nodriver.exr"));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out, std::string("error: ") + kNoDeviceMessage + "\n");
+}
+
+}  // namespace
+}  // namespace igacast::gpu
