@@ -178,10 +178,11 @@ class GpuRender : public Gpu {
         const ImageAgreement a = compareFrames(outs[k]->fb, cpu.fb);
         std::printf(
             "%s/%s %s, %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel dZ %.3g "
-            "dZiso %.3g; generate %.1f sort %.1f cast %.1f ms\n",
+            "dZiso %.3g; generate %.1f sort %.1f cast %.1f ms (cast wall %.1f ms)\n",
             vc.scene.c_str(), vc.view.c_str(), precisionName(precision), what[k], a.identical,
             a.pixels, a.kindEqual, a.maxRelZ, a.maxRelZiso, outs[k]->report.generateMs,
-            outs[k]->report.sortMs, outs[k]->report.castMs);
+            outs[k]->report.sortMs, outs[k]->report.castMs,
+            outs[k]->report.counters.count("cast_wall_ms") ? outs[k]->report.counters.at("cast_wall_ms") : -1.0);
         if (!a.firstDifference.empty())
           std::printf("  first difference: %s\n", a.firstDifference.c_str());
         std::fflush(stdout);

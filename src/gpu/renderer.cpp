@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -32,6 +33,7 @@ constexpr uint32_t kCastBindings = 24;
 constexpr uint32_t kTraceCapacity = 1u << 16;  // events of the traced pixel
 
 struct CastPush {
+  uint64_t ctrlAddress, attrAddress;
   int32_t width, height;
   int32_t row0, row1, col0, col1;
   uint32_t hasAttr;
@@ -61,6 +63,16 @@ struct GivenIntervals {
   const std::vector<uint32_t>* count;
   const std::vector<Interval>* intervals;
 };
+
+// A device-address buffer holding a copy of data[0 .. n) (one element if none).
+template <class T>
+Buffer addressBuffer(Context& ctx, const T* data, std::size_t n, const char* label) {
+  const T zero{};
+  if (data == nullptr || n == 0) data = &zero, n = 1;
+  Buffer b(ctx, n * sizeof(T), label, BufferAccess::DeviceAddress);
+  std::memcpy(b.data(), data, n * sizeof(T));
+  return b;
+}
 
 template <class T>
 RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderSettings& s,
@@ -92,9 +104,14 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   const std::size_t nc = cells.count(), nf = kFacesPerCell * nc;
   const std::size_t ns = model.faces.surfaces.size();
   const bool hasAttr = ks.attr != nullptr;
+  // The control points and attribute values by device address (a large model's exceed
+  // one binding); bindings 0 and 1 get a word each.
+  Buffer ctrl = addressBuffer(ctx, ks.ctrl, cells.ctrl.size(), "ctrl");
+  Buffer attr = addressBuffer(ctx, ks.attr, hasAttr ? cells.attr[s.attribute].size() : 0, "attr");
   std::vector<Buffer> scene;
-  scene.push_back(arrayBuffer(ctx, ks.ctrl, cells.ctrl.size(), "ctrl"));
-  scene.push_back(arrayBuffer(ctx, ks.attr, hasAttr ? cells.attr[s.attribute].size() : 0, "attr"));
+  const uint32_t unused = 0;
+  scene.push_back(arrayBuffer(ctx, &unused, 1, "unusedCtrlBinding"));
+  scene.push_back(arrayBuffer(ctx, &unused, 1, "unusedAttrBinding"));
   scene.push_back(arrayBuffer(ctx, ks.cellOffset, nc, "cellOffset"));
   scene.push_back(arrayBuffer(ctx, ks.cellStride, 2 * nc, "cellStride"));
   const std::vector<uint32_t> degree = packBytes(ks.cellDegree, 3 * nc);
@@ -198,7 +215,7 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   bind.push_back(&outCounters);
   cast.bind(std::span<Buffer* const>(bind.data(), bind.size()));
   const PixelWindow& w = setup.window;
-  const CastPush push{camera.width, camera.height, w.row0, w.row1, w.col0, w.col1,
+  const CastPush push{ctrl.address(), attr.address(), camera.width, camera.height, w.row0, w.row1, w.col0, w.col1,
                       hasAttr ? 1u : 0u, traceRow, traceCol};
   TimestampQueries times(ctx, 2);
   const auto c0 = Clock::now();
@@ -258,6 +275,8 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   out.totalMs = passesWallMs + castWallMs;
   report.counters["cast_wall_ms"] = castWallMs;
   for (const Buffer& b : scene) report.memory["gpu_" + b.label()] = double(b.size());
+  report.memory["gpu_ctrl"] = double(ctrl.size());
+  report.memory["gpu_attr"] = double(attr.size());
   for (const Buffer* b : {&options, &frame, &outChannels, &outDepth, &outCounters})
     report.memory["gpu_" + b->label()] = double(b->size());
   if (sink) {

@@ -6,13 +6,16 @@
 // interval until done walkFlush(tIn) and walkAdd, then walkEnd, and the result
 // written as KernelCaster::write converts it.
 //
-// Bindings (set 0): 0..4 the cells (cell.glsl, scene.glsl), 5..13 the walk's tables
+// Bindings (set 0): 0..4 the cells (cell.glsl, scene.glsl; 0 and 1 unused: the control
+// points and attribute values are reached by the device addresses in the push
+// constants, IGACAST_SCENE_BY_ADDRESS, as a large model's exceed one binding), 5..13 the walk's tables
 // (scene.glsl IGACAST_WALK_TABLES), 14 the kernel options (options.glsl), 15..16 the
 // trace buffers (trace variant only), 17 the frame (doubles: eye, f, r, u, tanHalf,
 // aspect, tNear), 18..20 the sort pass's intervalBegin, intervalCount, intervals,
 // 21..23 the results: outChannels (float, kChannels per pixel in framebuffer.h's
 // channel order), outDepth (SCALAR: z, ziso per pixel), outCounters (uint, 8 per pixel:
 // RayCounters in its field order).
+#define IGACAST_SCENE_BY_ADDRESS
 #define IGACAST_WALK_TABLES
 #define IGACAST_BINDING_OPTIONS 14
 #define IGACAST_BINDING_TRACE_INTS 15
@@ -35,6 +38,7 @@ layout(std430, set = 0, binding = 22) writeonly buffer OutDepth { SCALAR outDept
 layout(std430, set = 0, binding = 23) writeonly buffer OutCounters { uint outCounters[]; };
 
 layout(push_constant) uniform Push {
+  uint64_t ctrlAddress, attrAddress;  // cell.glsl's sceneCtrl, sceneAttr (by address)
   int width, height;
   int row0, row1, col0, col1;  // the window (PixelWindow)
   uint hasAttr;                // the scene has the shown attribute
@@ -66,6 +70,8 @@ void main() {
   const uint b = intervalBegin[p], e = b + intervalCount[p];
   if (b == e) return;  // no candidate: the pixel stays a miss
   gSceneHasAttr = hasAttr != 0u;
+  gSceneCtrl = SceneScalars(ctrlAddress);
+  gSceneAttr = SceneScalars(attrAddress);
 #ifdef IGACAST_TRACE
   gTraceOn = row == traceRow && col == traceCol;
 #endif

@@ -28,12 +28,32 @@
 #define IGACAST_BINDING_ATTR 1
 #endif
 
+#ifdef IGACAST_SCENE_BY_ADDRESS
+// The two arrays by device address instead (the cast pass: a large model's control
+// points exceed one binding, 128 MiB on lavapipe): the shader sets gSceneCtrl and
+// gSceneAttr from its addresses before the first evaluation.
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#if SCALAR_IS_DOUBLE
+layout(buffer_reference, std430, buffer_reference_align = 8) readonly buffer SceneScalars {
+  SCALAR v[];
+};
+#else
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer SceneScalars {
+  SCALAR v[];
+};
+#endif
+SceneScalars gSceneCtrl, gSceneAttr;
+#define sceneCtrl gSceneCtrl.v
+#define sceneAttr gSceneAttr.v
+#else
 layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_CTRL) readonly buffer SceneCtrl {
   SCALAR sceneCtrl[];
 };
 layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_ATTR) readonly buffer SceneAttr {
   SCALAR sceneAttr[];
 };
+#endif
 
 struct CellView {
   int degree[3];

@@ -373,7 +373,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
     } else if (state == kFhRefineNewton) {
       // refineBracket: Newton from the linearly interpolated root of the sign change.
       w = a.g / (a.g - b.g);
-      const SCALAR3 u = a.u + w * (b.u - a.u);
+      const SCALAR3 u = exactLerp(a.u, b.u, w);  // a.u + w (b.u - a.u) (linalg.glsl)
       reqSt = cellToFace(f, u);
       wantNewton = true;
     } else if (state == kFhRefineAfterNewton) {
@@ -390,8 +390,8 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       // Split where the line through the samples crosses zero, but never too close to
       // an end (std::clamp(w, 0.2, 0.8)).
       w = w < SCALAR(0.2LF) ? SCALAR(0.2LF) : (SCALAR(0.8LF) < w ? SCALAR(0.8LF) : w);
-      reqT = a.t + w * (b.t - a.t);
-      reqGuess = a.u + w * (b.u - a.u);
+      reqT = exactLerp(a.t, b.t, w);
+      reqGuess = exactLerp(a.u, b.u, w);
       wantSample = true;
     } else if (state == kFhRefineAfterSample) {
       const RootSample m = sampled;

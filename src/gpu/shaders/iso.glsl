@@ -133,8 +133,9 @@ IsoSample bisectIsoCrossing(CellView cell, Ray ray, IsoSample a, IsoSample b, in
       phase = 1;
       const SCALAR fa = a.s.a - rho, fb = b.s.a - rho;
       const SCALAR w = (fa != fb) ? fa / (fa - fb) : SCALAR(0.5LF);
-      t = a.t + w * (b.t - a.t);
-      guess = a.u + w * (b.u - a.u);
+      // exactLerp: a.t + w (b.t - a.t) and a.u + w (b.u - a.u) as written (linalg.glsl).
+      t = exactLerp(a.t, b.t, w);
+      guess = exactLerp(a.u, b.u, w);
       eps = SCALAR(0);
     } else {
       // Polish: Newton on Psi(t) - rho while it stays inside the bracket (or a

@@ -20,6 +20,19 @@ SCALAR exactMul(SCALAR a, SCALAR b) {
   return r;
 }
 
+// a + w (b - a) as written: Mesa's NIR turns an unmarked a + w * (b - a) into flrp and
+// lowers that, when several share w, to a (1 - w) + b w, which rounds differently
+// (Gpu.IsoSearch*: the bisection's final guess a.u + w (b.u - a.u)). `precise` on the
+// whole expression keeps it as the C++ computes it.
+SCALAR exactLerp(SCALAR a, SCALAR b, SCALAR w) {
+  precise SCALAR r = a + w * (b - a);
+  return r;
+}
+SCALAR3 exactLerp(SCALAR3 a, SCALAR3 b, SCALAR w) {
+  precise SCALAR3 r = a + w * (b - a);
+  return r;
+}
+
 // Solves J x = b. Near-singular J (|det| below 1e-12 of the column norms' product)
 // takes the damped least-squares step (J^T J + lambda I) x = J^T b instead.
 // Returns false if even that is degenerate; x is then left as it was (inout, as the
