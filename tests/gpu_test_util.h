@@ -219,6 +219,24 @@ void dispatchCases(Context& ctx, const char* shader, std::vector<Buffer*> bindin
   ms += times.millis(times.ticks(), 0, 1);
 }
 
+// dispatchCases on a pipeline made once: lavapipe (llvmpipe) compiles a shader at its
+// first dispatch, not when the pipeline is made, so tests that dispatch one large
+// shader once per scene make its pipeline once and rebind it between submits.
+template <class Push>
+void dispatchCasesOn(Context& ctx, ComputePipeline& pipe, std::vector<Buffer*> bindings,
+                     const Push& push, std::size_t n, double& ms) {
+  pipe.bind(std::span<Buffer* const>(bindings.data(), bindings.size()));
+  TimestampQueries times(ctx, 2);
+  ctx.submitAndWait([&](VkCommandBuffer cmd) {
+    times.reset(cmd);
+    times.write(cmd, 0);
+    pipe.dispatchWith(cmd, push, groupsFor(n, 64));
+    times.write(cmd, 1);
+    computeToHostBarrier(cmd);
+  });
+  ms += times.millis(times.ticks(), 0, 1);
+}
+
 struct CliResult {
   int code;
   std::string out;  // stdout and stderr together

@@ -22,4 +22,15 @@ igacast_add_scalar_shaders(SOURCE face_test.comp)
 igacast_add_scalar_shaders(SOURCE invert_test.comp)
 igacast_add_scalar_shaders(SOURCE camera_test.comp)
 igacast_add_scalar_shaders(SOURCE linalg_test.comp)
+igacast_add_scalar_shaders(SOURCE face_hits_test.comp)
+igacast_add_scalar_shaders(SOURCE iso_test.comp)
+igacast_add_scalar_shaders(SOURCE shade_test.comp)
+# The same tests with IGACAST_TRACE (trace.glsl's events and buffers), so that the
+# twins' trace path compiles and validates too; the tests run them once as well.
+foreach(test face_hits_test iso_test)
+  igacast_add_shader(SOURCE ${test}.comp NAME ${test}_trace_float
+                     DEFINES SCALAR=float SCALAR_IS_DOUBLE=0 IGACAST_TRACE)
+  igacast_add_shader(SOURCE ${test}.comp NAME ${test}_trace_double
+                     DEFINES SCALAR=double SCALAR_IS_DOUBLE=1 IGACAST_TRACE)
+endforeach()
 igacast_embed_shaders(TARGET igacast_gpu)

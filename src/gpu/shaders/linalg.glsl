@@ -1,7 +1,7 @@
 // GLSL twin of src/kernel/linalg.h: the 3x3 solve of the Newton steps, with the damped
 // least-squares fall-back for near-singular Jacobians. determinant, length, inverse,
 // transpose and the matrix products are glm's, written out in glm's order (glm.glsl).
-// Not yet here: solve2. SCALAR: scalar.glsl.
+// solve2 is the 2x2 solve of the face Newton (face_hits.glsl). SCALAR: scalar.glsl.
 #ifndef IGACAST_LINALG_GLSL
 #define IGACAST_LINALG_GLSL
 
@@ -33,6 +33,27 @@ bool solve3(SCALARMAT3 J, SCALAR3 b, inout SCALAR3 x) {
     for (int r = 0; r < 3; ++r) A[c][r] = c == r ? JtJ[c][r] + lambda : glmPlusZero(JtJ[c][r]);
   if (!(abs(glmDeterminant(A)) > SCALAR(0))) return false;
   x = glmMul(glmInverse(A), glmMul(glmTranspose(J), b));
+  return true;
+}
+
+// Solves the 2x2 system [a b; c d] x = (e, f), same fall-back (damped normal
+// equations). x is inout: left as it was when it returns false, as the C++'s reference.
+bool solve2(SCALAR a, SCALAR b, SCALAR c, SCALAR d, SCALAR e, SCALAR f, inout SCALAR2 x) {
+  const SCALAR det = a * d - b * c;
+  const SCALAR scale = sqrt((a * a + c * c) * (b * b + d * d));
+  if (abs(det) > SCALAR(1e-12LF) * scale && scale > SCALAR(0)) {
+    x = SCALAR2((d * e - b * f) / det, (a * f - c * e) / det);
+    return true;
+  }
+  // Damped normal equations.
+  const SCALAR m00 = a * a + c * c, m01 = a * b + c * d, m11 = b * b + d * d;
+  const SCALAR lambda = SCALAR(1e-6LF) * (m00 + m11);
+  if (!(lambda > SCALAR(0))) return false;
+  const SCALAR r0 = a * e + c * f, r1 = b * e + d * f;
+  const SCALAR p00 = m00 + lambda, p11 = m11 + lambda;
+  const SCALAR dd = p00 * p11 - m01 * m01;
+  if (!(abs(dd) > SCALAR(0))) return false;
+  x = SCALAR2((p11 * r0 - m01 * r1) / dd, (p00 * r1 - m01 * r0) / dd);
   return true;
 }
 

@@ -1,0 +1,354 @@
+// GLSL twin of src/kernel/face_hits.h: ray-face intersection (paper section 6.3),
+// Newton on the face from an initial guess, and the two ways of finding the guesses:
+// sampling-based root isolation (rootiso) between the hull's entry and exit, or two
+// starts at the hull's entry and exit (heuristic, at most two hits). The same steps in
+// the same order as the C++; the Trace parameter is gone (trace.glsl's
+// IGACAST_TRACE_EVENT). std::max(a, b) is a < b ? b : a, std::min(a, b) b < a ? b : a,
+// glm's vector min / max / clamp the same per component; dot, cross and length are
+// glm's (glm.glsl, and glmDot / glmLength of a 2-vector below). SCALAR: scalar.glsl.
+//
+// Reads the scene through cell.glsl (the face's control points, the cell evaluation).
+#ifndef IGACAST_FACE_HITS_GLSL
+#define IGACAST_FACE_HITS_GLSL
+
+#include "evaluate.glsl"
+#include "face.glsl"
+#include "glm.glsl"
+#include "hermite.glsl"
+#include "invert.glsl"
+#include "linalg.glsl"
+#include "options.glsl"
+#include "ray.glsl"
+#include "scene.glsl"
+#include "trace.glsl"
+
+// kernel/face_hits.h's limits, passed by the shader build (shaders.cmake).
+#ifndef IGACAST_MAX_FACE_HITS
+#error "IGACAST_MAX_FACE_HITS comes from src/kernel/face_hits.h through src/gpu/shaders.cmake"
+#endif
+#ifndef IGACAST_FACE_POLISH_STEPS
+#error "IGACAST_FACE_POLISH_STEPS comes from src/kernel/face_hits.h through src/gpu/shaders.cmake"
+#endif
+const int kMaxFaceHits = IGACAST_MAX_FACE_HITS;
+const int kFacePolishSteps = IGACAST_FACE_POLISH_STEPS;
+
+// std::numeric_limits<SCALAR>::max(), exactly.
+#if SCALAR_IS_DOUBLE
+const double kScalarMax = 1.7976931348623157081452742373170435679807056752584e308LF;  // (2-2^-52) 2^1023
+#else
+const float kScalarMax = 3.4028234663852885981170418348451692544e38;  // (2-2^-23) 2^127
+#endif
+
+// glm's dot and length of a 2-vector (func_geometric.inl: tmp = a * b; tmp.x + tmp.y).
+SCALAR glmDot(SCALAR2 a, SCALAR2 b) {
+  const SCALAR2 tmp = a * b;
+  return tmp.x + tmp.y;
+}
+SCALAR glmLength(SCALAR2 v) {
+  return sqrt(glmDot(v, v));
+}
+
+struct FaceHit {
+  SCALAR t;          // depth along the ray
+  SCALAR2 st;        // face parameters
+  SCALAR3 tangents;  // C_s x C_t at the hit (orientation of the face there)
+};
+
+struct FaceHits {
+  int count;
+  FaceHit hit[kMaxFaceHits];
+};
+
+struct FaceNewtonResult {
+  FaceHit hit;
+  SCALAR residual;
+  bool converged;
+};
+
+// Newton on face f: unknowns (s, t), equations the two planes that contain the ray,
+// f_k = n_k . (C(s, t) - o) (eq. 4 restricted to the face, its own parameter fixed).
+// Once within eps, further steps polish the root to the scalar's resolution. (The
+// C++'s local `floor` is `lowest` here: floor is a GLSL built-in.)
+FaceNewtonResult intersectRayFace(CellView cell, int f, Ray ray, SCALAR2 st, SCALAR eps,
+                                  int maxIterations, inout RayCounters counters) {
+  FaceNewtonResult r;
+  r.converged = false;
+  FaceNewtonResult best;
+  int polish = -1;
+  const SCALAR lowest =
+      SCALAR(16) * kScalarEpsilon * (abs(ray.o.x) + abs(ray.o.y) + abs(ray.o.z));
+  for (int it = 0;; ++it) {
+    const FacePoint p = evaluateFace(cell, f, st);
+    ++counters.pointEvaluations;
+    const SCALAR3 q = p.x - ray.o;
+    const SCALAR f1 = glmDot(ray.n1, q), f2 = glmDot(ray.n2, q);
+    r.residual = sqrt(f1 * f1 + f2 * f2);
+    r.hit.t = glmDot(ray.d, q);
+    r.hit.st = st;
+    r.hit.tangents = glmCross(p.Cs, p.Ct);
+    IGACAST_TRACE_EVENT(TraceEvent_Newton, r.residual, r.hit.t, it, 1, SCALAR3(st, SCALAR(0)));
+    const SCALAR resolution = lowest + SCALAR(16) * kScalarEpsilon * abs(r.hit.t);
+    if (polish >= 0) {
+      if (!(r.residual < best.residual)) return best;  // no further progress
+      best = r;
+      if (r.residual <= resolution || ++polish >= kFacePolishSteps) return best;
+    }
+    SCALAR2 step = SCALAR2(SCALAR(0));
+    const bool solved = solve2(glmDot(ray.n1, p.Cs), glmDot(ray.n1, p.Ct), glmDot(ray.n2, p.Cs),
+                               glmDot(ray.n2, p.Ct), f1, f2, step);
+    // Converged when the residual is below eps and so is the move the next Newton step
+    // would make.
+    const SCALAR move = solved ? glmLength(p.Cs * step.x + p.Ct * step.y) : SCALAR(0);
+    if (polish < 0 && r.residual <= eps && move <= eps) {
+      r.converged = true;
+      best = r;
+      polish = 0;
+    }
+    // At the resolution (Newton often overshoots into it): nothing left to polish.
+    if (polish >= 0 && (!solved || move <= resolution)) return best;
+    if (polish < 0 && (it >= maxIterations || !solved)) return r;
+    if (!solved) return best;
+    ++counters.newtonIterations;
+    const SCALAR len = glmLength(step);
+    if (len > SCALAR(0.5LF)) step *= SCALAR(0.5LF) / len;
+    st -= step;
+  }
+  return r;  // not reached
+}
+
+// The ray's interval inside the bounding box of face f's control points, which holds
+// the face (convex-hull property), grown by `pad` (world units) and by a little more
+// than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
+void rayFaceBounds(CellView cell, int f, Ray ray, SCALAR pad, out SCALAR t0, out SCALAR t1) {
+  const int a = faceAxisS(f), b = faceAxisT(f);
+  SCALAR3 lo = SCALAR3(kScalarMax), hi = SCALAR3(-kScalarMax);
+  for (int j = 0; j <= cell.degree[b]; ++j)
+    for (int i = 0; i <= cell.degree[a]; ++i) {
+      int ijk[3];
+      faceControlPoint(cell.degree, f, i, j, ijk);
+      const uint q = cell.ctrl + 4u * uint(controlIndex(cell, ijk[0], ijk[1], ijk[2]));
+      const SCALAR3 p =
+          SCALAR3(sceneCtrl[q], sceneCtrl[q + 1u], sceneCtrl[q + 2u]) / sceneCtrl[q + 3u];
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = p[k] < lo[k] ? p[k] : lo[k];  // glm::min(lo, p)
+        hi[k] = hi[k] < p[k] ? p[k] : hi[k];  // glm::max(hi, p)
+      }
+    }
+  pad += SCALAR(64) * kScalarEpsilon * (glmLength(hi - lo) + glmLength(abs(lo) + abs(hi)));
+  lo -= SCALAR3(pad);
+  hi += SCALAR3(pad);
+  rayBoxInterval(ray.o, ray.d, lo, hi, t0, t1);
+}
+
+// detail::acceptFaceHit
+bool acceptFaceHit(FaceNewtonResult r, SCALAR tIn, SCALAR tOut, SCALAR slackT, KernelOptions opt) {
+  const SCALAR s = opt.domainSlack;
+  return r.converged && r.hit.st.x >= -s && r.hit.st.x <= SCALAR(1) + s && r.hit.st.y >= -s &&
+         r.hit.st.y <= SCALAR(1) + s && r.hit.t >= tIn - slackT && r.hit.t <= tOut + slackT;
+}
+
+// detail::addFaceHit
+void addFaceHit(inout FaceHits hits, FaceNewtonResult r, SCALAR tIn, SCALAR tOut, SCALAR slackT,
+                SCALAR dupT, KernelOptions opt, inout RayCounters counters, int surface) {
+  if (!acceptFaceHit(r, tIn, tOut, slackT, opt)) {
+    IGACAST_TRACE_EVENT(TraceEvent_FaceReject, r.hit.t, r.residual, surface, 0,
+                        SCALAR3(r.hit.st, SCALAR(0)));
+    return;
+  }
+  for (int k = 0; k < hits.count; ++k)
+    if (abs(hits.hit[k].t - r.hit.t) <= dupT &&
+        glmLength(hits.hit[k].st - r.hit.st) <= SCALAR(1e-4LF))
+      return;  // the same root reached twice
+  if (hits.count == kMaxFaceHits) {
+    ++counters.anomalies;
+    return;
+  }
+  hits.hit[hits.count++] = r.hit;
+  ++counters.faceRoots;
+  IGACAST_TRACE_EVENT(TraceEvent_FaceRoot, r.hit.t, r.residual, surface, 0,
+                      SCALAR3(r.hit.st, SCALAR(0)));
+}
+
+// detail::RootSample: one root-isolation sample, the ray point at t inverted in the
+// cell, the signed distance g = u_d - side to the face's parameter plane and its
+// derivative along the ray, dg/dt = (J^{-1} d)_d (eq. 11).
+struct RootSample {
+  SCALAR t, g, dg;
+  SCALAR3 u, du;  // parameters and their derivative along the ray
+  bool ok;
+};
+
+// detail::rootSample
+RootSample rootSample(CellView cell, int f, Ray ray, SCALAR t, SCALAR3 guess, KernelOptions opt,
+                      inout RayCounters counters, int surface) {
+  RootSample s;
+  s.t = t;
+  const InvertResult inv = invertPoint(cell, rayPoint(ray, t), guess,
+                                       newtonTolerance(ray, t, opt.epsPx), opt.maxNewton, counters);
+  ++counters.samples;
+  s.u = inv.u;
+  // Far outside the cell the polynomial map has other preimages of the point.
+  s.ok = inv.status == InvertStatus_Converged && insideUnitCube(inv.u, SCALAR(1));
+  const int d = faceDirection(f);
+  s.g = inv.u[d] - SCALAR(faceSide(f));
+  SCALAR3 du = SCALAR3(SCALAR(0));
+  if (!solve3(inv.point.J, ray.d, du)) s.ok = false;
+  s.du = du;
+  s.dg = du[d];
+  IGACAST_TRACE_EVENT(TraceEvent_RootSample, t, s.g, surface, s.ok ? 1 : 0, s.u);
+  return s;
+}
+
+// detail::faceNewton: Newton on the face from st (clamped to the face grown by a
+// halfStep, glm::clamp = min(max(st, lo), hi) per component), to the Newton tolerance at
+// the interval's start.
+FaceNewtonResult faceNewton(CellView cell, int f, Ray ray, SCALAR2 st, SCALAR tIn,
+                            KernelOptions opt, inout RayCounters counters) {
+  for (int k = 0; k < 2; ++k) {
+    const SCALAR lo = SCALAR(-0.5LF), hi = SCALAR(1.5LF);
+    const SCALAR m = st[k] < lo ? lo : st[k];
+    st[k] = hi < m ? hi : m;
+  }
+  return intersectRayFace(cell, f, ray, st, newtonTolerance(ray, tIn, opt.epsPx), opt.maxNewton,
+                          counters);
+}
+
+// detail::refineBracket: Newton from the linearly interpolated root of a sign change
+// between two samples; the bracket is split on g and Newton starts again while it
+// lands outside the bracket, outside the face, or fails (up to 4 times).
+void refineBracket(CellView cell, int f, Ray ray, RootSample a, RootSample b, SCALAR tIn,
+                   SCALAR tOut, SCALAR slackT, SCALAR dupT, KernelOptions opt,
+                   inout RayCounters counters, int surface, inout FaceHits hits) {
+  for (int refine = 0;; ++refine) {
+    SCALAR w = a.g / (a.g - b.g);
+    const SCALAR3 u = a.u + w * (b.u - a.u);
+    const FaceNewtonResult r = faceNewton(cell, f, ray, cellToFace(f, u), tIn, opt, counters);
+    const SCALAR pad = SCALAR(1e-3LF) * (b.t - a.t) + SCALAR(1e-4LF) * footprint(ray, a.t);
+    const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
+    if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
+      if (inBracket) addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, surface);
+      return;
+    }
+    IGACAST_TRACE_EVENT(TraceEvent_FaceReject, r.hit.t, r.residual, surface, 1,
+                        SCALAR3(r.hit.st, SCALAR(0)));
+    // Split where the line through the samples crosses zero, but never too close to
+    // an end (std::clamp(w, 0.2, 0.8)).
+    w = w < SCALAR(0.2LF) ? SCALAR(0.2LF) : (SCALAR(0.8LF) < w ? SCALAR(0.8LF) : w);
+    const SCALAR tm = a.t + w * (b.t - a.t);
+    const RootSample m =
+        rootSample(cell, f, ray, tm, a.u + w * (b.u - a.u), opt, counters, surface);
+    if (!m.ok) return;
+    // The crossing of the face's parameter plane lies outside the face: no hit here.
+    const SCALAR2 st = cellToFace(f, m.u);
+    const SCALAR out_ = SCALAR(0.25LF);
+    if (st.x < -out_ || st.x > SCALAR(1) + out_ || st.y < -out_ || st.y > SCALAR(1) + out_) return;
+    if ((m.g < SCALAR(0)) == (a.g < SCALAR(0)))
+      a = m;
+    else
+      b = m;
+  }
+}
+
+// All hits of the ray with face f of the cell inside the hull interval [tIn, tOut],
+// whose hull fragments carry the face-parameter guesses stIn and stOut.
+void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR2 stIn,
+                  SCALAR2 stOut, KernelOptions opt, inout RayCounters counters, int surface,
+                  out FaceHits hits) {
+  hits.count = 0;
+  // The candidate interval clipped to the face's control-point box, the guesses
+  // interpolated to the new ends for the sampling.
+  const SCALAR2 startIn = stIn, startOut = stOut;
+  {
+    SCALAR b0, b1;
+    rayFaceBounds(cell, f, ray, SCALAR(1e-6LF) * abs(tOut) + SCALAR(0.01LF) * footprint(ray, tIn),
+                  b0, b1);
+    const SCALAR c0 = tIn < b0 ? b0 : tIn, c1 = b1 < tOut ? b1 : tOut;
+    if (c0 > c1) return;
+    const SCALAR len = tOut - tIn;
+    const SCALAR2 s0 = stIn, s1 = stOut;
+    if (len > SCALAR(0)) {
+      stIn = s0 + (s1 - s0) * ((c0 - tIn) / len);
+      stOut = s0 + (s1 - s0) * ((c1 - tIn) / len);
+    }
+    tIn = c0;
+    tOut = c1;
+  }
+  // Sample a little beyond both ends.
+  {
+    const SCALAR pad = SCALAR(1e-3LF) * (tOut - tIn) + SCALAR(1e-6LF) * abs(tOut) +
+                       SCALAR(0.01LF) * footprint(ray, tIn);
+    const SCALAR t0 = tIn - pad;
+    tIn = t0 < ray.tNear ? ray.tNear : t0;
+    tOut += pad;
+  }
+  const SCALAR fpIn = footprint(ray, tIn);
+  const SCALAR slackT = fpIn + SCALAR(1e-3LF) * (tOut - tIn);
+  const SCALAR dupT = SCALAR(4) * opt.epsPx * fpIn + SCALAR(1e-9LF) * tOut;
+  if (opt.faces == FaceMethod_Heuristic) {
+    addFaceHit(hits, faceNewton(cell, f, ray, startIn, tIn, opt, counters), tIn, tOut, slackT,
+               dupT, opt, counters, surface);
+    addFaceHit(hits, faceNewton(cell, f, ray, startOut, tIn, opt, counters), tIn, tOut, slackT,
+               dupT, opt, counters, surface);
+    return;
+  }
+  // Flat-hull shortcut: no sampling, Newton from the mean of the two fragments' guesses.
+  if (tOut - tIn < fpIn) {
+    addFaceHit(hits, faceNewton(cell, f, ray, SCALAR(0.5LF) * (stIn + stOut), tIn, opt, counters),
+               tIn, tOut, slackT, dupT, opt, counters, surface);
+    return;
+  }
+  const int ns = cell.degree[faceAxisS(f)], nt = cell.degree[faceAxisT(f)];
+  const int n0 = ns < nt ? nt : ns;
+  const int n = n0 < 1 ? 1 : n0;
+  const SCALAR maxStep = (tOut - tIn) / SCALAR(n);  // section 8: S / n
+  RootSample prev = rootSample(cell, f, ray, tIn, faceToCell(f, stIn), opt, counters, surface);
+  int samples = 1;
+  while (prev.t < tOut) {
+    if (++samples > opt.maxSamples) {
+      ++counters.anomalies;
+      break;
+    }
+    // Next sample: just past the linearly extrapolated face crossing, unless that is
+    // behind us or further than the step limit; a quarter of the limit after a failed
+    // inversion.
+    SCALAR step = prev.ok ? maxStep : SCALAR(0.25LF) * maxStep;
+    if (prev.ok && prev.dg != SCALAR(0)) {
+      const SCALAR delta = -prev.g / prev.dg;
+      if (delta >= SCALAR(0) && delta <= maxStep) {
+        const SCALAR fp = footprint(ray, prev.t), halfStep = SCALAR(0.5LF) * maxStep;
+        step = delta + (halfStep < fp ? halfStep : fp);
+      }
+    }
+    const SCALAR least = fpIn * SCALAR(1e-3LF);
+    const SCALAR ahead = prev.t + (step < least ? least : step);
+    const SCALAR t = tOut < ahead ? tOut : ahead;
+    const SCALAR3 guess = prev.ok ? prev.u + prev.du * (t - prev.t) : faceToCell(f, stOut);
+    const RootSample cur = rootSample(cell, f, ray, t, guess, opt, counters, surface);
+    if (prev.ok && cur.ok) {
+      if ((prev.g < SCALAR(0)) != (cur.g < SCALAR(0))) {
+        refineBracket(cell, f, ray, prev, cur, tIn, tOut, slackT, dupT, opt, counters, surface,
+                      hits);
+      } else if (opt.cubicCheck) {
+        const SCALAR h = cur.t - prev.t;
+        const SCALAR s = cubicMissedCrossing(prev.g, prev.dg, cur.g, cur.dg, h);
+        if (s > SCALAR(0)) {
+          const RootSample mid = rootSample(cell, f, ray, prev.t + s * h,
+                                            prev.u + prev.du * (s * h), opt, counters, surface);
+          ++samples;
+          if (mid.ok && (mid.g < SCALAR(0)) != (prev.g < SCALAR(0))) {
+            refineBracket(cell, f, ray, prev, mid, tIn, tOut, slackT, dupT, opt, counters,
+                          surface, hits);
+            refineBracket(cell, f, ray, mid, cur, tIn, tOut, slackT, dupT, opt, counters,
+                          surface, hits);
+          }
+        }
+      }
+    }
+    if (cur.ok || !prev.ok)
+      prev = cur;
+    else
+      prev.t = cur.t;  // keep the last good parameters for the next guess
+  }
+}
+
+#endif  // IGACAST_FACE_HITS_GLSL
