@@ -8,6 +8,13 @@
 // glm's (glm.glsl, and glmDot / glmLength of a 2-vector below). SCALAR: scalar.glsl.
 //
 // Reads the scene through cell.glsl (the face's control points, the cell evaluation).
+//
+// Every product of a constant and a footprint is exactMul (docs/gpu.md): Mesa's NIR
+// rewrites an unmarked c * (a * b), footprint's a * b used once, as (a * c) * b, which
+// rounds differently; a `precise` (NoContraction) product is exact in NIR, where that
+// rule does not apply. The `precise` sits in the small function: on a local of
+// findFaceHits, glslang's precise propagation over the inlined-size body ran out of
+// memory (over 3 GB).
 #ifndef IGACAST_FACE_HITS_GLSL
 #define IGACAST_FACE_HITS_GLSL
 
@@ -223,7 +230,7 @@ void refineBracket(CellView cell, int f, Ray ray, RootSample a, RootSample b, SC
     SCALAR w = a.g / (a.g - b.g);
     const SCALAR3 u = a.u + w * (b.u - a.u);
     const FaceNewtonResult r = faceNewton(cell, f, ray, cellToFace(f, u), tIn, opt, counters);
-    const SCALAR pad = SCALAR(1e-3LF) * (b.t - a.t) + SCALAR(1e-4LF) * footprint(ray, a.t);
+    const SCALAR pad = SCALAR(1e-3LF) * (b.t - a.t) + exactMul(SCALAR(1e-4LF), footprint(ray, a.t));
     const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
     if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
       if (inBracket) addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, surface);
@@ -260,8 +267,8 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
   const SCALAR2 startIn = stIn, startOut = stOut;
   {
     SCALAR b0, b1;
-    rayFaceBounds(cell, f, ray, SCALAR(1e-6LF) * abs(tOut) + SCALAR(0.01LF) * footprint(ray, tIn),
-                  b0, b1);
+    const SCALAR boxPad = SCALAR(1e-6LF) * abs(tOut) + exactMul(SCALAR(0.01LF), footprint(ray, tIn));
+    rayFaceBounds(cell, f, ray, boxPad, b0, b1);
     const SCALAR c0 = tIn < b0 ? b0 : tIn, c1 = b1 < tOut ? b1 : tOut;
     if (c0 > c1) return;
     const SCALAR len = tOut - tIn;
@@ -276,7 +283,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
   // Sample a little beyond both ends.
   {
     const SCALAR pad = SCALAR(1e-3LF) * (tOut - tIn) + SCALAR(1e-6LF) * abs(tOut) +
-                       SCALAR(0.01LF) * footprint(ray, tIn);
+                       exactMul(SCALAR(0.01LF), footprint(ray, tIn));
     const SCALAR t0 = tIn - pad;
     tIn = t0 < ray.tNear ? ray.tNear : t0;
     tOut += pad;
@@ -319,7 +326,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
         step = delta + (halfStep < fp ? halfStep : fp);
       }
     }
-    const SCALAR least = fpIn * SCALAR(1e-3LF);
+    const SCALAR least = exactMul(fpIn, SCALAR(1e-3LF));
     const SCALAR ahead = prev.t + (step < least ? least : step);
     const SCALAR t = tOut < ahead ? tOut : ahead;
     const SCALAR3 guess = prev.ok ? prev.u + prev.du * (t - prev.t) : faceToCell(f, stOut);

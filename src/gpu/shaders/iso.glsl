@@ -102,7 +102,10 @@ bool isoSampleInCell(IsoSample x, Ray ray, SCALAR cellSize) {
     const SCALAR e = lo < hi ? hi : lo;  // std::max(-u, u - 1)
     excess = excess < e ? e : excess;
   }
-  return excess <= SCALAR(1e-3LF) || excess * cellSize <= SCALAR(0.1LF) * footprint(ray, x.t);
+  // exactMul: c * footprint, footprint's product used once, is rewritten as (a * c) * b
+  // by Mesa's NIR unless it is exact (docs/gpu.md).
+  const SCALAR reach = exactMul(SCALAR(0.1LF), footprint(ray, x.t));
+  return excess <= SCALAR(1e-3LF) || excess * cellSize <= reach;
 }
 
 // detail::bisectIsoCrossing: the crossing of isovalue i between samples a and b,

@@ -8,6 +8,18 @@
 #include "glm.glsl"
 #include "scalar.glsl"
 
+// a * b as IEEE rounds it, whatever the expression around it: `precise`
+// (NoContraction) makes the product exact in Mesa's NIR, whose algebraic rules
+// otherwise rewrite c * (a * b), with a * b used once (a footprint), as (a * c) * b
+// (nir_opt_algebraic "Propagate constants up multiplication chains"; docs/gpu.md).
+// The twins call it for a constant times a footprint (face_hits.glsl, iso.glsl). The
+// `precise` sits in this small function: on a local of findFaceHits, glslang's
+// precise propagation ran out of memory (over 3 GB).
+SCALAR exactMul(SCALAR a, SCALAR b) {
+  precise SCALAR r = a * b;
+  return r;
+}
+
 // Solves J x = b. Near-singular J (|det| below 1e-12 of the column norms' product)
 // takes the damped least-squares step (J^T J + lambda I) x = J^T b instead.
 // Returns false if even that is degenerate; x is then left as it was (inout, as the
