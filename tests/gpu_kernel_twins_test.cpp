@@ -272,13 +272,6 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
   std::size_t firstBad = n;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t before = differingValues(agree);
-    struct Mark {  // the first case with a differing value
-      ~Mark() {
-        if (firstBad == n && differingValues(agree) > before) firstBad = i;
-      }
-      const Agreement& agree;
-      std::size_t before, &firstBad, n, i;
-    } mark{agree, before, firstBad, n, i};
     const uint32_t c = static_cast<uint32_t>(caseInt[3 * i]);
     const int f = caseInt[3 * i + 1], surface = caseInt[3 * i + 2];
     CellView<T> cv = ks.cell(c);
@@ -334,6 +327,7 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
     const T* gb = gpu.data() + kFhOut * i + 2 * kFhPerMethod;
     agree.compare(kFhBounds, gb[0], t0, std::max(std::abs(t0), modelSize), whatBounds);
     agree.compare(kFhBounds, gb[1], t1, std::max(std::abs(t1), modelSize), whatBounds);
+    if (firstBad == n && differingValues(agree) > before) firstBad = i;
   }
   // The trace variant on the first case and on the first that differs (if any): the
   // events of both methods equal the C++'s event for event, or the first step where
@@ -410,7 +404,18 @@ TEST_F(Gpu, FaceHitsDoubleMatchTheCpu) {
 // ---------------------------------------------------------------------------------------
 // iso_test.comp: the segment search of walk.h detail::searchSegment.
 
-enum IsoGroup { kIsoTaken, kIsoT, kIsoU, kIsoA, kIsoX, kIsoDPsi, kIsoIndex, kIsoCounters, kIsoGroups };
+enum IsoGroup {
+  kIsoTaken,
+  kIsoT,
+  kIsoU,
+  kIsoA,
+  kIsoX,
+  kIsoDPsi,
+  kIsoIndex,
+  kIsoCounters,
+  kIsoTrace,
+  kIsoGroups
+};
 
 constexpr int kIsoMax = 3, kIsoTake = 6, kIsoIn = 20 + kIsoMax, kIsoPerMethod = 9 * kIsoTake,
               kIsoOut = 2 * kIsoPerMethod, kIsoIntsPer = 9 + kIsoTake, kIsoInts = 2 * kIsoIntsPer;
@@ -420,8 +425,8 @@ struct IsoStats {
 };
 
 template <class T>
-void runIso(Context& ctx, const char* shader, const EvalScene& es, std::size_t n, uint64_t seed,
-            Agreement& agree, IsoStats& stats) {
+void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
+            const EvalScene& es, std::size_t n, uint64_t seed, Agreement& agree, IsoStats& stats) {
   SceneOnGpu<T> sg(ctx, es);
   const KernelScene<T>& ks = sg.scene();
   const std::size_t count = es.model.cells.count();
@@ -465,14 +470,37 @@ void runIso(Context& ctx, const char* shader, const EvalScene& es, std::size_t n
   std::vector<Buffer*> bind;
   for (Buffer& b : sg.buffers) bind.push_back(&b);
   for (Buffer* b : {&bOpt, &bInt, &bIn, &out, &outInts}) bind.push_back(b);
-  dispatchCases(ctx, shader, bind, CountPush{static_cast<uint32_t>(n)}, n, agree.dispatchMs);
+  dispatchCasesOn(ctx, shader, bind, CasePush{static_cast<uint32_t>(n), 0}, n, agree.dispatchMs);
 
   const std::span<const T> gpu = out.as<const T>();
   const std::span<const int32_t> gpuInts = outInts.as<const int32_t>();
   const T modelSize = static_cast<T>(es.model.size);
-  for (std::size_t i = 0; i < n; ++i) {
+  // The search of one case by the C++ kernel, by adaptive (m = 0) or equidistant
+  // sampling, with `trace`.
+  auto search = [&](std::size_t i, int m, auto& trace, RayCounters& counters,
+                    IsoSample<T> (&taken)[kIsoTake], int (&takenIso)[kIsoTake]) {
     const uint32_t c = static_cast<uint32_t>(caseInt[2 * i]);
+    const T* in = caseIn.data() + kIsoIn * i;
+    opt.isoCount = caseInt[2 * i + 1];
+    for (int k = 0; k < kIsoMax; ++k) opt.iso[k].value = in[20 + k];
+    opt.sampling = m == 0 ? SamplingMethod::Adaptive : SamplingMethod::Equidistant;
     const CellView<T> cv = ks.cell(c);
+    IsoSearch<T> s = isoSearchBegin(cv, rays[i], in[14], in[15], Vec3<T>(in[16], in[17], in[18]),
+                                    in[19], opt, counters, trace, static_cast<int>(c));
+    IsoHits<T> hits;
+    int nTaken = 0;
+    while (nTaken < kIsoTake && isoSearchNext(s, rays[i], opt, counters, trace, hits))
+      for (int k = 0; k < hits.count && nTaken < kIsoTake; ++k) {
+        isoHitTaken(s, hits, k, counters, trace);
+        taken[nTaken] = hits.hit[k];
+        takenIso[nTaken++] = hits.iso[k];
+      }
+    return nTaken;
+  };
+  std::size_t firstBad = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t before = differingValues(agree);
+    const uint32_t c = static_cast<uint32_t>(caseInt[2 * i]);
     const Ray<T>& ray = rays[i];
     const T* in = caseIn.data() + kIsoIn * i;
     const T ta = in[14], tb = in[15], cellSize = in[19];
@@ -481,21 +509,11 @@ void runIso(Context& ctx, const char* shader, const EvalScene& es, std::size_t n
     for (int k = 0; k < kIsoMax; ++k) opt.iso[k].value = in[20 + k];
     const T attrScale = std::max(std::abs(ks.attrBounds[2 * c]), std::abs(ks.attrBounds[2 * c + 1]));
     for (int m = 0; m < 2; ++m) {
-      opt.sampling = m == 0 ? SamplingMethod::Adaptive : SamplingMethod::Equidistant;
       RayCounters counters;
       NoTrace trace;
-      IsoSearch<T> s =
-          isoSearchBegin(cv, ray, ta, tb, ua, cellSize, opt, counters, trace, static_cast<int>(c));
-      IsoHits<T> hits;
       IsoSample<T> taken[kIsoTake];
       int takenIso[kIsoTake];
-      int nTaken = 0;
-      while (nTaken < kIsoTake && isoSearchNext(s, ray, opt, counters, trace, hits))
-        for (int k = 0; k < hits.count && nTaken < kIsoTake; ++k) {
-          isoHitTaken(s, hits, k, counters, trace);
-          taken[nTaken] = hits.hit[k];
-          takenIso[nTaken++] = hits.iso[k];
-        }
+      const int nTaken = search(i, m, trace, counters, taken, takenIso);
       stats.hits[m] += nTaken;
       stats.withHit[m] += nTaken > 0;
       stats.capped[m] += nTaken == kIsoTake;
@@ -527,6 +545,25 @@ void runIso(Context& ctx, const char* shader, const EvalScene& es, std::size_t n
         agree.compareInt(kIsoIndex, gi[9 + h], takenIso[h], what);
       }
     }
+    if (firstBad == n && differingValues(agree) > before) firstBad = i;
+  }
+  // The trace variant on the first case that differs (if any), to show where the twin
+  // departs. Only then: lavapipe's LLVM takes minutes to compile iso_test's trace
+  // variant (its coroutine pass, CoroSplit), the plain one seconds.
+  for (std::size_t i : {firstBad}) {
+    if (i >= n) continue;
+    TraceRecorder cpu;
+    for (int m = 0; m < 2; ++m) {
+      RayCounters counters;
+      IsoSample<T> taken[kIsoTake];
+      int takenIso[kIsoTake];
+      search(i, m, cpu, counters, taken, takenIso);
+    }
+    const std::vector<TraceEventRecord> gpuEvents =
+        gpuTrace<T>(ctx, traceShader, bind, static_cast<uint32_t>(i), agree.dispatchMs);
+    const std::string what = es.name + " case " + std::to_string(i);
+    agree.compareInt(kIsoTrace, sameTrace(gpuEvents, cpu.events, what) ? 1 : 0, 1,
+                     [&] { return what + " (trace)"; });
   }
   agree.cases += n;
 }
@@ -542,16 +579,18 @@ void runIso(Context& ctx, const char* shader, const EvalScene& es, std::size_t n
 // ulp of |t|, u in ulp of max(|u|, 1), the attribute value in ulp of max(|a|, the
 // cell's largest |bound|), x in ulp of max(|x|, model size), dPsi in its own ulp.
 template <class T>
-void checkIso(Context& ctx, const char* shader) {
+void checkIso(Context& ctx, const char* shader, const char* traceShader) {
   const std::vector<EvalScene>& scenes = evalScenes();
   ASSERT_GE(scenes.size(), 8u);
   Agreement agree({"hits taken", "t", "u", "attribute", "x", "dPsi", "isovalue index",
-                   "counters"});
+                   "counters", "traced cases equal"});
+  ComputePipeline pipe(ctx, shader, 10, sizeof(CasePush)),
+      tracePipe(ctx, traceShader, 12, sizeof(CasePush));
   IsoStats stats;
   const std::size_t perScene = casesPerScene((10000 + scenes.size() - 1) / scenes.size());
   for (std::size_t k = 0; k < scenes.size(); ++k) {
     SCOPED_TRACE(scenes[k].name);
-    runIso<T>(ctx, shader, scenes[k], perScene, 20241101 + k, agree, stats);
+    runIso<T>(ctx, pipe, tracePipe, scenes[k], perScene, 20241101 + k, agree, stats);
   }
   EXPECT_GE(agree.cases, 10000u);
   agree.report(shader, "segments x {adaptive, equidistant}");
@@ -565,12 +604,12 @@ void checkIso(Context& ctx, const char* shader) {
 
 TEST_F(Gpu, IsoSearchFloatMatchesTheCpu) {
   Context ctx(options());
-  checkIso<float>(ctx, "iso_test_float");
+  checkIso<float>(ctx, "iso_test_float", "iso_test_trace_float");
 }
 
 TEST_F(Gpu, IsoSearchDoubleMatchesTheCpu) {
   Context ctx(options());
-  checkIso<double>(ctx, "iso_test_double");
+  checkIso<double>(ctx, "iso_test_double", "iso_test_trace_double");
 }
 
 // ---------------------------------------------------------------------------------------
