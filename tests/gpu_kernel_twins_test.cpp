@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -547,11 +548,13 @@ void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
     }
     if (firstBad == n && differingValues(agree) > before) firstBad = i;
   }
-  // The trace variant on the first case that differs (if any), to show where the twin
-  // departs. Only then: lavapipe's LLVM takes minutes to compile iso_test's trace
-  // variant (its coroutine pass, CoroSplit), the plain one seconds.
+  // With IGACAST_TWIN_TRACE=1, the trace variant on the first case that differs (if
+  // any), to show where the twin departs. Not by default: lavapipe's LLVM takes minutes
+  // to compile iso_test's trace variant (in its coroutine pass, CoroSplit).
+  const char* traceEnv = std::getenv("IGACAST_TWIN_TRACE");
+  const bool traceDiffering = traceEnv != nullptr && std::strcmp(traceEnv, "1") == 0;
   for (std::size_t i : {firstBad}) {
-    if (i >= n) continue;
+    if (i >= n || !traceDiffering) continue;
     TraceRecorder cpu;
     for (int m = 0; m < 2; ++m) {
       RayCounters counters;
