@@ -185,7 +185,7 @@ class GpuRender : public Gpu {
             vc.scene.c_str(), vc.view.c_str(), precisionName(precision), what[k], a.identical,
             a.pixels, a.kindEqual, a.maxRelZ, a.maxRelZiso, outs[k]->report.generateMs,
             outs[k]->report.sortMs, outs[k]->report.castMs,
-            outs[k]->report.counters.count("cast_wall_ms") ? outs[k]->report.counters.at("cast_wall_ms") : -1.0);
+            outs[k]->hostTimingsMs.at("cast_wall"));
         if (!a.firstDifference.empty())
           std::printf("  first difference: %s\n", a.firstDifference.c_str());
         std::fflush(stdout);

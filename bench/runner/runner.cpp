@@ -314,7 +314,7 @@ int runBench(const BenchOptions& o) {
         reps["generate"].push_back(ro.report.generateMs);
         reps["sort"].push_back(ro.report.sortMs);
         reps["cast"].push_back(ro.report.castMs);
-        for (const auto& [what, ms] : ro.transferMs) reps[what].push_back(ms);
+        for (const auto& [what, ms] : ro.hostTimingsMs) reps[what].push_back(ms);
       }
       last = std::move(ro);
     }

@@ -170,7 +170,6 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
     report.counters["max_fragments_per_pixel"] = double(lr.maxFragmentsPerPixel);
     report.counters["hull_triangles"] = double(lr.triangles);
     report.counters["list_rerenders"] = double(lr.reRenders);
-    report.counters["passes_wall_ms"] = passesWallMs;
     report.memory["list_budget"] = double(lr.listBudget);
     report.memory["list_extent"] = double(lr.listExtent);
     if (lr.fragments > 0 && lr.reRenders == 0)
@@ -270,10 +269,11 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   }
   const double readbackMs = msSince(t0);
 
-  out.transferMs["upload"] = uploadMs;
-  out.transferMs["readback"] = readbackMs;
+  out.hostTimingsMs["upload"] = uploadMs;
+  out.hostTimingsMs["readback"] = readbackMs;
+  out.hostTimingsMs["cast_wall"] = castWallMs;
+  if (given == nullptr) out.hostTimingsMs["passes_wall"] = passesWallMs;
   out.totalMs = passesWallMs + castWallMs;
-  report.counters["cast_wall_ms"] = castWallMs;
   for (const Buffer& b : scene) report.memory["gpu_" + b.label()] = double(b.size());
   report.memory["gpu_ctrl"] = double(ctrl.size());
   report.memory["gpu_attr"] = double(attr.size());

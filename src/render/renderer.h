@@ -38,11 +38,14 @@ struct RenderOutput {
   RayCounters counters;
   double totalMs = 0;  // the frame: generate + sort + cast (as measured around them)
   size_t rays = 0;
-  // Where it ran: "cpu", or "vulkan" with the device's name and the times of the
-  // transfers (upload, readback; ms), which the stats add to the pass timings.
+  // Where it ran: "cpu", or "vulkan" with the device's name and the host's clock of
+  // what the timestamps do not cover (ms): upload, readback, and cast_wall and
+  // passes_wall (generate + sort) around the submits, since lavapipe's timestamps do
+  // not wait for a compute dispatch to finish (docs/gpu.md). The stats add them to the
+  // pass timings.
   std::string device = "cpu";
   std::string deviceName;
-  std::map<std::string, double> transferMs;
+  std::map<std::string, double> hostTimingsMs;
 };
 
 // The kernel's options in its scalar (the settings hold them in double).

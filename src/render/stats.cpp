@@ -36,7 +36,7 @@ nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera
                      {"sort", r.sortMs},
                      {"cast", r.castMs},
                      {"total", out.totalMs}};
-  for (const auto& [k, v] : out.transferMs) j["timings_ms"][k] = v;
+  for (const auto& [k, v] : out.hostTimingsMs) j["timings_ms"][k] = v;
   j["device"] = out.device;
   if (!out.deviceName.empty()) j["device_name"] = out.deviceName;
   nlohmann::json c = {{"rays", out.rays},
