@@ -215,6 +215,33 @@ TEST_F(GpuRender, EverySceneViewDoubleMatchesTheCpu) {
   renderAndCompare(Precision::Double, 1e-12, 1e-12);
 }
 
+// turbine_full (705,600 cells): its double control points (580 MiB) exceed one binding
+// and reach the cast pass by device address. 256x256, float and double, the tolerances
+// above.
+TEST_F(GpuRender, TurbineFullMatchesTheCpu) {
+  Context ctx(options());
+  const Scene scene = loadScene(test::sourcePath("scenes/turbine_full.json"));
+  Model m = preprocess(loadSceneModel(scene));
+  for (Precision precision : {Precision::Float, Precision::Double}) {
+    setup::ResolvedRender view = test::sceneRender(scene, m, "total", 256, 256);
+    view.settings.precision = precision;
+    const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
+    const RenderOutput gpu = renderFrameVulkan(ctx, m, view.camera, view.settings);
+    const ImageAgreement a = compareFrames(gpu.fb, cpu.fb);
+    std::printf("turbine_full/total %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel "
+                "dZ %.3g dZiso %.3g; cast wall %.1f ms\n",
+                precisionName(precision), a.identical, a.pixels, a.kindEqual, a.maxRelZ,
+                a.maxRelZiso, gpu.hostTimingsMs.at("cast_wall"));
+    const bool isFloat = precision == Precision::Float;
+    EXPECT_GE(double(a.kindEqual), 0.9999 * double(a.pixels));
+    EXPECT_LE(a.maxRelZ, isFloat ? 1e-5 : 1e-12);
+    EXPECT_LE(a.maxRelZiso, isFloat ? 1e-4 : 1e-12);
+    if (!isFloat)  // 580 MiB of doubles (float: 94 MiB)
+      EXPECT_GT(gpu.report.memory.at("gpu_ctrl"), double(ctx.device().maxStorageBufferRange))
+          << "the test means a model past one binding";
+  }
+}
+
 // The GPU render meets the CPU's tolerances against the brute-force truth (96x96).
 TEST_F(GpuRender, MatchesTheTruth) {
   Context ctx(options());
