@@ -90,7 +90,7 @@ const std::vector<OptionRow> kOptionTable = {
    IGACAST_FIELD(render.kernel.maxNewton)},
   {"--precision", "precision", "kernel scalar", OptionType::Choice, 0, 0, precisionNames,
    IGACAST_FIELD(render.precision)},
-  {"--device", "device", "where to render (vulkan: the GPU twin, --accel lists)",
+  {"--device", "device", "render device (vulkan: the GPU twin, --accel lists only)",
    OptionType::Choice, 0, 0, deviceNames, IGACAST_FIELD(render.device)},
   {"--threads", nullptr, "worker threads (0: all cores; 1: the calling thread)",
    OptionType::Int, 0, 4096, nullptr, IGACAST_FIELD(threads)},
@@ -121,7 +121,9 @@ CLI::Validator choiceValidator(const OptionRow& row) {
         if (indexOf(c, s) >= 0) return {};
         std::string valid;
         for (const std::string& n : c) valid += (valid.empty() ? "" : ", ") + n;
-        return fmt::format("unknown {} '{}' (valid: {})", row.help, s, valid);
+        const std::string what(row.help);  // its noun: up to a parenthesis
+        return fmt::format("unknown {} '{}' (valid: {})", what.substr(0, what.find(" (")), s,
+                           valid);
       },
       "NAME");
 }
