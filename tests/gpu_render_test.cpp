@@ -11,11 +11,11 @@
 // bit-identical; the test prints how many are.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <cstdio>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -81,17 +81,19 @@ ImageAgreement compareFrames(const Framebuffer& gpu, const Framebuffer& cpu) {
   for (int r = 0; r < cpu.height; ++r)
     for (int c = 0; c < cpu.width; ++c) {
       const std::size_t p = static_cast<std::size_t>(r) * cpu.width + c;
-      bool same = gpu.depth[p] == cpu.depth[p] || (std::isnan(gpu.depth[p]) && std::isnan(cpu.depth[p]));
+      bool same =
+          gpu.depth[p] == cpu.depth[p] || (std::isnan(gpu.depth[p]) && std::isnan(cpu.depth[p]));
       for (int q = 0; q < kChannelCount && same; ++q)
         same = sameFloat(gpu.at(Channel(q), r, c), cpu.at(Channel(q), r, c));
       a.identical += same;
       if (!same && a.firstDifference.empty()) {
         char line[256];
-        std::snprintf(line, sizeof line,
-                      "pixel col %d row %d: kind gpu %g cpu %g, Z gpu %.9g cpu %.9g, R gpu %.9g cpu "
-                      "%.9g, evals gpu %g cpu %g",
-                      c, r, gpu.at(kKind, r, c), cpu.at(kKind, r, c), gpu.depth[p], cpu.depth[p],
-                      gpu.at(kR, r, c), cpu.at(kR, r, c), gpu.at(kEvals, r, c), cpu.at(kEvals, r, c));
+        std::snprintf(
+            line, sizeof line,
+            "pixel col %d row %d: kind gpu %g cpu %g, Z gpu %.9g cpu %.9g, R gpu %.9g cpu "
+            "%.9g, evals gpu %g cpu %g",
+            c, r, gpu.at(kKind, r, c), cpu.at(kKind, r, c), gpu.depth[p], cpu.depth[p],
+            gpu.at(kR, r, c), cpu.at(kR, r, c), gpu.at(kEvals, r, c), cpu.at(kEvals, r, c));
         a.firstDifference = line;
       }
       if (gpu.at(kKind, r, c) != cpu.at(kKind, r, c)) continue;
@@ -184,8 +186,7 @@ class GpuRender : public Gpu {
             "dZiso %.3g; generate %.1f sort %.1f cast %.1f ms (cast wall %.1f ms)\n",
             vc.scene.c_str(), vc.view.c_str(), precisionName(precision), what[k], a.identical,
             a.pixels, a.kindEqual, a.maxRelZ, a.maxRelZiso, outs[k]->report.generateMs,
-            outs[k]->report.sortMs, outs[k]->report.castMs,
-            outs[k]->hostTimingsMs.at("cast_wall"));
+            outs[k]->report.sortMs, outs[k]->report.castMs, outs[k]->hostTimingsMs.at("cast_wall"));
         if (!a.firstDifference.empty())
           std::printf("  first difference: %s\n", a.firstDifference.c_str());
         std::fflush(stdout);
@@ -228,10 +229,11 @@ TEST_F(GpuRender, TurbineFullMatchesTheCpu) {
     const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
     const RenderOutput gpu = renderFrameVulkan(ctx, m, view.camera, view.settings);
     const ImageAgreement a = compareFrames(gpu.fb, cpu.fb);
-    std::printf("turbine_full/total %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel "
-                "dZ %.3g dZiso %.3g; cast wall %.1f ms\n",
-                precisionName(precision), a.identical, a.pixels, a.kindEqual, a.maxRelZ,
-                a.maxRelZiso, gpu.hostTimingsMs.at("cast_wall"));
+    std::printf(
+        "turbine_full/total %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel "
+        "dZ %.3g dZiso %.3g; cast wall %.1f ms\n",
+        precisionName(precision), a.identical, a.pixels, a.kindEqual, a.maxRelZ, a.maxRelZiso,
+        gpu.hostTimingsMs.at("cast_wall"));
     const bool isFloat = precision == Precision::Float;
     EXPECT_GE(double(a.kindEqual), 0.9999 * double(a.pixels));
     EXPECT_LE(a.maxRelZ, isFloat ? 1e-5 : 1e-12);
@@ -252,9 +254,9 @@ TEST_F(GpuRender, MatchesTheTruth) {
     const char* view;
     double truthStepPx;
   };
-  for (const Case& c : {Case{"tricubic", "grazing", TruthSettings().stepPx},
-                        Case{"degenerate", "apex", TruthSettings().stepPx},
-                        Case{"thin", "", 0.02}}) {
+  for (const Case& c :
+       {Case{"tricubic", "grazing", TruthSettings().stepPx},
+        Case{"degenerate", "apex", TruthSettings().stepPx}, Case{"thin", "", 0.02}}) {
     const Scene scene = loadScene(test::sourcePath(std::string("scenes/") + c.scene + ".json"));
     Model m = preprocess(loadSceneModel(scene));
     const setup::ResolvedRender view = test::sceneRender(scene, m, c.view, 96, 96);
@@ -309,7 +311,8 @@ TEST_F(Gpu, RenderWithoutADriverIsOneMessageAndExitCodeTwo) {
   const CliResult r = runIgacast("VK_DRIVER_FILES=" + icd + " VK_ICD_FILENAMES=" + icd,
                                  std::string("render ") + IGACAST_SOURCE_DIR +
                                      "/scenes/twisted.json --size 32x32 --quiet --device vulkan "
-                                     "-o " + test::tempPath("nodriver.exr"));
+                                     "-o " +
+                                     test::tempPath("nodriver.exr"));
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_EQ(r.out, std::string("error: ") + kNoDeviceMessage + "\n");
 }

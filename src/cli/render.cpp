@@ -38,14 +38,19 @@ int runRender(const RenderOptions& o) {
   }
   if (!o.input.quiet) {
     const FrontEndReport& r = out.report;
+    // lavapipe's timestamps miss compute dispatches (docs/gpu.md): the host's clock too.
+    const auto wall = out.hostTimingsMs.find("cast_wall");
+    const std::string castWall =
+        wall == out.hostTimingsMs.end() ? "" : fmt::format(" (wall {:.1f} ms)", wall->second);
     std::fprintf(
         stderr,
-        "%s %s %dx%d (%s, %s, %s): build %.1f ms | generate %.1f ms, sort %.1f ms, cast %.1f ms, "
+        "%s %s %dx%d (%s, %s, %s): build %.1f ms | generate %.1f ms, sort %.1f ms, cast %.1f ms%s, "
         "total %.1f ms | %.0f fragments, %u point evaluations\n",
         sceneName.c_str(), view.viewName.c_str(), view.camera.width, view.camera.height,
         s.frontEnd.c_str(), precisionName(s.precision),
-        out.deviceName.empty() ? out.device.c_str() : out.deviceName.c_str(), r.buildMs, r.generateMs, r.sortMs, r.castMs,
-        out.totalMs, r.counters.count("fragments") ? r.counters.at("fragments") : 0.0,
+        out.deviceName.empty() ? out.device.c_str() : out.deviceName.c_str(), r.buildMs,
+        r.generateMs, r.sortMs, r.castMs, castWall.c_str(), out.totalMs,
+        r.counters.count("fragments") ? r.counters.at("fragments") : 0.0,
         out.counters.pointEvaluations);
     std::fprintf(stderr, "wrote %s%s%s\n", o.output.c_str(),
                  o.png.empty() ? "" : (", " + o.png).c_str(),

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <vector>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -122,8 +122,10 @@ int runTrace(const TraceOptions& o) {
     for (size_t k = 0; k < n; ++k) {
       const bool same = k < cpu.size() && k < gpu.size() && sameRecord(cpu[k], gpu[k]);
       if (!same && first == n) first = k;
-      if (k < cpu.size()) std::printf("%c cpu %4zu %s\n", same ? ' ' : '!', k, formatTraceRecord(cpu[k]).c_str());
-      if (!same && k < gpu.size()) std::printf("! gpu %4zu %s\n", k, formatTraceRecord(gpu[k]).c_str());
+      if (k < cpu.size())
+        std::printf("%c cpu %4zu %s\n", same ? ' ' : '!', k, formatTraceRecord(cpu[k]).c_str());
+      if (!same && k < gpu.size())
+        std::printf("! gpu %4zu %s\n", k, formatTraceRecord(gpu[k]).c_str());
     }
     if (first == n)
       std::printf("every one of the %zu steps is the same on the GPU, to the last bit\n", n);

@@ -84,8 +84,7 @@ Context::~Context() {
 
 ComputePipeline& Context::pipeline(const std::string& shader, uint32_t storageBuffers,
                                    uint32_t pushConstantBytes) {
-  const std::string key =
-      fmt::format("{}/{}/{}", shader, storageBuffers, pushConstantBytes);
+  const std::string key = fmt::format("{}/{}/{}", shader, storageBuffers, pushConstantBytes);
   auto it = pipelines_.find(key);
   if (it == pipelines_.end())
     it = pipelines_

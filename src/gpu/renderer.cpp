@@ -133,9 +133,9 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   Buffer options = Buffer::of<PackedKernelOptions<T>>(
       ctx, std::span<const PackedKernelOptions<T>>(&packed, 1), "kernelOptions");
   const CameraFrame<double>& k = setup.camera;
-  const double frameValues[15] = {k.eye.x, k.eye.y, k.eye.z, k.f.x, k.f.y, k.f.z,
-                                  k.r.x,   k.r.y,   k.r.z,   k.u.x, k.u.y, k.u.z,
-                                  k.tanHalf, k.aspect, setup.tNear};
+  const double frameValues[15] = {k.eye.x, k.eye.y, k.eye.z,   k.f.x,    k.f.y,
+                                  k.f.z,   k.r.x,   k.r.y,     k.r.z,    k.u.x,
+                                  k.u.y,   k.u.z,   k.tanHalf, k.aspect, setup.tNear};
   Buffer frame = Buffer::of<double>(ctx, std::span<const double>(frameValues, 15), "frame");
   const std::size_t pixels = static_cast<std::size_t>(camera.width) * camera.height;
   Buffer outChannels(ctx, pixels * kChannelCount * sizeof(float), "outChannels");
@@ -184,10 +184,12 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
     std::vector<GpuInterval> records;
     records.reserve(given->intervals->size());
     for (const Interval& iv : *given->intervals)
-      records.push_back({iv.surface, iv.tIn, iv.tOut, {iv.stIn[0], iv.stIn[1]},
-                         {iv.stOut[0], iv.stOut[1]}, 0u});
-    givenBuffers.push_back(arrayBuffer(ctx, given->begin->data(), given->begin->size(), "intervalBegin"));
-    givenBuffers.push_back(arrayBuffer(ctx, given->count->data(), given->count->size(), "intervalCount"));
+      records.push_back(
+          {iv.surface, iv.tIn, iv.tOut, {iv.stIn[0], iv.stIn[1]}, {iv.stOut[0], iv.stOut[1]}, 0u});
+    givenBuffers.push_back(
+        arrayBuffer(ctx, given->begin->data(), given->begin->size(), "intervalBegin"));
+    givenBuffers.push_back(
+        arrayBuffer(ctx, given->count->data(), given->count->size(), "intervalCount"));
     givenBuffers.push_back(arrayBuffer(ctx, records.data(), records.size(), "intervals"));
     intervalBegin = &givenBuffers[0];
     intervalCount = &givenBuffers[1];
@@ -214,8 +216,9 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   bind.push_back(&outCounters);
   cast.bind(std::span<Buffer* const>(bind.data(), bind.size()));
   const PixelWindow& w = setup.window;
-  const CastPush push{ctrl.address(), attr.address(), camera.width, camera.height, w.row0, w.row1, w.col0, w.col1,
-                      hasAttr ? 1u : 0u, traceRow, traceCol};
+  const CastPush push{ctrl.address(), attr.address(), camera.width, camera.height,     w.row0,
+                      w.row1,         w.col0,         w.col1,       hasAttr ? 1u : 0u, traceRow,
+                      traceCol};
   TimestampQueries times(ctx, 2);
   const auto c0 = Clock::now();
   ctx.submitAndWait([&](VkCommandBuffer cmd) {
