@@ -238,9 +238,10 @@ TEST_F(GpuRender, TurbineFullMatchesTheCpu) {
     EXPECT_GE(double(a.kindEqual), 0.9999 * double(a.pixels));
     EXPECT_LE(a.maxRelZ, isFloat ? 1e-5 : 1e-12);
     EXPECT_LE(a.maxRelZiso, isFloat ? 1e-4 : 1e-12);
-    if (!isFloat)  // 580 MiB of doubles (float: 94 MiB)
+    if (!isFloat) {  // 580 MiB of doubles (float: 94 MiB)
       EXPECT_GT(gpu.report.memory.at("gpu_ctrl"), double(ctx.device().maxStorageBufferRange))
           << "the test means a model past one binding";
+    }
   }
 }
 
