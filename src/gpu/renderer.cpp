@@ -40,20 +40,18 @@ struct CastPush {
   int32_t traceRow, traceCol;
 };
 
-// A packed array of bytes as scene.glsl reads it: 4 to a word, padded to a word.
-std::vector<uint32_t> packBytes(const uint8_t* bytes, std::size_t n) {
-  std::vector<uint32_t> w((n + 3) / 4 + 1, 0u);
-  for (std::size_t i = 0; i < n; ++i) w[i / 4] |= uint32_t(bytes[i]) << (8 * (i % 4));
-  return w;
-}
-
+// A buffer holding a copy of data[0 .. n) (one zero element if none: Vulkan has no
+// empty buffers), bound or reached by its device address. A uint8 or int8 array
+// uploaded as it is is what scene.glsl reads as words of 4 packed bytes (the bytes
+// are little-endian, and Buffer rounds its size up to a word).
 template <class T>
-Buffer arrayBuffer(Context& ctx, const T* data, std::size_t n, const char* label) {
-  if (data == nullptr || n == 0) {
-    const T zero{};
-    return Buffer::of<T>(ctx, std::span<const T>(&zero, 1), label);
-  }
-  return Buffer::of<T>(ctx, std::span<const T>(data, n), label);
+Buffer copyBuffer(Context& ctx, const T* data, std::size_t n, const char* label,
+                  BufferAccess access = BufferAccess::Binding) {
+  const T zero{};
+  if (data == nullptr || n == 0) data = &zero, n = 1;
+  Buffer b(ctx, n * sizeof(T), label, access);
+  std::memcpy(b.data(), data, n * sizeof(T));
+  return b;
 }
 
 // Where the cast pass's intervals come from: the GPU's generate and sort passes, or
@@ -63,16 +61,6 @@ struct GivenIntervals {
   const std::vector<uint32_t>* count;
   const std::vector<Interval>* intervals;
 };
-
-// A device-address buffer holding a copy of data[0 .. n) (one element if none).
-template <class T>
-Buffer addressBuffer(Context& ctx, const T* data, std::size_t n, const char* label) {
-  const T zero{};
-  if (data == nullptr || n == 0) data = &zero, n = 1;
-  Buffer b(ctx, n * sizeof(T), label, BufferAccess::DeviceAddress);
-  std::memcpy(b.data(), data, n * sizeof(T));
-  return b;
-}
 
 template <class T>
 RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderSettings& s,
@@ -106,37 +94,32 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   const bool hasAttr = ks.attr != nullptr;
   // The control points and attribute values by device address (a large model's exceed
   // one binding); bindings 0 and 1 get a word each.
-  Buffer ctrl = addressBuffer(ctx, ks.ctrl, cells.ctrl.size(), "ctrl");
-  Buffer attr = addressBuffer(ctx, ks.attr, hasAttr ? cells.attr[s.attribute].size() : 0, "attr");
+  Buffer ctrl = copyBuffer(ctx, ks.ctrl, cells.ctrl.size(), "ctrl", BufferAccess::DeviceAddress);
+  Buffer attr = copyBuffer(ctx, ks.attr, hasAttr ? cells.attr[s.attribute].size() : 0, "attr",
+                           BufferAccess::DeviceAddress);
   std::vector<Buffer> scene;
   const uint32_t unused = 0;
-  scene.push_back(arrayBuffer(ctx, &unused, 1, "unusedCtrlBinding"));
-  scene.push_back(arrayBuffer(ctx, &unused, 1, "unusedAttrBinding"));
-  scene.push_back(arrayBuffer(ctx, ks.cellOffset, nc, "cellOffset"));
-  scene.push_back(arrayBuffer(ctx, ks.cellStride, 2 * nc, "cellStride"));
-  const std::vector<uint32_t> degree = packBytes(ks.cellDegree, 3 * nc);
-  scene.push_back(arrayBuffer(ctx, degree.data(), degree.size(), "cellDegree"));
-  scene.push_back(arrayBuffer(ctx, ks.cellSize, nc, "cellSize"));
-  scene.push_back(arrayBuffer(ctx, ks.attrBounds, hasAttr ? 2 * nc : 0, "attrBounds"));
-  const std::vector<uint32_t> orientation =
-      packBytes(reinterpret_cast<const uint8_t*>(ks.cellOrientation), nc);
-  scene.push_back(arrayBuffer(ctx, orientation.data(), orientation.size(), "cellOrientation"));
-  scene.push_back(arrayBuffer(ctx, ks.cellLo, 3 * nc, "cellLo"));
-  scene.push_back(arrayBuffer(ctx, ks.cellHi, 3 * nc, "cellHi"));
-  scene.push_back(arrayBuffer(ctx, ks.surfaceFace, ns, "surfaceFace"));
-  const std::vector<uint32_t> kind = packBytes(ks.faceKind, nf);
-  scene.push_back(arrayBuffer(ctx, kind.data(), kind.size(), "faceKind"));
-  scene.push_back(arrayBuffer(ctx, ks.faceTwin, nf, "faceTwin"));
-  const std::vector<uint32_t> twinO = packBytes(ks.twinOrientation, nf);
-  scene.push_back(arrayBuffer(ctx, twinO.data(), twinO.size(), "twinOrientation"));
+  scene.push_back(copyBuffer(ctx, &unused, 1, "unusedCtrlBinding"));
+  scene.push_back(copyBuffer(ctx, &unused, 1, "unusedAttrBinding"));
+  scene.push_back(copyBuffer(ctx, ks.cellOffset, nc, "cellOffset"));
+  scene.push_back(copyBuffer(ctx, ks.cellStride, 2 * nc, "cellStride"));
+  scene.push_back(copyBuffer(ctx, ks.cellDegree, 3 * nc, "cellDegree"));
+  scene.push_back(copyBuffer(ctx, ks.cellSize, nc, "cellSize"));
+  scene.push_back(copyBuffer(ctx, ks.attrBounds, hasAttr ? 2 * nc : 0, "attrBounds"));
+  scene.push_back(copyBuffer(ctx, ks.cellOrientation, nc, "cellOrientation"));
+  scene.push_back(copyBuffer(ctx, ks.cellLo, 3 * nc, "cellLo"));
+  scene.push_back(copyBuffer(ctx, ks.cellHi, 3 * nc, "cellHi"));
+  scene.push_back(copyBuffer(ctx, ks.surfaceFace, ns, "surfaceFace"));
+  scene.push_back(copyBuffer(ctx, ks.faceKind, nf, "faceKind"));
+  scene.push_back(copyBuffer(ctx, ks.faceTwin, nf, "faceTwin"));
+  scene.push_back(copyBuffer(ctx, ks.twinOrientation, nf, "twinOrientation"));
   const PackedKernelOptions<T> packed = packKernelOptions(convertOptions<T>(s.kernel));
-  Buffer options = Buffer::of<PackedKernelOptions<T>>(
-      ctx, std::span<const PackedKernelOptions<T>>(&packed, 1), "kernelOptions");
+  Buffer options = copyBuffer(ctx, &packed, 1, "kernelOptions");
   const CameraFrame<double>& k = setup.camera;
   const double frameValues[15] = {k.eye.x, k.eye.y, k.eye.z,   k.f.x,    k.f.y,
                                   k.f.z,   k.r.x,   k.r.y,     k.r.z,    k.u.x,
                                   k.u.y,   k.u.z,   k.tanHalf, k.aspect, setup.tNear};
-  Buffer frame = Buffer::of<double>(ctx, std::span<const double>(frameValues, 15), "frame");
+  Buffer frame = copyBuffer(ctx, frameValues, 15, "frame");
   const std::size_t pixels = static_cast<std::size_t>(camera.width) * camera.height;
   Buffer outChannels(ctx, pixels * kChannelCount * sizeof(float), "outChannels");
   Buffer outDepth(ctx, pixels * 2 * sizeof(T), "outDepth");
@@ -187,10 +170,10 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
       records.push_back(
           {iv.surface, iv.tIn, iv.tOut, {iv.stIn[0], iv.stIn[1]}, {iv.stOut[0], iv.stOut[1]}, 0u});
     givenBuffers.push_back(
-        arrayBuffer(ctx, given->begin->data(), given->begin->size(), "intervalBegin"));
+        copyBuffer(ctx, given->begin->data(), given->begin->size(), "intervalBegin"));
     givenBuffers.push_back(
-        arrayBuffer(ctx, given->count->data(), given->count->size(), "intervalCount"));
-    givenBuffers.push_back(arrayBuffer(ctx, records.data(), records.size(), "intervals"));
+        copyBuffer(ctx, given->count->data(), given->count->size(), "intervalCount"));
+    givenBuffers.push_back(copyBuffer(ctx, records.data(), records.size(), "intervals"));
     intervalBegin = &givenBuffers[0];
     intervalCount = &givenBuffers[1];
     intervals = &givenBuffers[2];
