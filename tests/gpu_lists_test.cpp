@@ -26,7 +26,6 @@
 namespace igacast::gpu {
 namespace {
 
-using PixelIntervals = std::vector<std::vector<Interval>>;
 
 // Scenes with what a frame needs (the model is hull-computed in place: not const).
 struct ListsScene {
@@ -72,37 +71,8 @@ FrameSetup frameSetup(ListsScene& ls, Camera c, int size) {
   return setup;
 }
 
-// The CPU lists front end's intervals per pixel: a walker that records every interval
-// it is handed and is never done.
-class Recorder : public PixelCaster {
- public:
-  explicit Recorder(int width, int height) : width_(width), pixels(std::size_t(width) * height) {}
-  std::unique_ptr<PixelWalker> walker() const override {
-    return std::make_unique<Walker>(const_cast<Recorder&>(*this));
-  }
-  int width_;
-  PixelIntervals pixels;
-
- private:
-  struct Walker : PixelWalker {
-    explicit Walker(Recorder& r) : rec(r) {}
-    void begin(int row, int col) override { cur = &rec.pixels[std::size_t(row) * rec.width_ + col]; }
-    void add(const Interval& iv) override { cur->push_back(iv); }
-    void flush(double) override {}
-    bool done() const override { return false; }
-    void end() override {}
-    Recorder& rec;
-    std::vector<Interval>* cur = nullptr;
-  };
-};
-
 PixelIntervals cpuIntervals(ListsScene& ls, const FrameSetup& setup) {
-  ListsFrontEnd fe;
-  FrontEndReport report;
-  fe.build(ls.model, setup, report);
-  Recorder rec(setup.camera.width, setup.camera.height);
-  fe.render(setup, rec, report);
-  return std::move(rec.pixels);
+  return cpuListsIntervals(ls.model, setup);
 }
 
 bool sameInterval(const Interval& a, const Interval& b) {

@@ -105,52 +105,16 @@ ImageAgreement compareFrames(const Framebuffer& gpu, const Framebuffer& cpu) {
   return a;
 }
 
-// Records every interval the front end hands each pixel (done() never true), so that
-// the GPU can cast exactly the CPU's intervals.
-class RecordingWalker : public PixelWalker {
- public:
-  RecordingWalker(std::vector<std::vector<Interval>>& perPixel, int width)
-      : perPixel_(perPixel), width_(width) {}
-  void begin(int row, int col) override { p_ = static_cast<std::size_t>(row) * width_ + col; }
-  void add(const Interval& iv) override { perPixel_[p_].push_back(iv); }
-  void flush(double) override {}
-  bool done() const override { return false; }
-  void end() override {}
-
- private:
-  std::vector<std::vector<Interval>>& perPixel_;
-  int width_;
-  std::size_t p_ = 0;
-};
-
-class RecordingCaster : public PixelCaster {
- public:
-  RecordingCaster(int width, int height)
-      : perPixel(static_cast<std::size_t>(width) * height), width_(width) {}
-  std::unique_ptr<PixelWalker> walker() const override {
-    return std::make_unique<RecordingWalker>(perPixel, width_);
-  }
-  mutable std::vector<std::vector<Interval>> perPixel;
-
- private:
-  int width_;
-};
-
 struct FlatIntervals {
   std::vector<uint32_t> begin, count;
   std::vector<Interval> intervals;
 };
 
-// The CPU lists front end's intervals of every pixel of the frame.
-FlatIntervals cpuListsIntervals(Model& m, const Camera& camera, const RenderSettings& s) {
-  const FrameSetup setup = makeFrameSetup(m, camera, s);
-  std::unique_ptr<FrontEnd> fe = makeFrontEnd("lists");
-  FrontEndReport report;
-  fe->build(m, setup, report);
-  RecordingCaster rec(camera.width, camera.height);
-  fe->render(setup, rec, report);
+// The CPU lists front end's intervals of every pixel of the frame, flattened as
+// castIntervalsVulkan takes them.
+FlatIntervals flatCpuIntervals(Model& m, const Camera& camera, const RenderSettings& s) {
   FlatIntervals f;
-  for (const auto& px : rec.perPixel) {
+  for (const auto& px : cpuListsIntervals(m, makeFrameSetup(m, camera, s))) {
     f.begin.push_back(static_cast<uint32_t>(f.intervals.size()));
     f.count.push_back(static_cast<uint32_t>(px.size()));
     f.intervals.insert(f.intervals.end(), px.begin(), px.end());
@@ -173,7 +137,7 @@ class GpuRender : public Gpu {
       setup::ResolvedRender view = test::sceneRender(scene, m, vc.view, 256, 256);
       view.settings.precision = precision;
       const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
-      const FlatIntervals f = cpuListsIntervals(m, view.camera, view.settings);
+      const FlatIntervals f = flatCpuIntervals(m, view.camera, view.settings);
       const RenderOutput cast =
           castIntervalsVulkan(ctx, m, view.camera, view.settings, f.begin, f.count, f.intervals);
       const RenderOutput gpu = renderFrameVulkan(ctx, m, view.camera, view.settings);

@@ -25,6 +25,7 @@
 #include "gpu/compute.h"
 #include "gpu/context.h"
 #include "gpu/instance.h"
+#include "accel/lists/lists.h"
 #include "render/camera.h"
 #include "render/kernel_data.h"
 #include "scene.h"
@@ -251,6 +252,45 @@ inline CliResult runIgacast(const std::string& env, const std::string& args) {
   while (std::size_t k = std::fread(buf, 1, sizeof buf, p)) out.append(buf, k);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// The intervals of every pixel p = row * width + col.
+using PixelIntervals = std::vector<std::vector<Interval>>;
+
+// The CPU lists front end's intervals per pixel, for the frame `setup`: a walker that
+// records every interval it is handed and is never done.
+class IntervalRecorder : public PixelCaster {
+ public:
+  IntervalRecorder(int width, int height)
+      : width_(width), pixels(static_cast<std::size_t>(width) * height) {}
+  std::unique_ptr<PixelWalker> walker() const override {
+    return std::make_unique<Walker>(const_cast<IntervalRecorder&>(*this));
+  }
+  int width_;
+  PixelIntervals pixels;
+
+ private:
+  struct Walker : PixelWalker {
+    explicit Walker(IntervalRecorder& r) : rec(r) {}
+    void begin(int row, int col) override {
+      cur = &rec.pixels[static_cast<std::size_t>(row) * rec.width_ + col];
+    }
+    void add(const Interval& iv) override { cur->push_back(iv); }
+    void flush(double) override {}
+    bool done() const override { return false; }
+    void end() override {}
+    IntervalRecorder& rec;
+    std::vector<Interval>* cur = nullptr;
+  };
+};
+
+inline PixelIntervals cpuListsIntervals(Model& model, const FrameSetup& setup) {
+  ListsFrontEnd fe;
+  FrontEndReport report;
+  fe.build(model, setup, report);
+  IntervalRecorder rec(setup.camera.width, setup.camera.height);
+  fe.render(setup, rec, report);
+  return std::move(rec.pixels);
 }
 
 }  // namespace igacast::gpu
