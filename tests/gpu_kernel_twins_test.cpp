@@ -21,6 +21,7 @@
 #include "gpu/compute.h"
 #include "gpu/context.h"
 #include "gpu/kernel_options.h"
+#include "gpu_test_util.h"
 #include "kernel/camera.h"
 #include "kernel/evaluate.h"
 #include "kernel/face_hits.h"
@@ -33,7 +34,6 @@
 #include "kernel/trace.h"
 #include "render/camera.h"
 #include "render/kernel_data.h"
-#include "gpu_test_util.h"
 
 namespace igacast::gpu {
 namespace {
@@ -65,8 +65,7 @@ struct TraceRecorder {
   static constexpr bool enabled = true;
   template <class T, class V>
   void operator()(TraceEvent e, T a, T b, int i, int j, const V& v) {
-    events.push_back(
-        {int(e), i, j, {double(a), double(b), double(v.x), double(v.y), double(v.z)}});
+    events.push_back({int(e), i, j, {double(a), double(b), double(v.x), double(v.y), double(v.z)}});
   }
   std::vector<TraceEventRecord> events;
 };
@@ -156,9 +155,9 @@ void pushRay(std::vector<T>& v, const Ray<T>& r) {
   v.push_back(r.tNear);
 }
 
-constexpr const char* kCounterNames[8] = {"intervals",   "pointEvaluations", "newtonIterations",
-                                          "samples",     "faceRoots",        "bisectionSteps",
-                                          "isoHits",     "anomalies"};
+constexpr const char* kCounterNames[8] = {"intervals", "pointEvaluations", "newtonIterations",
+                                          "samples",   "faceRoots",        "bisectionSteps",
+                                          "isoHits",   "anomalies"};
 
 void counterFields(const RayCounters& c, int out[8]) {
   const uint32_t v[8] = {c.intervals, c.pointEvaluations, c.newtonIterations, c.samples,
@@ -209,8 +208,9 @@ struct FaceHitsStats {
 };
 
 template <class T>
-void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader, const EvalScene& es,
-                 std::size_t n, uint64_t seed, Agreement& agree, FaceHitsStats& stats) {
+void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
+                 const EvalScene& es, std::size_t n, uint64_t seed, Agreement& agree,
+                 FaceHitsStats& stats) {
   SceneOnGpu<T> sg(ctx, es);
   const KernelScene<T>& ks = sg.scene();
   const std::size_t count = es.model.cells.count();
@@ -261,12 +261,12 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
   Buffer bOpt = optionsBuffer(ctx, opt);
   Buffer bInt = Buffer::of<int32_t>(ctx, caseInt, "caseInt");
   Buffer bIn = Buffer::of<T>(ctx, caseIn, "caseIn");
-  Buffer out(ctx, kFhOut * n * sizeof(T), "out"), outInts(ctx, kFhInts * n * sizeof(int32_t), "ints");
+  Buffer out(ctx, kFhOut * n * sizeof(T), "out"),
+      outInts(ctx, kFhInts * n * sizeof(int32_t), "ints");
   std::vector<Buffer*> bind;
   for (Buffer& b : sg.buffers) bind.push_back(&b);
   for (Buffer* b : {&bOpt, &bInt, &bIn, &out, &outInts}) bind.push_back(b);
   dispatchCasesOn(ctx, shader, bind, CasePush{static_cast<uint32_t>(n), 0}, n, agree.dispatchMs);
-
   const std::span<const T> gpu = out.as<const T>();
   const std::span<const int32_t> gpuInts = outInts.as<const int32_t>();
   const T modelSize = static_cast<T>(es.model.size);
@@ -372,7 +372,8 @@ void checkFaceHits(Context& ctx, const char* shader, const char* traceShader) {
   ASSERT_GE(scenes.size(), 8u);
   Agreement agree(
       {"count", "t", "st", "tangents", "counters", "rayFaceBounds", "traced cases equal"});
-  ComputePipeline pipe(ctx, shader, 10, sizeof(CasePush)), tracePipe(ctx, traceShader, 12, sizeof(CasePush));
+  ComputePipeline pipe(ctx, shader, 10, sizeof(CasePush)),
+      tracePipe(ctx, traceShader, 12, sizeof(CasePush));
   FaceHitsStats stats;
   const std::size_t perScene = casesPerScene((10000 + scenes.size() - 1) / scenes.size());
   for (std::size_t k = 0; k < scenes.size(); ++k) {
@@ -381,13 +382,14 @@ void checkFaceHits(Context& ctx, const char* shader, const char* traceShader) {
   }
   EXPECT_GE(agree.cases, 10000u);
   agree.report(shader, "(cell, face, ray, interval) x {rootiso, heuristic}");
-  std::printf("  intervals: %zu face box, %zu padded box, %zu flat\n", stats.bounds,
-              stats.padded, stats.flat);
+  std::printf("  intervals: %zu face box, %zu padded box, %zu flat\n", stats.bounds, stats.padded,
+              stats.flat);
   for (int m = 0; m < 2; ++m)
-    std::printf("  %s (CPU): %zu hits, %zu of %zu cases with a hit; %zu point evaluations, at "
-                "most %zu in one case\n",
-                m == 0 ? "rootiso" : "heuristic", stats.hits[m], stats.withHit[m], agree.cases,
-                stats.evaluations[m], stats.mostEvaluations[m]);
+    std::printf(
+        "  %s (CPU): %zu hits, %zu of %zu cases with a hit; %zu point evaluations, at "
+        "most %zu in one case\n",
+        m == 0 ? "rootiso" : "heuristic", stats.hits[m], stats.withHit[m], agree.cases,
+        stats.evaluations[m], stats.mostEvaluations[m]);
   EXPECT_GT(stats.withHit[0], agree.cases / 2);  // hits exist in most cases
   EXPECT_GT(stats.withHit[1], agree.cases / 2);
 }
@@ -419,10 +421,12 @@ enum IsoGroup {
 };
 
 constexpr int kIsoMax = 3, kIsoTake = 6, kIsoIn = 20 + kIsoMax, kIsoPerMethod = 9 * kIsoTake,
-              kIsoOut = 2 * kIsoPerMethod, kIsoIntsPer = 9 + kIsoTake, kIsoInts = 2 * kIsoIntsPer;
+              kIsoOut = 2 * kIsoPerMethod, kIsoIntsPer = 9 + kIsoTake,
+              kIsoInts = 2 * kIsoIntsPer + 1;
 
 struct IsoStats {
   std::size_t hits[2] = {}, withHit[2] = {}, capped[2] = {};
+  std::size_t limited = 0, stillLimited = 0;  // lavapipe's loop limiter: cases, and alone
 };
 
 template <class T>
@@ -472,14 +476,24 @@ void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
   for (Buffer& b : sg.buffers) bind.push_back(&b);
   for (Buffer* b : {&bOpt, &bInt, &bIn, &out, &outInts}) bind.push_back(b);
   dispatchCasesOn(ctx, shader, bind, CasePush{static_cast<uint32_t>(n), 0}, n, agree.dispatchMs);
-
   const std::span<const T> gpu = out.as<const T>();
   const std::span<const int32_t> gpuInts = outInts.as<const int32_t>();
+  // Cases whose bundle ran into lavapipe's loop limiter (loop_limit.glsl) run again
+  // alone; those that hit it even alone are left out of the comparison and counted.
+  const auto limitHit = [&](std::size_t i) { return gpuInts[kIsoInts * i + kIsoInts - 1] != 0; };
+  std::vector<uint32_t> limited;
+  for (std::size_t i = 0; i < n; ++i)
+    if (limitHit(i)) limited.push_back(static_cast<uint32_t>(i));
+  dispatchAlone<CasePush>(ctx, shader, bind, limited, agree.dispatchMs);
+  std::size_t stillLimited = 0;
+  for (uint32_t i : limited) stillLimited += limitHit(i);
+  stats.limited += limited.size();
+  stats.stillLimited += stillLimited;
   const T modelSize = static_cast<T>(es.model.size);
   // The search of one case by the C++ kernel, by adaptive (m = 0) or equidistant
   // sampling, with `trace`.
   auto search = [&](std::size_t i, int m, auto& trace, RayCounters& counters,
-                    IsoSample<T> (&taken)[kIsoTake], int (&takenIso)[kIsoTake]) {
+                    IsoSample<T>(&taken)[kIsoTake], int(&takenIso)[kIsoTake]) {
     const uint32_t c = static_cast<uint32_t>(caseInt[2 * i]);
     const T* in = caseIn.data() + kIsoIn * i;
     opt.isoCount = caseInt[2 * i + 1];
@@ -500,6 +514,7 @@ void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
   };
   std::size_t firstBad = n;
   for (std::size_t i = 0; i < n; ++i) {
+    if (limitHit(i)) continue;  // truncated by lavapipe even alone: not comparable
     const std::size_t before = differingValues(agree);
     const uint32_t c = static_cast<uint32_t>(caseInt[2 * i]);
     const T* in = caseIn.data() + kIsoIn * i;
@@ -507,7 +522,8 @@ void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
     const Vec3<T> ua(in[16], in[17], in[18]);
     opt.isoCount = caseInt[2 * i + 1];
     for (int k = 0; k < kIsoMax; ++k) opt.iso[k].value = in[20 + k];
-    const T attrScale = std::max(std::abs(ks.attrBounds[2 * c]), std::abs(ks.attrBounds[2 * c + 1]));
+    const T attrScale =
+        std::max(std::abs(ks.attrBounds[2 * c]), std::abs(ks.attrBounds[2 * c + 1]));
     for (int m = 0; m < 2; ++m) {
       RayCounters counters;
       NoTrace trace;
@@ -530,7 +546,9 @@ void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
       agree.compareInt(kIsoTaken, gi[0], nTaken, what);
       int cpuCounters[8];
       counterFields(counters, cpuCounters);
-      for (int k = 0; k < 8; ++k) agree.compareInt(kIsoCounters, gi[1 + k], cpuCounters[k], what);
+      for (int k = 0; k < 8; ++k)
+        agree.compareInt(kIsoCounters, gi[1 + k], cpuCounters[k],
+                         [&] { return what() + " " + kCounterNames[k]; });
       const int both = std::min(gi[0], nTaken);
       for (int h = 0; h < both; ++h) {
         const IsoSample<T>& x = taken[h];
@@ -567,7 +585,7 @@ void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
     agree.compareInt(kIsoTrace, sameTrace(gpuEvents, cpu.events, what) ? 1 : 0, 1,
                      [&] { return what + " (trace)"; });
   }
-  agree.cases += n;
+  agree.cases += n - stillLimited;
 }
 
 // At least 10,000 segments over every scene (each has an attribute: its own, else the
@@ -584,8 +602,8 @@ template <class T>
 void checkIso(Context& ctx, const char* shader, const char* traceShader) {
   const std::vector<EvalScene>& scenes = evalScenes();
   ASSERT_GE(scenes.size(), 8u);
-  Agreement agree({"hits taken", "t", "u", "attribute", "x", "dPsi", "isovalue index",
-                   "counters", "traced cases equal"});
+  Agreement agree({"hits taken", "t", "u", "attribute", "x", "dPsi", "isovalue index", "counters",
+                   "traced cases equal"});
   ComputePipeline pipe(ctx, shader, 10, sizeof(CasePush)),
       tracePipe(ctx, traceShader, 12, sizeof(CasePush));
   IsoStats stats;
@@ -594,28 +612,35 @@ void checkIso(Context& ctx, const char* shader, const char* traceShader) {
     SCOPED_TRACE(scenes[k].name);
     runIso<T>(ctx, pipe, tracePipe, scenes[k], perScene, 20241101 + k, agree, stats);
   }
-  EXPECT_GE(agree.cases, 10000u);
+  const std::size_t tried = agree.cases + stats.stillLimited;
+  EXPECT_GE(tried, 10000u);
   agree.report(shader, "segments x {adaptive, equidistant}");
   for (int m = 0; m < 2; ++m)
     std::printf("  %s (CPU): %zu hits, %zu of %zu segments with a hit, %zu with %d\n",
-                m == 0 ? "adaptive" : "equidistant", stats.hits[m], stats.withHit[m],
-                agree.cases, stats.capped[m], kIsoTake);
+                m == 0 ? "adaptive" : "equidistant", stats.hits[m], stats.withHit[m], agree.cases,
+                stats.capped[m], kIsoTake);
+  std::printf(
+      "  lavapipe's loop limiter: %zu of %zu segments hit it in their bundle and ran again "
+      "alone; %zu hit it alone too and are not compared\n",
+      stats.limited, tried, stats.stillLimited);
+  // Only the tricubic scene's long equidistant searches (a few hundred degree-3
+  // evaluations, each of nested run-time loops) run past 65535 iterations alone.
+  EXPECT_LE(stats.stillLimited, tried / 100);
+  EXPECT_EQ(differingValues(agree), 0u) << "the twin must agree to the last bit";
   EXPECT_GT(stats.withHit[0], agree.cases / 4);
   EXPECT_GT(stats.withHit[1], agree.cases / 4);
 }
 
-// DISABLED (issue 10, open): the isosurface search twin does not agree with the CPU to
-// 4 ulp here (float: 97% of t, 80% of u bit-identical; double: 70% of t, 12% of u),
-// while the renders through the same shaders agree far better (GpuRender.EverySceneView*:
-// 97.5% / 98.5% of pixels bit-identical, Ziso within 2.5e-5 / 2e-15 relative). Which
-// side of this harness or of iso.glsl differs is not found yet; run with
-// --gtest_also_run_disabled_tests.
-TEST_F(Gpu, DISABLED_IsoSearchFloatMatchesTheCpu) {
+// Every compared value bit-identical to the CPU's (the 4 ulp of Agreement::report are
+// not needed). Two things stood in the way (docs/gpu.md): NIR's rewrite of (a + x) - a
+// as x in the polish's step (exactSub), and lavapipe's loop limiter, which truncated
+// the long equidistant searches of the tricubic cell (the cases run again alone).
+TEST_F(Gpu, IsoSearchFloatMatchesTheCpu) {
   Context ctx(options());
   checkIso<float>(ctx, "iso_test_float", "iso_test_trace_float");
 }
 
-TEST_F(Gpu, DISABLED_IsoSearchDoubleMatchesTheCpu) {
+TEST_F(Gpu, IsoSearchDoubleMatchesTheCpu) {
   Context ctx(options());
   checkIso<double>(ctx, "iso_test_double", "iso_test_trace_double");
 }
@@ -663,7 +688,8 @@ void checkShade(Context& ctx, const char* shader) {
     if (i % 100 == 7) x = std::numeric_limits<double>::quiet_NaN();
     caseIn.push_back(T(x));
     for (int k = 0; k < 3; ++k) caseIn.push_back(T(unit(rng)));
-    const glm::dvec3 normal = i % 20 == 5 ? glm::dvec3(0) : unitVec() * std::pow(10.0, 6 * unit(rng) - 3);
+    const glm::dvec3 normal =
+        i % 20 == 5 ? glm::dvec3(0) : unitVec() * std::pow(10.0, 6 * unit(rng) - 3);
     const glm::dvec3 dir = unitVec();
     for (int k = 0; k < 3; ++k) caseIn.push_back(T(normal[k]));
     for (int k = 0; k < 3; ++k) caseIn.push_back(T(dir[k]));
@@ -705,7 +731,8 @@ void checkShade(Context& ctx, const char* shader) {
     auto what = [&] { return "case " + std::to_string(i); };
     const Vec3<T> cm = colormap(in[0]);
     Vec3<T> normal(in[4], in[5], in[6]);
-    const Vec3<T> hl = headlight(Vec3<T>(in[1], in[2], in[3]), normal, Vec3<T>(in[7], in[8], in[9]));
+    const Vec3<T> hl =
+        headlight(Vec3<T>(in[1], in[2], in[3]), normal, Vec3<T>(in[7], in[8], in[9]));
     Vec4<T> acc(in[10], in[11], in[12], in[13]);
     compositeFrontToBack(acc, Vec3<T>(in[14], in[15], in[16]), in[17]);
     const T s = cubicMissedCrossing(in[18], in[19], in[20], in[21], in[22]);

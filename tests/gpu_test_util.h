@@ -21,11 +21,11 @@
 
 #include <gtest/gtest.h>
 
+#include "accel/lists/lists.h"
 #include "gpu/buffer.h"
 #include "gpu/compute.h"
 #include "gpu/context.h"
 #include "gpu/instance.h"
-#include "accel/lists/lists.h"
 #include "render/camera.h"
 #include "render/kernel_data.h"
 #include "scene.h"
@@ -124,7 +124,10 @@ double ulpsOf(T g, T c, T scale) {
 // must be equal: one that differs counts as infinitely many ulp.
 struct Agreement {
   explicit Agreement(std::vector<std::string> names)
-      : groups(std::move(names)), values(groups.size()), identical(groups.size()) {}
+      : groups(std::move(names)),
+        values(groups.size()),
+        identical(groups.size()),
+        groupMaxUlps(groups.size()) {}
 
   template <class T, class Describe>
   void compare(std::size_t group, T g, T c, T scale, const Describe& describe) {
@@ -145,6 +148,8 @@ struct Agreement {
     std::snprintf(line, sizeof line, "%s, %s: gpu %.17g cpu %.17g, %.2f ulp", what.c_str(),
                   groups[group].c_str(), g, c, u);
     if (firstDifference.empty()) firstDifference = line;
+    if (verbose) std::printf("  differs: %s\n", line);
+    groupMaxUlps[group] = std::max(groupMaxUlps[group], u);
     if (u > maxUlps || worst.empty()) {
       maxUlps = std::max(maxUlps, u);
       worst = line;
@@ -158,7 +163,8 @@ struct Agreement {
         "%s: %zu cases %s, dispatch %.1f ms; %zu of %zu values bit-identical to the CPU's\n",
         shader, cases, what, dispatchMs, same, all);
     for (std::size_t g = 0; g < groups.size(); ++g)
-      std::printf("  %-26s %zu of %zu bit-identical\n", groups[g].c_str(), identical[g], values[g]);
+      std::printf("  %-26s %zu of %zu bit-identical, largest %.3g ulp\n", groups[g].c_str(),
+                  identical[g], values[g], groupMaxUlps[g]);
     if (!firstDifference.empty())
       std::printf("  first difference: %s\n  largest: %s\n", firstDifference.c_str(),
                   worst.c_str());
@@ -171,6 +177,9 @@ struct Agreement {
 
   std::vector<std::string> groups;
   std::vector<std::size_t> values, identical;
+  std::vector<double> groupMaxUlps;
+  // IGACAST_TWIN_VERBOSE=1 prints every value that differs.
+  bool verbose = std::getenv("IGACAST_TWIN_VERBOSE") != nullptr;
   std::size_t cases = 0;
   double maxUlps = 0, dispatchMs = 0;
   std::string firstDifference, worst;
@@ -232,6 +241,25 @@ void dispatchCasesOn(Context& ctx, ComputePipeline& pipe, std::vector<Buffer*> b
     times.reset(cmd);
     times.write(cmd, 0);
     pipe.dispatchWith(cmd, push, groupsFor(n, 64));
+    times.write(cmd, 1);
+    computeToHostBarrier(cmd);
+  });
+  ms += times.millis(times.ticks(), 0, 1);
+}
+
+// lavapipe's loop limiter (src/gpu/shaders/loop_limit.glsl): runs each of `cases`
+// again as the only invocation of its workgroup (and so of its SIMD bundle), all in
+// one submission, so that only its own loops count against the limit.
+template <class Push>
+void dispatchAlone(Context& ctx, ComputePipeline& pipe, std::vector<Buffer*> bindings,
+                   const std::vector<uint32_t>& cases, double& ms) {
+  if (cases.empty()) return;
+  pipe.bind(std::span<Buffer* const>(bindings.data(), bindings.size()));
+  TimestampQueries times(ctx, 2);
+  ctx.submitAndWait([&](VkCommandBuffer cmd) {
+    times.reset(cmd);
+    times.write(cmd, 0);
+    for (uint32_t i : cases) pipe.dispatchWith(cmd, Push{1, i}, 1);
     times.write(cmd, 1);
     computeToHostBarrier(cmd);
   });

@@ -7,7 +7,8 @@
 // kTake hits, by adaptive and by equidistant sampling (the options buffer's other
 // fields). outValues[kOut i ..]: per method m (at m kPerMethod), per hit h < kTake (at
 // 9 h) t, u (3), s.a, s.x (3), dPsi. outInts[kInts i ..]: per method (at kIntsPer m)
-// the hit count, the 8 RayCounters fields, the hits' isovalue indices (kTake).
+// the hit count, the 8 RayCounters fields, the hits' isovalue indices (kTake); last,
+// 1 if lavapipe's loop limiter was hit (loop_limit.glsl).
 // Bindings 0..4: the scene; 5: the KernelOptions; 6..9: cases and results; with
 // IGACAST_TRACE (the trace variant, which traces every case it runs) 10, 11:
 // the trace buffers (trace.glsl).
@@ -18,6 +19,7 @@
 #endif
 
 #include "iso.glsl"
+#include "loop_limit.glsl"
 #include "scene.glsl"
 
 layout(local_size_x = 64) in;
@@ -39,7 +41,7 @@ const uint kIn = 20u + uint(kMaxIso);
 const uint kPerMethod = uint(9 * kTake);
 const uint kOut = 2u * kPerMethod;
 const uint kIntsPer = uint(9 + kTake);
-const uint kInts = 2u * kIntsPer;
+const uint kInts = 2u * kIntsPer + 1u;  // + whether the loop limiter was hit
 
 SCALAR3 in3(uint b) { return SCALAR3(caseIn[b], caseIn[b + 1u], caseIn[b + 2u]); }
 
@@ -98,4 +100,5 @@ void main() {
     outInts[oi + 7u] = int(c.isoHits);
     outInts[oi + 8u] = int(c.anomalies);
   }
+  outInts[kInts * i + 2u * kIntsPer] = loopLimitHit() ? 1 : 0;
 }

@@ -33,6 +33,15 @@ SCALAR3 exactLerp(SCALAR3 a, SCALAR3 b, SCALAR w) {
   return r;
 }
 
+// a - b as IEEE rounds it: Mesa's NIR rewrites an unmarked (a + x) - a as x
+// (nir_opt_algebraic: ~fadd(fadd(a, b), fneg(a)) -> b), so the polish's step
+// tn - m.t, with tn = m.t - f / f', came out as the unrounded -f / f' and the next
+// guess m.u + m.du (tn - m.t) a few ulp off (Gpu.IsoSearch*; docs/gpu.md).
+SCALAR exactSub(SCALAR a, SCALAR b) {
+  precise SCALAR r = a - b;
+  return r;
+}
+
 // Solves J x = b. Near-singular J (|det| below 1e-12 of the column norms' product)
 // takes the damped least-squares step (J^T J + lambda I) x = J^T b instead.
 // Returns false if even that is degenerate; x is then left as it was (inout, as the
