@@ -127,8 +127,10 @@ class GpuRender : public Gpu {
   // Per view: pass 3 alone on the CPU lists front end's intervals (which tells the
   // cast's differences from the first two passes'), then all three passes. One test
   // per precision, so that the cast pipeline is compiled once (about a minute on
-  // lavapipe: docs/gpu.md).
-  void renderAndCompare(Precision precision, double relTol, double relTolIso) {
+  // lavapipe: docs/gpu.md). Every pixel bit-identical, both ways (the stats'
+  // loop_limited_pixels, pixels that ran past lavapipe's loop limiter even alone, must
+  // be none in these views).
+  void renderAndCompare(Precision precision) {
     Context ctx(options());
     std::size_t pixels = 0, identical[2] = {0, 0};
     for (const ViewCase& vc : sceneViews()) {
@@ -136,32 +138,25 @@ class GpuRender : public Gpu {
       Model m = preprocess(loadSceneModel(scene));
       setup::ResolvedRender view = test::sceneRender(scene, m, vc.view, 256, 256);
       view.settings.precision = precision;
-      const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
-      const FlatIntervals f = flatCpuIntervals(m, view.camera, view.settings);
-      const RenderOutput cast =
-          castIntervalsVulkan(ctx, m, view.camera, view.settings, f.begin, f.count, f.intervals);
-      const RenderOutput gpu = renderFrameVulkan(ctx, m, view.camera, view.settings);
-      const char* what[2] = {"cast of the CPU's intervals", "three passes"};
-      const RenderOutput* outs[2] = {&cast, &gpu};
-      for (int k = 0; k < 2; ++k) {
-        const ImageAgreement a = compareFrames(outs[k]->fb, cpu.fb);
-        std::printf(
-            "%s/%s %s, %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel dZ %.3g "
-            "dZiso %.3g; generate %.1f sort %.1f cast %.1f ms (cast wall %.1f ms)\n",
-            vc.scene.c_str(), vc.view.c_str(), precisionName(precision), what[k], a.identical,
-            a.pixels, a.kindEqual, a.maxRelZ, a.maxRelZiso, outs[k]->report.generateMs,
-            outs[k]->report.sortMs, outs[k]->report.castMs, outs[k]->hostTimingsMs.at("cast_wall"));
-        if (!a.firstDifference.empty())
-          std::printf("  first difference: %s\n", a.firstDifference.c_str());
-        std::fflush(stdout);
-        EXPECT_GE(double(a.kindEqual), 0.9999 * double(a.pixels))
-            << vc.scene << "/" << vc.view << " " << what[k];
-        EXPECT_LE(a.maxRelZ, relTol) << vc.scene << "/" << vc.view << " " << what[k];
-        EXPECT_LE(a.maxRelZiso, relTolIso) << vc.scene << "/" << vc.view << " " << what[k];
-        identical[k] += a.identical;
-      }
-      pixels += static_cast<std::size_t>(cpu.fb.width) * cpu.fb.height;
+      const std::string what = vc.scene + "/" + vc.view;
+      compareViews(ctx, m, view, what, pixels, identical);
     }
+    // A view whose equidistant steps of a tenth of a footprint through the tricubic
+    // cell (no boundary: 72 evaluations per pixel on average, some pixels thousands)
+    // run its bundles into lavapipe's loop limiter (614 pixels at 64x64 in double):
+    // those pixels are cast again alone, and all but those that hit the limiter alone
+    // too (230) are the CPU's.
+    const Scene scene = loadScene(test::sourcePath("scenes/tricubic.json"));
+    Model m = preprocess(loadSceneModel(scene));
+    setup::ResolvedRender view = test::sceneRender(scene, m, "default", 64, 64);
+    view.settings.precision = precision;
+    view.settings.kernel.sampling = SamplingMethod::Equidistant;
+    view.settings.kernel.stepPx = 0.1;
+    view.settings.kernel.boundary = BoundaryMode::Off;
+    const RenderOutput* gpu =
+        compareViews(ctx, m, view, "tricubic/default equidistant 0.01 px", pixels, identical);
+    EXPECT_GT(gpu->report.counters.count("loop_limit_recasts"), 0u)
+        << "the view meant to run into lavapipe's loop limiter did not";
     std::printf(
         "all views %s: %zu of %zu pixels bit-identical to the CPU's (cast of the CPU's "
         "intervals), %zu (three passes)\n",
@@ -170,14 +165,59 @@ class GpuRender : public Gpu {
     ::testing::Test::RecordProperty("bit_identical_cast", std::to_string(identical[0]));
     ::testing::Test::RecordProperty("bit_identical", std::to_string(identical[1]));
   }
+
+  // Pass 3 alone on the CPU lists front end's intervals, then all three passes, against
+  // the CPU render; returns the three passes' output (kept in last_). limitedAllowed:
+  // the pixels that ran past lavapipe's loop limiter even alone may differ.
+  const RenderOutput* compareViews(Context& ctx, Model& m, const setup::ResolvedRender& view,
+                                   const std::string& name, std::size_t& pixels,
+                                   std::size_t (&identical)[2], bool limitedAllowed = false) {
+    const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
+    const FlatIntervals f = flatCpuIntervals(m, view.camera, view.settings);
+    const RenderOutput cast =
+        castIntervalsVulkan(ctx, m, view.camera, view.settings, f.begin, f.count, f.intervals);
+    last_ = renderFrameVulkan(ctx, m, view.camera, view.settings);
+    const char* what[2] = {"cast of the CPU's intervals", "three passes"};
+    const RenderOutput* outs[2] = {&cast, &last_};
+    for (int k = 0; k < 2; ++k) {
+      const ImageAgreement a = compareFrames(outs[k]->fb, cpu.fb);
+      const auto& counters = outs[k]->report.counters;
+      const double recast =
+          counters.count("loop_limit_recasts") ? counters.at("loop_limit_recasts") : 0;
+      const double limited =
+          counters.count("loop_limited_pixels") ? counters.at("loop_limited_pixels") : 0;
+      std::printf(
+          "%s %s, %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel dZ %.3g dZiso "
+          "%.3g; %.0f pixels cast again alone (loop limiter), %.0f limited alone; generate "
+          "%.1f sort %.1f cast %.1f ms (cast wall %.1f ms)\n",
+          name.c_str(), precisionName(view.settings.precision), what[k], a.identical, a.pixels,
+          a.kindEqual, a.maxRelZ, a.maxRelZiso, recast, limited, outs[k]->report.generateMs,
+          outs[k]->report.sortMs, outs[k]->report.castMs, outs[k]->hostTimingsMs.at("cast_wall"));
+      if (!a.firstDifference.empty())
+        std::printf("  first difference: %s\n", a.firstDifference.c_str());
+      std::fflush(stdout);
+      if (limitedAllowed) {
+        EXPECT_LT(limited, recast) << name << " " << what[k];
+        EXPECT_GE(double(a.identical), double(a.pixels) - limited) << name << " " << what[k];
+      } else {
+        EXPECT_EQ(limited, 0.0) << name << " " << what[k];
+        EXPECT_EQ(a.identical, a.pixels) << name << " " << what[k] << ": " << a.firstDifference;
+      }
+      identical[k] += a.identical;
+    }
+    pixels += static_cast<std::size_t>(cpu.fb.width) * cpu.fb.height;
+    return &last_;
+  }
+
+  RenderOutput last_;
 };
 
 TEST_F(GpuRender, EverySceneViewFloatMatchesTheCpu) {
-  renderAndCompare(Precision::Float, 1e-5, 1e-4);
+  renderAndCompare(Precision::Float);
 }
 
 TEST_F(GpuRender, EverySceneViewDoubleMatchesTheCpu) {
-  renderAndCompare(Precision::Double, 1e-12, 1e-12);
+  renderAndCompare(Precision::Double);
 }
 
 // turbine_full (705,600 cells): its double control points (580 MiB) exceed one binding

@@ -36,6 +36,13 @@ int runRender(const RenderOptions& o) {
     if (!f) throw ModelError(o.stats, -1, "--stats", "cannot be opened for writing");
     f << renderStats(ctx, m, view.camera, s, out).dump(2) << "\n";
   }
+  const auto limited = out.report.counters.find("loop_limited_pixels");
+  if (limited != out.report.counters.end() && limited->second > 0)
+    std::fprintf(stderr,
+                 "warning: %.0f pixels ran past lavapipe's loop limit (65535 loop iterations "
+                 "per shader invocation) even when cast alone: their values are cut short, "
+                 "not the kernel's (docs/gpu.md)\n",
+                 limited->second);
   if (!o.input.quiet) {
     const FrontEndReport& r = out.report;
     // lavapipe's timestamps miss compute dispatches (docs/gpu.md): the host's clock too.

@@ -28,8 +28,8 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// cast.comp's bindings 0..23 (its header says what each holds).
-constexpr uint32_t kCastBindings = 24;
+// cast.comp's bindings 0..24 (its header says what each holds).
+constexpr uint32_t kCastBindings = 25;
 constexpr uint32_t kTraceCapacity = 1u << 16;  // events of the traced pixel
 
 struct CastPush {
@@ -124,6 +124,7 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   Buffer outChannels(ctx, pixels * kChannelCount * sizeof(float), "outChannels");
   Buffer outDepth(ctx, pixels * 2 * sizeof(T), "outDepth");
   Buffer outCounters(ctx, pixels * 8 * sizeof(uint32_t), "outCounters");
+  Buffer outLimited(ctx, pixels * sizeof(uint32_t), "outLimited");
   Buffer traceInts(ctx, sink ? 16 + 12 * std::size_t(kTraceCapacity) : 16, "traceInts");
   Buffer traceValues(ctx, sink ? 5 * sizeof(T) * kTraceCapacity : 8, "traceValues");
   if (sink) {
@@ -197,6 +198,7 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   bind.push_back(&outChannels);
   bind.push_back(&outDepth);
   bind.push_back(&outCounters);
+  bind.push_back(&outLimited);
   cast.bind(std::span<Buffer* const>(bind.data(), bind.size()));
   const PixelWindow& w = setup.window;
   const CastPush push{ctrl.address(), attr.address(), camera.width, camera.height,     w.row0,
@@ -215,13 +217,42 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
     times.write(cmd, 1);
     computeToHostBarrier(cmd);
   });
-  const double castWallMs = msSince(c0);
   report.castMs = times.millis(times.ticks(), 0, 1);
+  const std::span<const uint32_t> count = intervalCount->as<uint32_t>();
+  const std::span<const uint32_t> limited = outLimited.as<uint32_t>();
+  const auto limitedPixels = [&] {
+    std::vector<std::pair<int, int>> v;
+    for (int r = w.row0; r < w.row1; ++r)
+      for (int c = w.col0; c < w.col1; ++c) {
+        const std::size_t p = static_cast<std::size_t>(r) * camera.width + c;
+        if (count[p] != 0 && limited[p] != 0) v.emplace_back(r, c);
+      }
+    return v;
+  };
+  // lavapipe's loop limiter (loop_limit.glsl): the pixels of the bundles that ran into
+  // it are cast again, each alone in its workgroup (and so in its SIMD bundle); those
+  // that hit it even alone are counted (the CLI warns), their values not the kernel's.
+  // (A traced frame casts its one pixel alone already.)
+  const std::vector<std::pair<int, int>> again = limitedPixels();
+  if (!again.empty() && sink != nullptr) {
+    report.counters["loop_limited_pixels"] = double(again.size());
+  } else if (!again.empty()) {
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+      for (const auto& [r, c] : again) {
+        CastPush one = push;
+        one.row0 = r, one.row1 = r + 1, one.col0 = c, one.col1 = c + 1;
+        cast.dispatchWith(cmd, one, 1, 1);
+      }
+      computeToHostBarrier(cmd);
+    });
+    report.counters["loop_limit_recasts"] = double(again.size());
+    report.counters["loop_limited_pixels"] = double(limitedPixels().size());
+  }
+  const double castWallMs = msSince(c0);
 
   // Readback: the pixels that had intervals (the others stay misses, as on the CPU).
   t0 = Clock::now();
   out.fb.resize(camera.width, camera.height);
-  const std::span<const uint32_t> count = intervalCount->as<uint32_t>();
   const std::span<const float> ch = outChannels.as<float>();
   const std::span<const T> depth = outDepth.as<T>();
   const std::span<const uint32_t> cnt = outCounters.as<uint32_t>();
@@ -263,7 +294,7 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   for (const Buffer& b : scene) report.memory["gpu_" + b.label()] = double(b.size());
   report.memory["gpu_ctrl"] = double(ctrl.size());
   report.memory["gpu_attr"] = double(attr.size());
-  for (const Buffer* b : {&options, &frame, &outChannels, &outDepth, &outCounters})
+  for (const Buffer* b : {&options, &frame, &outChannels, &outDepth, &outCounters, &outLimited})
     report.memory["gpu_" + b->label()] = double(b->size());
   if (sink) {
     report.memory["gpu_traceInts"] = double(traceInts.size());

@@ -14,7 +14,9 @@
 // aspect, tNear), 18..20 the sort pass's intervalBegin, intervalCount, intervals,
 // 21..23 the results: outChannels (float, kChannels per pixel in framebuffer.h's
 // channel order), outDepth (SCALAR: z, ziso per pixel), outCounters (uint, 8 per pixel:
-// RayCounters in its field order).
+// RayCounters in its field order), 24 outLimited (uint per pixel: 1 if its bundle ran
+// into lavapipe's loop limiter, loop_limit.glsl; the host casts those pixels again
+// alone).
 #define IGACAST_SCENE_BY_ADDRESS
 #define IGACAST_WALK_TABLES
 #define IGACAST_BINDING_OPTIONS 14
@@ -23,6 +25,7 @@
 
 #include "camera.glsl"
 #include "lists.glsl"  // GpuInterval, as the sort pass writes it
+#include "loop_limit.glsl"
 #include "options.glsl"
 #include "ray.glsl"
 #include "walk.glsl"
@@ -36,6 +39,7 @@ layout(std430, set = 0, binding = 20) readonly buffer Intervals { GpuInterval in
 layout(std430, set = 0, binding = 21) writeonly buffer OutChannels { float outChannels[]; };
 layout(std430, set = 0, binding = 22) writeonly buffer OutDepth { SCALAR outDepth[]; };
 layout(std430, set = 0, binding = 23) writeonly buffer OutCounters { uint outCounters[]; };
+layout(std430, set = 0, binding = 24) writeonly buffer OutLimited { uint outLimited[]; };
 
 layout(push_constant) uniform Push {
   uint64_t ctrlAddress, attrAddress;  // cell.glsl's sceneCtrl, sceneAttr (by address)
@@ -122,4 +126,5 @@ void main() {
   outCounters[c + 5u] = st.counters.bisectionSteps;
   outCounters[c + 6u] = st.counters.isoHits;
   outCounters[c + 7u] = st.counters.anomalies;
+  outLimited[p] = loopLimitHit() ? 1u : 0u;
 }
