@@ -154,7 +154,7 @@ class GpuRender : public Gpu {
     view.settings.kernel.stepPx = 0.1;
     view.settings.kernel.boundary = BoundaryMode::Off;
     const RenderOutput* gpu =
-        compareViews(ctx, m, view, "tricubic/default equidistant 0.01 px", pixels, identical);
+        compareViews(ctx, m, view, "tricubic/default equidistant 0.1 px", pixels, identical, true);
     EXPECT_GT(gpu->report.counters.count("loop_limit_recasts"), 0u)
         << "the view meant to run into lavapipe's loop limiter did not";
     std::printf(
