@@ -6,6 +6,7 @@
 
 #include "generators/generators.h"
 #include "model/error.h"
+#include "model/io/json_field.h"
 #include "render/camera.h"
 #include "render/names.h"
 
@@ -14,11 +15,11 @@ namespace igacast {
 namespace {
 
 using nlohmann::json;
+using Field = JsonField<json>;
 
-glm::dvec3 vec3(const json& j, const std::string& file, const std::string& field) {
-  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
-    throw ModelError(file, -1, field, "expected [x, y, z]");
-  return glm::dvec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+glm::dvec3 vec3(const Field& f) {
+  f.array(3);
+  return glm::dvec3(f.at(0).number(), f.at(1).number(), f.at(2).number());
 }
 
 }  // namespace
@@ -34,107 +35,85 @@ bool isSceneContent(const std::string& content) {
 }
 
 Scene loadScene(const std::string& path) {
-  const std::string content = readTextFile(path);
-  json doc;
-  try {
-    doc = json::parse(content);
-  } catch (const json::parse_error& e) {
-    throw ModelError(path, -1, "json", e.what());
-  }
-  if (!doc.is_object() || doc.value("format", "") != "igacast-scene")
-    throw ModelError(path, -1, "format", "expected \"igacast-scene\"");
-  if (doc.value("version", 0) != 1)
-    throw ModelError(path, -1, "version", "only version 1 is supported");
+  const json doc = parseJsonFile(readTextFile(path), path);
+  const Field top(doc, path);
+  top.object();
+  if (top.string("format", "") != "igacast-scene")
+    top.at("format").fail("expected \"igacast-scene\"");
+  if (top.at("version").integer() != 1) top.at("version").fail("only version 1 is supported");
   Scene s;
   s.path = path;
-  s.name = doc.value("name", std::filesystem::path(path).stem().string());
+  s.name = top.string("name", std::filesystem::path(path).stem().string());
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  if (!doc.contains("model") || !doc["model"].is_object())
-    throw ModelError(path, -1, "model", "missing (an object with \"file\" or \"generator\")");
-  const json& jm = doc["model"];
-  if (jm.contains("generator")) {
-    if (!jm["generator"].is_string())
-      throw ModelError(path, -1, "model.generator", "expected a name");
-    s.generator = jm["generator"].get<std::string>();
-    s.generatorParams = jm.value("params", json::object());
-  } else if (jm.contains("file")) {
-    if (!jm["file"].is_string()) throw ModelError(path, -1, "model.file", "expected a path");
-    s.modelFile = (dir / jm["file"].get<std::string>()).lexically_normal().string();
-    if (jm.contains("attribute_files")) {
-      if (!jm["attribute_files"].is_object())
-        throw ModelError(path, -1, "model.attribute_files", "expected {name: path}");
-      for (auto it = jm["attribute_files"].begin(); it != jm["attribute_files"].end(); ++it)
-        s.attributeFiles.push_back(
-            {it.key(), (dir / it.value().get<std::string>()).lexically_normal().string()});
-    }
+  const Field jm = top.at("model");
+  jm.object();
+  if (jm.has("generator")) {
+    s.generator = jm.at("generator").string();
+    s.generatorParams = jm.has("params") ? jm.at("params").object() : json::object();
+  } else if (jm.has("file")) {
+    s.modelFile = (dir / jm.at("file").string()).lexically_normal().string();
+    if (jm.has("attribute_files"))
+      for (const auto& [name, file] : jm.at("attribute_files").members())
+        s.attributeFiles.push_back({name, (dir / file.string()).lexically_normal().string()});
   } else {
-    throw ModelError(path, -1, "model", "needs \"file\" or \"generator\"");
+    jm.fail("needs \"file\" or \"generator\"");
   }
-  s.attribute = doc.value("attribute", "");
-  if (doc.contains("iso")) {
-    if (!doc["iso"].is_array()) throw ModelError(path, -1, "iso", "expected an array");
-    for (size_t i = 0; i < doc["iso"].size(); ++i) {
-      const json& e = doc["iso"][i];
-      const std::string f = fmt::format("iso[{}]", i);
+  s.attribute = top.string("attribute", "");
+  if (top.has("iso")) {
+    const Field isos = top.at("iso");
+    for (size_t i = 0; i < isos.size(); ++i) {
+      const Field e = isos.at(i);
       IsoStyle<double> iso;
-      if (e.is_number()) {
-        iso.value = e.get<double>();
-      } else if (e.is_object() && e.contains("value") && e["value"].is_number()) {
-        iso.value = e["value"].get<double>();
-        if (e.contains("color")) iso.color = vec3(e["color"], path, f + ".color");
-        iso.opacity = e.value("opacity", iso.opacity);
-        if (!(iso.opacity >= 0.0 && iso.opacity <= 1.0))
-          throw ModelError(path, -1, f + ".opacity", "must be in [0, 1]");
+      if (e.json().is_number()) {
+        iso.value = e.number();
+      } else if (e.json().is_object()) {
+        iso.value = e.at("value").number();
+        if (e.has("color")) iso.color = vec3(e.at("color"));
+        iso.opacity = e.number("opacity", iso.opacity);
+        if (!(iso.opacity >= 0.0 && iso.opacity <= 1.0)) e.at("opacity").fail("must be in [0, 1]");
       } else {
-        throw ModelError(path, -1, f, "expected a number or {\"value\": ...}");
+        e.fail(fmt::format("expected a number or {{\"value\": ...}}, got {}", jsonKind(e.json())));
       }
       s.iso.push_back(iso);
     }
     if (s.iso.size() > static_cast<size_t>(kMaxIsovalues))
-      throw ModelError(path, -1, "iso",
-                       fmt::format("{} isovalues; at most {}", s.iso.size(), kMaxIsovalues));
+      isos.fail(fmt::format("{} isovalues; at most {}", s.iso.size(), kMaxIsovalues));
   }
-  if (doc.contains("boundary")) {
-    const int b = doc["boundary"].is_string()
-                      ? valueOf(kBoundaryModeNames, doc["boundary"].get<std::string>())
-                      : -1;
-    if (b < 0) throw ModelError(path, -1, "boundary", "expected " + nameList(kBoundaryModeNames));
+  if (top.has("boundary")) {
+    const int b = valueOf(kBoundaryModeNames, top.at("boundary").string());
+    if (b < 0) top.at("boundary").fail("expected " + nameList(kBoundaryModeNames));
     s.boundary = static_cast<BoundaryMode>(b);
   }
-  if (doc.contains("size")) {
-    const json& sz = doc["size"];
-    if (!sz.is_array() || sz.size() != 2 || !sz[0].is_number_integer() ||
-        !sz[1].is_number_integer())
-      throw ModelError(path, -1, "size", "expected [width, height]");
-    s.width = sz[0].get<int>();
-    s.height = sz[1].get<int>();
-    if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
-      throw ModelError(path, -1, "size", "width and height must be in [1, 16384]");
+  if (top.has("size")) {
+    const Field sz = top.at("size");
+    sz.array(2);
+    s.width = sz.at(0).integer(1, 16384);
+    s.height = sz.at(1).integer(1, 16384);
   }
-  if (!doc.contains("views") || !doc["views"].is_object() || doc["views"].empty())
-    throw ModelError(path, -1, "views", "missing (at least one named view)");
-  for (auto it = doc["views"].begin(); it != doc["views"].end(); ++it) {
-    const std::string f = "views." + it.key();
-    const json& v = it.value();
+  const Field views = top.at("views");
+  if (views.object().empty()) views.fail("missing (at least one named view)");
+  for (const auto& [name, v] : views.members()) {
     Camera c;
-    if (!v.is_object() || !v.contains("eye") || !v.contains("target"))
-      throw ModelError(path, -1, f, "needs eye and target");
-    c.eye = vec3(v["eye"], path, f + ".eye");
-    c.target = vec3(v["target"], path, f + ".target");
-    c.up = v.contains("up") ? vec3(v["up"], path, f + ".up") : glm::dvec3(0, 0, 1);
-    c.fovYDeg = v.value("fov_y_deg", 40.0);
+    c.eye = vec3(v.at("eye"));
+    c.target = vec3(v.at("target"));
+    c.up = v.has("up") ? vec3(v.at("up")) : glm::dvec3(0, 0, 1);
+    c.fovYDeg = v.number("fov_y_deg", 40.0);
     c.width = s.width;
     c.height = s.height;
     try {
       cameraFrame(c);
-    } catch (const std::invalid_argument& e) {
-      throw ModelError(path, -1, f, e.what());
+    } catch (const CameraError& e) {
+      // The key of the field to blame: eye (at the target), up, fov_y_deg.
+      v.at(e.field() == CameraField::Up    ? "up"
+           : e.field() == CameraField::Fov ? "fov_y_deg"
+                                           : "eye")
+          .fail(e.what());
     }
-    s.views.emplace_back(it.key(), c);
+    s.views.emplace_back(name, c);
   }
-  s.defaultView = doc.value("default_view", s.views.front().first);
+  s.defaultView = top.string("default_view", s.views.front().first);
   if (!s.view(s.defaultView))
-    throw ModelError(path, -1, "default_view", fmt::format("no view named '{}'", s.defaultView));
+    top.at("default_view").fail(fmt::format("no view named '{}'", s.defaultView));
   return s;
 }
 
@@ -143,6 +122,8 @@ NurbsModel loadSceneModel(const Scene& s) {
   NurbsModel m;
   try {
     m = generateModel(s.generator, s.generatorParams);
+  } catch (const ModelError& e) {  // a parameter: its key under model.params
+    throw ModelError(s.path, -1, "model." + e.field(), e.message());
   } catch (const std::invalid_argument& e) {
     throw ModelError(s.path, -1, "model", e.what());
   }

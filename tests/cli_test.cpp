@@ -1,8 +1,10 @@
 // The igacast executable end to end: info on every scene and every shared data file,
 // eval against the oracle, and the error convention (one message, exit code 2).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -22,13 +24,20 @@ struct CliResult {
   std::string out;
 };
 
-CliResult run(const std::string& args) {
+// `shellPrefix`: shell commands before igacast's (a ulimit).
+CliResult run(const std::string& args, const std::string& shellPrefix = "") {
   const std::string outFile = test::tempPath("cli_out.txt");
-  const std::string cmd = std::string(IGACAST_BINARY) + " " + args + " > " + outFile + " 2>&1";
+  const std::string cmd =
+      shellPrefix + std::string(IGACAST_BINARY) + " " + args + " > " + outFile + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(outFile);
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s};
+}
+
+// The same under `ulimit -v kb` (the memory checks read the limit).
+CliResult runLimited(long kb, const std::string& args) {
+  return run(args, fmt::format("ulimit -v {}; ", kb));
 }
 
 std::string text(const glm::dvec3& v) {
@@ -128,6 +137,116 @@ TEST(Cli, BadInputGivesOneMessageAndExitCode2) {
   const CliResult w = run("info -q " + test::sourcePath("tests/data/mfem/c200.mesh"));
   EXPECT_EQ(w.code, 0);
   EXPECT_NE(w.out.find("warning: "), std::string::npos) << w.out;
+}
+
+// A scene file whose `edit` (a Python-free string replacement) is applied to ring.json.
+std::string editedRing(const std::string& name, const std::string& from, const std::string& to) {
+  std::string s = readTextFile(test::sourcePath("scenes/ring.json"));
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  const std::string path = test::tempPath(name);
+  std::ofstream(path) << s;
+  return path;
+}
+
+void expectError(const CliResult& r, const std::vector<std::string>& words) {
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "one message: " << r.out;
+  for (const std::string& w : words)
+    EXPECT_NE(r.out.find(w), std::string::npos) << w << ": " << r.out;
+}
+
+// Every JSON reader names the file and the key path of a value of the wrong type.
+TEST(Cli, JsonValueOfTheWrongTypeNamesTheFileAndTheKey) {
+  const std::string fov =
+      editedRing("wrong_fov.json", "\"fov_y_deg\": 40}", "\"fov_y_deg\": \"wide\"}");
+  expectError(run("info -q " + fov),
+              {"error: " + fov + ": views.default.fov_y_deg: expected a number, got a string"});
+  const std::string param = editedRing("wrong_param.json", "\"spans_r\": 3", "\"spans_r\": \"3\"");
+  expectError(run("info -q " + param),
+              {"error: " + param + ": model.params.spans_r: expected an integer, got a string"});
+  const std::string opacity =
+      editedRing("wrong_opacity.json", "\"opacity\": 1.0", "\"opacity\": [1]");
+  expectError(run("info -q " + opacity),
+              {"error: " + opacity + ": iso[0].opacity: expected a number, got an array"});
+  const std::string name = editedRing("wrong_name.json", "\"name\": \"ring\"", "\"name\": 7");
+  expectError(run("info -q " + name),
+              {"error: " + name + ": name: expected a string, got a number"});
+  const std::string model = test::tempPath("wrong_type_model.json");
+  std::ofstream(model)
+      << R"({"format": "nurbs-volume-model", "version": 1, "name": ["q"], "patches": []})";
+  expectError(run("info -q " + model),
+              {"error: " + model + ": name: expected a string, got an array"});
+  const std::string pts = test::tempPath("wrong_type_points.json");
+  std::ofstream(pts) << R"([{"patch": 0, "uvw": [0.5, "half", 0.5]}])";
+  expectError(run("eval -q " + test::dataPath("examples/quarter_ring.json") + " --points " + pts +
+                  " -o " + test::tempPath("x.json")),
+              {"error: " + pts + ": [0].uvw[1]: expected a number, got a string"});
+}
+
+// A non-finite GridFunction value is the .gf file's, at its line (not the mesh's).
+TEST(Cli, NonFiniteGridFunctionValueNamesTheGridFunctionFileAndLine) {
+  std::istringstream in(readTextFile(test::dataPath("examples/quarter_ring_u.gf")));
+  const std::string gf = test::tempPath("nan_value.gf");
+  {
+    std::ofstream out(gf);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) out << (++n == 12 ? "nan" : line) << "\n";
+  }
+  const std::string mesh = test::dataPath("examples/quarter_ring_mfem.mesh");
+  const CliResult r = run("info -q " + mesh + " --attribute-file u=" + gf);
+  expectError(r, {"error: " + gf + ":12: ", "'nan' is not a finite number"});
+  EXPECT_EQ(r.out.find(mesh), std::string::npos) << r.out;
+}
+
+// An impossible camera names the option and its value, or the scene file and the key.
+TEST(Cli, ImpossibleCameraNamesTheOptionOrTheKey) {
+  const std::string scene = test::sourcePath("scenes/ring.json"),
+                    out = " -o " + test::tempPath("x.exr");
+  expectError(run("render -q " + scene + " --eye 1,2,3 --target 1,2,3" + out),
+              {"command line: --eye: '1,2,3' is the same point as the target 1,2,3"});
+  expectError(run("render -q " + scene + " --target 4.5,3.5,4" + out),
+              {"command line: --target: '4.5,3.5,4' is the same point as the eye 4.5,3.5,4"});
+  expectError(run("render -q " + scene + " --eye 0,0,5 --target 0,0,0 --up 0,0,-2" + out),
+              {"command line: --up: '0,0,-2' is parallel to the view direction 0,0,-1"});
+  expectError(
+      run("render -q " + scene + " --eye 1,1,5 --target 1,1,0" + out),
+      {"command line: --eye: '1,1,5' makes the view direction 0,0,-1 parallel to up 0,0,1"});
+  const std::string at = editedRing("eye_at_target.json", "\"target\": [1.0, 1.0, 1.0]",
+                                    "\"target\": [5.0, -2.0, 1.0]");
+  expectError(run("info -q " + at),
+              {"error: " + at + ": views.side.eye: eye 5,-2,1 is the target"});
+  const std::string up =
+      editedRing("up_parallel.json", "\"eye\": [5.0, -2.0, 1.0]", "\"eye\": [1.0, 1.0, 5.0]");
+  expectError(
+      run("info -q " + up),
+      {"error: " + up + ": views.side.up: up 0,0,1 is parallel to the view direction 0,0,-1"});
+}
+
+// Buffers that would not fit in memory are refused before anything is allocated, naming
+// the option, its value and the estimate (ulimit -v makes the memory small here).
+TEST(Cli, FrameOrGridThatDoesNotFitInMemoryIsRefused) {
+  const std::string scene = test::sourcePath("scenes/ring.json"),
+                    out = " -o " + test::tempPath("x.exr");
+  expectError(runLimited(3000000, "render -q " + scene + " --size 8000x8000" + out),
+              {"command line: --size: 8000x8000 needs about 5.5 GiB (93 bytes a pixel",
+               "of memory available"});
+  expectError(runLimited(3000000, "truth -q " + scene + " --size 8000x8000" + out),
+              {"command line: --size: 8000x8000 needs about"});
+  expectError(runLimited(3000000, "render -q " + scene + " --accel grid --grid-res 2000" + out),
+              {"command line: --grid-res: 2000 makes a 2000x", "(20 bytes a grid cell)"});
+  expectError(runLimited(3000000, "render -q " + scene + " --list-budget-mb 5000" + out),
+              {"command line: --list-budget-mb: 5000 needs 4.9 GiB"});
+  const std::string big =
+      editedRing("big_size.json", "\"size\": [512, 512]", "\"size\": [9000, 9000]");
+  expectError(runLimited(3000000, "render -q " + big + out),
+              {"error: " + big + ": size: 9000x9000 needs about"});
+  // The same frames fit without the limit's squeeze once small enough.
+  EXPECT_EQ(
+      runLimited(3000000, "render -q " + scene + " --size 64x48 --accel grid --grid-res 64" + out)
+          .code,
+      0);
 }
 
 TEST(Cli, RenderWritesTheDesignChannelsPngAndStats) {

@@ -128,10 +128,10 @@ TEST(Validation, AttributeValuesMustBeFinite) {
     loadModel(test::dataPath("examples/quarter_ring_mfem.mesh"), {{"u", gf}});
     ADD_FAILURE() << "no error";
   } catch (const ModelError& e) {
+    // The GridFunction's file and line (5 header lines, then value 17), not the mesh's.
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("patch 0"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("attributes.u"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("not a finite number"), std::string::npos) << msg;
+    EXPECT_EQ(msg.rfind(gf + ":23: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("'nan' is not a finite number"), std::string::npos) << msg;
   }
 }
 

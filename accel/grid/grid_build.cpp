@@ -20,16 +20,22 @@ int autoGridResolution(const glm::dvec3& lo, const glm::dvec3& hi, size_t parall
   return std::clamp(static_cast<int>(std::ceil(longest / h)), 1, 1024);
 }
 
+glm::ivec3 gridResolution(const glm::dvec3& lo, const glm::dvec3& hi, int longest) {
+  const glm::dvec3 ext = hi - lo;
+  const double side = std::max({ext.x, ext.y, ext.z}) / std::max(1, longest);
+  glm::ivec3 res;
+  for (int k = 0; k < 3; ++k)
+    res[k] = side > 0 ? std::max(1, static_cast<int>(std::ceil(ext[k] / side - 1e-9))) : 1;
+  return res;
+}
+
 void buildGrid(const std::vector<Parallelepiped>& parallelepipeds, const glm::dvec3& lo,
                const glm::dvec3& hi, int longest, double eps, Grid& g) {
   g.lo = lo;
   g.hi = hi;
   const glm::dvec3 ext = hi - lo;
-  const double side = std::max({ext.x, ext.y, ext.z}) / std::max(1, longest);
-  for (int k = 0; k < 3; ++k) {
-    g.res[k] = side > 0 ? std::max(1, static_cast<int>(std::ceil(ext[k] / side - 1e-9))) : 1;
-    g.cell[k] = ext[k] > 0 ? ext[k] / g.res[k] : 1.0;
-  }
+  g.res = gridResolution(lo, hi, longest);
+  for (int k = 0; k < 3; ++k) g.cell[k] = ext[k] > 0 ? ext[k] / g.res[k] : 1.0;
   // The range of grid cells a box's bounds touch, clamped to the grid.
   auto range = [&](const Parallelepiped& b, glm::ivec3& a, glm::ivec3& z) {
     glm::dvec3 blo, bhi;

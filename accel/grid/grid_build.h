@@ -33,6 +33,14 @@ struct Grid {
 inline constexpr double kGridCellsPerBox = 1.0;
 int autoGridResolution(const glm::dvec3& lo, const glm::dvec3& hi, size_t parallelepipeds);
 
+// Grid cells per axis of [lo, hi] with `longest` cells along its longest side (the
+// others in proportion, at least one).
+glm::ivec3 gridResolution(const glm::dvec3& lo, const glm::dvec3& hi, int longest);
+
+// Bytes per grid cell while the grid is built (count, begin, cursor), besides the
+// entries: what `--grid-res` is checked against before a build.
+inline constexpr size_t kGridBuildBytesPerCell = sizeof(uint32_t) + 2 * sizeof(uint64_t);
+
 // Builds the grid over [lo, hi] with `longest` cells along its longest side (the
 // others in proportion, at least one); parallelepipeds are entered into every grid cell they
 // overlap, grown by eps.

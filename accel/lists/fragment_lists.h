@@ -51,6 +51,12 @@ class FragmentLists {
 
  private:
   static constexpr uint32_t kNone = 0xffffffffu;
+
+ public:
+  // Per pixel of the image, beside the budget: the newest page and its fill (head_, headCount_).
+  static constexpr size_t kBytesPerPixel = 2 * sizeof(uint32_t);
+
+ private:
   int width_, height_, pageSize_, gx_, gy_, row0_, col0_;
   size_t pagesPerCounter_;
   std::vector<uint32_t> head_, headCount_;  // per pixel: newest page, fragments in it

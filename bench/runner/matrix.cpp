@@ -8,8 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "setup/settings.h"
 #include "model/error.h"
+#include "model/io/json_field.h"
+#include "setup/settings.h"
 
 namespace igacast::bench {
 
@@ -24,17 +25,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-std::string str(const json& j, const std::string& file, const std::string& field) {
-  if (!j.is_string()) throw ModelError(file, -1, field, "must be a string");
-  return j.get<std::string>();
-}
-
-int positive(const json& j, const std::string& file, const std::string& field, int lo) {
-  if (!j.is_number_integer() || j.get<int>() < lo)
-    throw ModelError(file, -1, field, fmt::format("must be an integer >= {}", lo));
-  return j.get<int>();
-}
-
 // The same check as `igacast render --size`, before any job runs.
 void checkSize(const std::string& s, const std::string& file, const std::string& field) {
   int w = 0, h = 0;
@@ -47,55 +37,45 @@ void checkSize(const std::string& s, const std::string& file, const std::string&
 Matrix readMatrix(const std::string& path, const std::string& root, int cores) {
   std::ifstream f(path);
   if (!f) throw ModelError(path, -1, "", "cannot be opened");
-  json m;
-  try {
-    m = json::parse(f);
-  } catch (const json::parse_error& e) {
-    throw ModelError(path, -1, "", e.what());
-  }
-  if (!m.is_object() || !m.contains("groups") || !m["groups"].is_array())
-    throw ModelError(path, -1, "groups", "a matrix needs a list of groups");
+  const std::string content((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const json m = parseJsonFile<json>(content, path);
+  const JsonField<json> top(m, path);
   Matrix out;
-  out.name = m.value("name", std::filesystem::path(path).stem().string());
+  out.name = top.string("name", std::filesystem::path(path).stem().string());
   Job base;
-  base.size = m.contains("size") ? str(m["size"], path, "size") : "1024x1024";
-  base.errorSize = m.contains("error_size") ? str(m["error_size"], path, "error_size") : "";
-  if (m.contains("warmup")) base.warmup = positive(m["warmup"], path, "warmup", 0);
-  if (m.contains("repeat")) base.repeat = positive(m["repeat"], path, "repeat", 1);
+  base.size = top.string("size", "1024x1024");
+  base.errorSize = top.string("error_size", "");
+  base.warmup = top.integer("warmup", base.warmup, 0);
+  base.repeat = top.integer("repeat", base.repeat, 1);
   std::vector<Job> jobs;
-  for (size_t g = 0; g < m["groups"].size(); ++g) {
-    const json& gr = m["groups"][g];
-    const std::string where = fmt::format("groups[{}]", g);
-    if (!gr.is_object() || !gr.contains("name"))
-      throw ModelError(path, -1, where + ".name", "every group needs a name");
+  const JsonField<json> groups = top.at("groups");
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const JsonField<json> gr = groups.at(g);
     Job gj = base;
-    gj.group = str(gr["name"], path, where + ".name");
-    if (gr.contains("size")) gj.size = str(gr["size"], path, where + ".size");
-    if (gr.contains("error_size"))
-      gj.errorSize = str(gr["error_size"], path, where + ".error_size");
-    if (gr.contains("warmup")) gj.warmup = positive(gr["warmup"], path, where + ".warmup", 0);
-    if (gr.contains("repeat")) gj.repeat = positive(gr["repeat"], path, where + ".repeat", 1);
-    gj.images = gr.value("images", false);
-    checkSize(gj.size, path, where + ".size");
-    if (!gj.errorSize.empty()) checkSize(gj.errorSize, path, where + ".error_size");
-    const bool scaling = gr.contains("threads") && gr["threads"] == "scaling";
-    if (!gr.contains("views") || !gr["views"].is_object() || gr["views"].empty())
-      throw ModelError(path, -1, where + ".views", "must map scene files to lists of views");
-    if (!gr.contains("configs") || !gr["configs"].is_object() || gr["configs"].empty())
-      throw ModelError(path, -1, where + ".configs", "must map labels to render options");
-    for (const auto& [scene, views] : gr["views"].items()) {
+    gj.group = gr.at("name").string();
+    gj.size = gr.string("size", gj.size);
+    gj.errorSize = gr.string("error_size", gj.errorSize);
+    gj.warmup = gr.integer("warmup", gj.warmup, 0);
+    gj.repeat = gr.integer("repeat", gj.repeat, 1);
+    gj.images = gr.boolean("images", false);
+    checkSize(gj.size, path, gr.key() + ".size");
+    if (!gj.errorSize.empty()) checkSize(gj.errorSize, path, gr.key() + ".error_size");
+    const bool scaling = gr.has("threads") && gr.at("threads").string() == "scaling";
+    const JsonField<json> views = gr.at("views"), configs = gr.at("configs");
+    if (views.object().empty()) views.fail("must map scene files to lists of views");
+    if (configs.object().empty()) configs.fail("must map labels to render options");
+    for (const auto& [scene, sceneViews] : views.members()) {
       const std::string scenePath = (std::filesystem::path(root) / scene).string();
       if (!std::filesystem::exists(scenePath))
-        throw ModelError(path, -1, where + ".views", fmt::format("no scene file {}", scenePath));
-      if (!views.is_array() || views.empty())
-        throw ModelError(path, -1, where + ".views." + scene, "must be a list of view names");
-      for (const json& v : views) {
-        for (const auto& [label, args] : gr["configs"].items()) {
+        views.fail(fmt::format("no scene file {}", scenePath));
+      if (sceneViews.size() == 0) sceneViews.fail("must be a list of view names");
+      for (size_t vi = 0; vi < sceneViews.size(); ++vi) {
+        for (const auto& [label, args] : configs.members()) {
           Job j = gj;
           j.scene = scenePath;
-          j.view = str(v, path, where + ".views." + scene);
+          j.view = sceneViews.at(vi).string();
           j.label = label;
-          j.args = str(args, path, where + ".configs." + label);
+          j.args = args.string();
           if (!scaling) {
             jobs.push_back(j);
             continue;

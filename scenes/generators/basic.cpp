@@ -43,7 +43,7 @@ NurbsModel block(const nlohmann::json& p) {
   const double sy = realParam(p, "size_y", 2.0, 1e-6, 1e6);
   const double sz = realParam(p, "size_z", 1.0, 1e-6, 1e6);
   // Test case: the last patch gets one more span in y, a non-conforming interface.
-  const bool nonConforming = p.value("nonconforming", false);
+  const bool nonConforming = boolParam(p, "nonconforming", false);
   NurbsModel m;
   m.name = "block";
   for (int q = 0; q < parts; ++q) {

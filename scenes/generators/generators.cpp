@@ -6,9 +6,15 @@
 
 #include <fmt/format.h>
 
+#include "model/io/json_field.h"
+
 namespace igacast {
 
 namespace {
+// Generator parameters come from a scene's model.params: errors name the key under
+// "params" (loadSceneModel puts the scene file and "model." in front).
+const std::string kParamsFile = "generator";
+
 using Generator = std::function<NurbsModel(const nlohmann::json&)>;
 const std::map<std::string, Generator>& registry() {
   static const std::map<std::string, Generator> r = {
@@ -34,7 +40,8 @@ NurbsModel generateModel(const std::string& name, const nlohmann::json& params) 
     throw std::invalid_argument(fmt::format("unknown generator '{}' (valid: {})", name, valid));
   }
   if (!params.is_null() && !params.is_object())
-    throw std::invalid_argument(fmt::format("generator '{}': params must be an object", name));
+    throw ModelError(kParamsFile, -1, "params",
+                     fmt::format("expected an object, got {}", jsonKind(params)));
   NurbsModel m = it->second(params.is_null() ? nlohmann::json::object() : params);
   m.source = "generator:" + name;
   if (m.name.empty()) m.name = name;
@@ -44,26 +51,17 @@ NurbsModel generateModel(const std::string& name, const nlohmann::json& params) 
 namespace gen {
 
 int intParam(const nlohmann::json& p, const char* key, int def, int lo, int hi) {
-  if (!p.contains(key)) return def;
-  const auto& v = p[key];
-  if (!v.is_number_integer())
-    throw std::invalid_argument(fmt::format("parameter '{}' must be an integer", key));
-  const int x = v.get<int>();
-  if (x < lo || x > hi)
-    throw std::invalid_argument(
-        fmt::format("parameter '{}' = {} is not in [{}, {}]", key, x, lo, hi));
-  return x;
+  return JsonField<nlohmann::json>(p, kParamsFile, "params").integer(key, def, lo, hi);
+}
+
+bool boolParam(const nlohmann::json& p, const char* key, bool def) {
+  return JsonField<nlohmann::json>(p, kParamsFile, "params").boolean(key, def);
 }
 
 double realParam(const nlohmann::json& p, const char* key, double def, double lo, double hi) {
-  if (!p.contains(key)) return def;
-  const auto& v = p[key];
-  if (!v.is_number())
-    throw std::invalid_argument(fmt::format("parameter '{}' must be a number", key));
-  const double x = v.get<double>();
-  if (!(x >= lo && x <= hi))
-    throw std::invalid_argument(
-        fmt::format("parameter '{}' = {} is not in [{}, {}]", key, x, lo, hi));
+  const JsonField<nlohmann::json> f(p, kParamsFile, "params");
+  const double x = f.number(key, def);
+  if (!(x >= lo && x <= hi)) f.at(key).fail(fmt::format("{} is not in [{}, {}]", x, lo, hi));
   return x;
 }
 

@@ -10,8 +10,8 @@
 
 namespace igacast {
 
-// Throws std::invalid_argument for an unknown name (listing the valid ones) or a bad
-// parameter (naming it).
+// Throws std::invalid_argument for an unknown name (listing the valid ones) and
+// ModelError for a bad parameter (field "params.KEY", file "generator").
 NurbsModel generateModel(const std::string& name, const nlohmann::json& params);
 
 std::vector<std::string> generatorNames();
@@ -27,8 +27,9 @@ NurbsModel degenerate(const nlohmann::json& params);
 NurbsModel thin(const nlohmann::json& params);
 NurbsModel block(const nlohmann::json& params);
 
-// Parameter access with a clear error naming the parameter.
+// Parameter access with a clear error naming the parameter (JsonField).
 int intParam(const nlohmann::json& p, const char* key, int def, int lo, int hi);
+bool boolParam(const nlohmann::json& p, const char* key, bool def);
 double realParam(const nlohmann::json& p, const char* key, double def, double lo, double hi);
 }  // namespace gen
 

@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "kernel/evaluate.h"
 #include "model/error.h"
+#include "model/io/json_field.h"
 
 namespace igacast::cli {
 
@@ -17,34 +18,24 @@ int runEval(const EvalOptions& o) {
   Input in = setup::readInput(o.input);
   Model m = setup::preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
   setup::printWarnings(m.warnings);
-  nlohmann::json pts;
-  try {
-    pts = nlohmann::json::parse(readTextFile(o.points));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ModelError(o.points, -1, "json", e.what());
-  }
-  if (!pts.is_array()) throw ModelError(o.points, -1, "points", "expected a list of {patch, uvw}");
+  const nlohmann::json pts = parseJsonFile(readTextFile(o.points), o.points);
+  const JsonField<nlohmann::json> list(pts, o.points);
   nlohmann::json out = nlohmann::json::array();
-  for (size_t i = 0; i < pts.size(); ++i) {
-    const nlohmann::json& e = pts[i];
-    const std::string f = fmt::format("[{}]", i);
-    if (!e.is_object() || !e.contains("patch") || !e["patch"].is_number_integer())
-      throw ModelError(o.points, -1, f + ".patch", "expected an integer patch index");
-    const int patch = e["patch"].get<int>();
+  for (size_t i = 0; i < list.size(); ++i) {
+    const JsonField<nlohmann::json> e = list.at(i);
+    const int patch = e.at("patch").integer();
     if (patch < 0 || patch >= static_cast<int>(m.nurbs.patches.size()))
-      throw ModelError(
-          o.points, -1, f + ".patch",
+      e.at("patch").fail(
           fmt::format("patch {} does not exist (the model has {})", patch, m.nurbs.patches.size()));
-    if (!e.contains("uvw") || !e["uvw"].is_array() || e["uvw"].size() != 3)
-      throw ModelError(o.points, patch, f + ".uvw", "expected [u, v, w]");
+    const JsonField<nlohmann::json> juvw = e.at("uvw");
+    juvw.array(3);
     glm::dvec3 uvw;
     for (int d = 0; d < 3; ++d) {
-      if (!e["uvw"][d].is_number()) throw ModelError(o.points, patch, f + ".uvw", "not a number");
-      uvw[d] = e["uvw"][d].get<double>();
+      uvw[d] = juvw.at(d).number();
       const auto r = knotRange(m.nurbs.patches[patch], d);
       if (!(uvw[d] >= r[0] && uvw[d] <= r[1]))
-        throw ModelError(o.points, patch, fmt::format("{}.uvw[{}]", f, d),
-                         fmt::format("{} is outside the knot range [{}, {}]", uvw[d], r[0], r[1]));
+        juvw.at(d).fail(fmt::format("{} is outside the knot range [{}, {}] of patch {}", uvw[d],
+                                    r[0], r[1], patch));
     }
     const CellLocation loc = locateCell(m.patches[patch], uvw);
     const auto& span = m.cells.spanBounds[loc.cell];

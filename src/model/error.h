@@ -14,11 +14,14 @@ class ModelError : public std::runtime_error {
   const std::string& file() const { return file_; }
   int patch() const { return patch_; }
   const std::string& field() const { return field_; }
+  // The text after the file, patch and field.
+  const std::string& message() const { return message_; }
 
  private:
   std::string file_;
   int patch_;
   std::string field_;
+  std::string message_;
 };
 
 }  // namespace igacast

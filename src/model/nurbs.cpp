@@ -14,7 +14,8 @@ ModelError::ModelError(std::string file, int patch, std::string field, const std
                              : fmt::format("{}: {}: {}", file, field, message)),
       file_(std::move(file)),
       patch_(patch),
-      field_(std::move(field)) {}
+      field_(std::move(field)),
+      message_(message) {}
 
 int NurbsModel::attributeIndex(const std::string& n) const {
   for (size_t i = 0; i < attributeNames.size(); ++i)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct Framebuffer {
     return plane[c][static_cast<size_t>(row) * width + col];
   }
 };
+
+// Bytes of one pixel in a Framebuffer: every channel plane and the two double depths.
+inline constexpr size_t kFramebufferBytesPerPixel =
+    kChannelCount * sizeof(float) + 2 * sizeof(double);
 
 // Channel index by EXR name, -1 if unknown.
 int channelIndex(const std::string& name);

@@ -33,5 +33,7 @@ ExrImage readExr(const std::string& path);
 
 // The shaded colour over a light grey background, 8-bit sRGB-ish (gamma 2.2).
 void writePng(const std::string& path, const Framebuffer& fb);
+// Bytes per pixel writePng holds at once: the RGB rows, their deflate buffer, the file.
+inline constexpr size_t kPngBytesPerPixel = 9;
 
 }  // namespace igacast

@@ -52,7 +52,7 @@ nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera
   j["counters"] = c;
   nlohmann::json mem = {{"model_control_points", m.cells.ctrl.size() * sizeof(double)},
                         {"framebuffer", static_cast<double>(cam.width) * cam.height *
-                                            (static_cast<int>(kChannelCount) * 4 + 16)}};
+                                            static_cast<double>(kFramebufferBytesPerPixel)}};
   for (const auto& [k, v] : r.memory) mem[k] = v;
   j["memory_bytes"] = mem;
   return j;

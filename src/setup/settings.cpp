@@ -1,6 +1,10 @@
 #include "setup/settings.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -8,8 +12,12 @@
 #include <tbb/info.h>
 
 #include "accel/common/intervals.h"
+#include "accel/grid/grid_build.h"
+#include "accel/lists/fragment_lists.h"
 #include "model/error.h"
 #include "render/camera.h"
+#include "render/framebuffer.h"
+#include "render/image_io.h"
 #include "render/names.h"
 
 namespace igacast::setup {
@@ -24,6 +32,78 @@ glm::dvec3 parseVec3(const std::string& s, const std::string& what) {
       !std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
     throw ModelError("command line", -1, what, fmt::format("'{}' is not x,y,z", s));
   return v;
+}
+
+std::string text(const glm::dvec3& v) {
+  return fmt::format("{},{},{}", v.x, v.y, v.z);
+}
+
+// An impossible camera, blamed on the option that made it (the scene's own views were
+// checked when the scene was read).
+[[noreturn]] void failCamera(const CameraError& e, const ViewOptions& v, const Camera& c,
+                             const std::string& src) {
+  const char* moved = !v.eye.empty() ? "--eye" : !v.target.empty() ? "--target" : nullptr;
+  const std::string& movedValue = !v.eye.empty() ? v.eye : v.target;
+  if (e.field() == CameraField::Eye && moved)
+    throw ModelError(
+        "command line", -1, moved,
+        fmt::format("'{}' is the same point as the {} {}: no view direction", movedValue,
+                    moved[2] == 'e' ? "target" : "eye", text(moved[2] == 'e' ? c.target : c.eye)));
+  if (e.field() == CameraField::Up && !v.up.empty())
+    throw ModelError("command line", -1, "--up",
+                     fmt::format("'{}' is parallel to the view direction {} (or zero)", v.up,
+                                 text(glm::normalize(c.target - c.eye))));
+  if (e.field() == CameraField::Up && moved)
+    throw ModelError("command line", -1, moved,
+                     fmt::format("'{}' makes the view direction {} parallel to up {}; give --up",
+                                 movedValue, text(glm::normalize(c.target - c.eye)), text(c.up)));
+  throw ModelError(src, -1, "camera", e.what());
+}
+
+std::string bytesText(double bytes) {
+  return bytes >= 1024.0 * 1024.0 * 1024.0
+             ? fmt::format("{:.1f} GiB", bytes / (1024.0 * 1024.0 * 1024.0))
+             : fmt::format("{:.1f} MiB", bytes / (1024.0 * 1024.0));
+}
+
+// Refuses a frame whose buffers would not fit in memory, naming the option that asks for
+// them: the image (--size, or the scene's size), the list budget, the grid.
+void checkMemory(const ResolvedRender& r, const ViewOptions& v, const Model& m,
+                 const std::string& src) {
+  // 90% of what is available: the model, its cells and the threads' buffers need the rest.
+  const double usable = static_cast<double>(usableMemoryBytes()), avail = 0.9 * usable;
+  const double pixels = double(r.camera.width) * r.camera.height;
+  const double perPixel =
+      double(kFramebufferBytesPerPixel + FragmentLists::kBytesPerPixel + kPngBytesPerPixel);
+  const double frame = pixels * perPixel;
+  const std::string size = fmt::format("{}x{}", r.camera.width, r.camera.height);
+  if (frame > avail)
+    throw ModelError(
+        v.size.empty() ? src : "command line", -1, v.size.empty() ? "size" : "--size",
+        fmt::format("{} needs about {} ({} bytes a pixel: {} EXR channels and two "
+                    "depths, list heads, PNG rows), more than 90% of the {} of memory available",
+                    size, bytesText(frame), perPixel, int(kChannelCount), bytesText(usable)));
+  const FrontEndOptions& fo = r.settings.frontEndOptions;
+  if (r.settings.frontEnd == "lists") {
+    const double budget = fo.listBudgetMb * 1024.0 * 1024.0;
+    if (frame + budget > avail)
+      throw ModelError("command line", -1, "--list-budget-mb",
+                       fmt::format("{} needs {}, which with the {} image's {} is more than 90% of "
+                                   "the {} of memory available",
+                                   fo.listBudgetMb, bytesText(budget), size, bytesText(frame),
+                                   bytesText(usable)));
+  }
+  if (r.settings.frontEnd == "grid" && fo.gridRes > 0) {
+    const glm::ivec3 res = gridResolution(m.lo, m.hi, fo.gridRes);
+    const double bytes = double(res.x) * res.y * res.z * double(kGridBuildBytesPerCell);
+    if (frame + bytes > avail)
+      throw ModelError(
+          "command line", -1, "--grid-res",
+          fmt::format("{} makes a {}x{}x{} grid that needs about {} ({} bytes a grid "
+                      "cell) besides the image's {}, more than 90% of the {} of memory available",
+                      fo.gridRes, res.x, res.y, res.z, bytesText(bytes), kGridBuildBytesPerCell,
+                      bytesText(frame), bytesText(usable)));
+  }
 }
 
 // Colours of isosurfaces given on the command line, in order.
@@ -86,8 +166,8 @@ ResolvedRender resolveRender(const Scene* s, const Model& m, const ViewOptions& 
   }
   try {
     cameraFrame(r.camera);
-  } catch (const std::invalid_argument& e) {
-    throw ModelError(src, -1, "camera", e.what());
+  } catch (const CameraError& e) {
+    failCamera(e, v, r.camera, src);
   }
 
   // The front end and kernel: the command line's (whose defaults are the defaults).
@@ -144,7 +224,36 @@ ResolvedRender resolveRender(const Scene* s, const Model& m, const ViewOptions& 
     o.legendLo = m.attributeRange[rs.attribute].x;
     o.legendHi = m.attributeRange[rs.attribute].y;
   }
+  checkMemory(r, v, m, src);
   return r;
+}
+
+uint64_t usableMemoryBytes() {
+  // Linux's estimate of what new allocations can get without swapping (MemAvailable),
+  // else the physical memory.
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  uint64_t limit = pages > 0 && page > 0 ? uint64_t(pages) * uint64_t(page) : UINT64_MAX;
+  {
+    std::ifstream in("/proc/meminfo");
+    std::string key;
+    uint64_t kb = 0;
+    while (in >> key >> kb) {
+      if (key == "MemAvailable:") limit = std::min(limit, kb * 1024);
+      in.ignore(64, '\n');
+    }
+  }
+  // A container's limit less its use (cgroup v2): "max" or a number of bytes.
+  {
+    std::ifstream max("/sys/fs/cgroup/memory.max"), cur("/sys/fs/cgroup/memory.current");
+    uint64_t m = 0, c = 0;
+    if (max >> m && cur >> c && m > c) limit = std::min(limit, m - c);
+  }
+  for (int res : {RLIMIT_AS, RLIMIT_DATA}) {
+    rlimit rl{};
+    if (getrlimit(res, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
+      limit = std::min<uint64_t>(limit, rl.rlim_cur);
+  }
+  return limit;
 }
 
 TruthSettings truthSettings(const RenderSettings& r, double stepPx) {

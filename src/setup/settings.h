@@ -3,6 +3,7 @@
 // the bench runner and the tests go through resolveRender.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,6 +34,11 @@ ResolvedRender resolveRender(const Scene* scene, const Model& model, const ViewO
 
 // The truth of the same frame: attribute, isovalues, boundary and colour map of r.
 TruthSettings truthSettings(const RenderSettings& r, double stepPx = TruthSettings().stepPx);
+
+// The memory available to a frame: Linux's MemAvailable (else the physical memory), or
+// less where a cgroup limit or ulimit (-v, -d) says so. resolveRender refuses images,
+// list budgets and grids past 90% of it.
+uint64_t usableMemoryBytes();
 
 // "WxH" (or "WXH") with 1 <= W, H <= 16384.
 bool parseImageSize(const std::string& s, int& width, int& height);

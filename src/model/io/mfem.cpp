@@ -258,7 +258,7 @@ void addMfemGridFunction(NurbsModel& model, const MfemDofMap& map, const std::st
                      "the mesh has no global dof numbering (patches form); GridFunctions need "
                      "the patch-topology form");
   const std::string content = readTextFile(path);
-  Tokens tk("gridfunction\n" + content, path);
+  Tokens tk(content, path, /*hasHeader=*/false);
   if (tk.peek() != "FiniteElementSpace")
     tk.fail("FiniteElementSpace", "not an MFEM GridFunction on a NURBS space");
   const FespaceBlock b = readFespace(tk);

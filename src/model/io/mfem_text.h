@@ -2,6 +2,7 @@
 // errors, knot vectors and FiniteElementSpace blocks.
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -15,13 +16,14 @@ namespace igacast::mfem {
 
 class Tokens {
  public:
-  Tokens(const std::string& text, const std::string& file) : file_(file) {
+  // hasHeader: the first line is the format's header (a mesh), not tokens (a GridFunction).
+  Tokens(const std::string& text, const std::string& file, bool hasHeader = true) : file_(file) {
     std::istringstream in(text);
     std::string line;
     int n = 0;
     while (std::getline(in, line)) {
       ++n;
-      if (n == 1) {
+      if (n == 1 && hasHeader) {
         header_ = line;
         continue;
       }
@@ -36,8 +38,8 @@ class Tokens {
   bool done() const { return p_ >= t_.size(); }
   std::string peek() const { return done() ? std::string() : t_[p_]; }
   [[noreturn]] void fail(const std::string& field, const std::string& msg, int patch = -1) const {
-    const int ln = done() ? (line_.empty() ? 1 : line_.back()) : line_[p_];
-    throw ModelError(file_, patch, field, fmt::format("line {}: {}", ln, msg));
+    // "mesh:12: field: ..." (file:line, as compilers write it).
+    throw ModelError(fmt::format("{}:{}", file_, line()), patch, field, msg);
   }
   std::string next(const std::string& field) {
     if (done()) fail(field, "unexpected end of file");
@@ -50,6 +52,8 @@ class Tokens {
       fail(word, fmt::format("expected section '{}', found '{}'", word, w));
     }
   }
+  // The line of the next token (of the last one at the end).
+  int line() const { return done() ? (line_.empty() ? 1 : line_.back()) : line_[p_]; }
   long integer(const std::string& field) {
     const std::string w = next(field);
     char* end = nullptr;
@@ -67,6 +71,10 @@ class Tokens {
     if (end == w.c_str() || *end) {
       --p_;
       fail(field, fmt::format("'{}' is not a number", w));
+    }
+    if (!std::isfinite(v)) {  // MFEM writes no inf or nan: a broken file, named here
+      --p_;
+      fail(field, fmt::format("'{}' is not a finite number", w));
     }
     return v;
   }
