@@ -1,5 +1,7 @@
 // MFEM NURBS meshes against MFEM itself (PyMFEM 4.10 reference points in
 // tests/data/mfem/), and the MFEM form of the quarter ring against the JSON example.
+#include <algorithm>
+#include <array>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -17,7 +19,7 @@ namespace {
 using nlohmann::json;
 
 std::string meshPath(const std::string& name) {
-  if (name.rfind("c2", 0) == 0 || name.rfind("s0", 0) == 0)
+  if (name.rfind("c2", 0) == 0 || name.rfind("s0", 0) == 0 || name.rfind("var-", 0) == 0)
     return test::sourcePath("tests/data/mfem/" + name);
   return test::dataPath("mfem/" + name);
 }
@@ -43,7 +45,7 @@ TEST(MfemMesh, MatchesPyMfemReferencePoints) {
     }
     ++meshes;
   }
-  EXPECT_EQ(meshes, 8);
+  EXPECT_EQ(meshes, 10);  // 8, and var-223 and var-123 (scripts/make_mfem_testdata.py)
 }
 
 // These random meshes share dofs but list a knot vector on parallel edges whose vertex
@@ -107,6 +109,45 @@ TEST(MfemMesh, QuarterRingMeshAndGridFunctionEqualTheJsonExample) {
       for (int c = 0; c < 4; ++c) EXPECT_NEAR(A.control[i][c], B.control[i][c], 2e-15) << i;
       EXPECT_NEAR(A.attributes[ua][i], B.attributes[ub][i], 2e-15) << i;
     }
+  }
+}
+
+// MFEM 4.x writes the nodes of a mesh whose knot vectors have different degrees as a
+// "MFEM FiniteElementSpace v1.0" of collection "NURBS"; GridFunctions on that space the
+// same. A v1.0 space of other orders or weights than the mesh's is refused by name.
+TEST(MfemMesh, VariableOrderV10SpacesAreRead) {
+  const std::string mesh = test::sourcePath("tests/data/mfem/var-123-nurbs.mesh");
+  const NurbsModel m = loadModel(mesh);
+  ASSERT_EQ(m.patches.size(), 1u);
+  EXPECT_EQ(m.patches[0].degree, (std::array<int, 3>{1, 2, 3}));
+  bool weighted = false;
+  for (const auto& c : m.patches[0].control) weighted = weighted || c.w != 1.0;
+  EXPECT_TRUE(weighted);
+  const size_t n = m.patches[0].control.size();
+  const std::string gf = test::tempPath("v10.gf");
+  {
+    std::ofstream f(gf);
+    f << "MFEM FiniteElementSpace v1.0\nFiniteElementCollection: NURBS\nVDim: 1\nOrdering: 0\n"
+         "End: MFEM FiniteElementSpace v1.0\n\n";
+    for (size_t i = 0; i < n; ++i) f << i << "\n";
+  }
+  const NurbsModel a = loadModel(mesh, {{"t", gf}});
+  const int t = a.attributeIndex("t");
+  ASSERT_GE(t, 0);
+  std::vector<double> values = a.patches[0].attributes[t];
+  std::sort(values.begin(), values.end());
+  for (size_t i = 0; i < n; ++i) EXPECT_EQ(values[i], double(i));
+  const std::string other = test::tempPath("v10_order.gf");
+  {
+    std::ofstream f(other);
+    f << "MFEM FiniteElementSpace v1.0\nFiniteElementCollection: NURBS\nVDim: 1\nOrdering: 0\n"
+         "NURBS_order\n4\nEnd: MFEM FiniteElementSpace v1.0\n\n1\n";
+  }
+  try {
+    loadModel(mesh, {{"t", other}});
+    FAIL() << "no error";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(other + ":5: NURBS_order: ", 0), 0u) << e.what();
   }
 }
 

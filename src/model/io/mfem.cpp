@@ -1,5 +1,6 @@
 // MFEM NURBS meshes: "MFEM NURBS mesh v1.0/v1.1" (patch topology + knotvectors +
-// weights + FiniteElementSpace nodes, or the per-patch "patches" form) and the
+// weights + FiniteElementSpace nodes, v0.9 for one order or v1.0 for orders per knot
+// vector, or the per-patch "patches" form) and the
 // degree-1 case of "MFEM NURBS NC-patch mesh v1.0", plus GridFunctions on the same
 // space as attributes.
 //
@@ -198,8 +199,10 @@ NurbsModel readMfemModel(const std::string& content, const std::string& path, Mf
   } else if (wsec != "unitweights" && wsec != "autoweights") {
     tk.fail("weights", fmt::format("expected 'weights', found '{}'", wsec));
   }
-  if (tk.peek() != "FiniteElementSpace")
-    tk.fail("FiniteElementSpace", "the mesh has no FiniteElementSpace nodes block");
+  if (!atFespace(tk))
+    tk.fail("FiniteElementSpace",
+            fmt::format("expected the nodes' FiniteElementSpace (v0.9 or v1.0), found '{}'",
+                        tk.peek()));
   const FespaceBlock nodes = readFespace(tk);
   if (nodes.vdim != 3) tk.fail("FiniteElementSpace", fmt::format("VDim {} is not 3", nodes.vdim));
   if (nodes.values.size() != static_cast<size_t>(m.ndof) * 3)
@@ -259,8 +262,7 @@ void addMfemGridFunction(NurbsModel& model, const MfemDofMap& map, const std::st
                      "the patch-topology form");
   const std::string content = readTextFile(path);
   Tokens tk(content, path, /*hasHeader=*/false);
-  if (tk.peek() != "FiniteElementSpace")
-    tk.fail("FiniteElementSpace", "not an MFEM GridFunction on a NURBS space");
+  if (!atFespace(tk)) tk.fail("FiniteElementSpace", "not an MFEM GridFunction on a NURBS space");
   const FespaceBlock b = readFespace(tk);
   if (b.collection.rfind("NURBS", 0) != 0)
     tk.fail("FiniteElementCollection", fmt::format("'{}' is not a NURBS collection", b.collection));

@@ -125,8 +125,27 @@ struct FespaceBlock {
   std::vector<double> values;
 };
 
+// The two headers MFEM 4.x writes: "FiniteElementSpace" (v0.9, a fixed order:
+// "NURBS2") and "MFEM FiniteElementSpace v1.0" (variable orders, "NURBS"; its sections end
+// at "End: MFEM FiniteElementSpace v1.0").
+inline bool atFespace(const Tokens& tk) {
+  return tk.peek() == "FiniteElementSpace" || tk.peek() == "MFEM";
+}
+
+// Reads a space on the mesh's own NURBS extension and its values. The v1.0 sections that
+// define another space (NURBS_order(s), NURBS_weights) or periodic boundaries are refused.
 inline FespaceBlock readFespace(Tokens& tk) {
-  tk.expect("FiniteElementSpace");
+  const bool v10 = tk.peek() == "MFEM";
+  if (v10) {
+    tk.next("FiniteElementSpace");
+    tk.expect("FiniteElementSpace");
+    const std::string v = tk.next("FiniteElementSpace");
+    if (v != "v1.0") {
+      tk.fail("FiniteElementSpace", fmt::format("version '{}' is not supported (v1.0 is)", v));
+    }
+  } else {
+    tk.expect("FiniteElementSpace");
+  }
   FespaceBlock b;
   while (!tk.done()) {
     const std::string k = tk.peek();
@@ -138,6 +157,23 @@ inline FespaceBlock readFespace(Tokens& tk) {
       tk.next(k), b.ordering = static_cast<int>(tk.count("Ordering", 1));
     else
       break;
+  }
+  while (v10) {
+    const std::string k = tk.peek();
+    if (k == "End:") {
+      tk.next(k);
+      tk.expect("MFEM");
+      tk.expect("FiniteElementSpace");
+      tk.expect("v1.0");
+      break;
+    }
+    if (k == "NURBS_order" || k == "NURBS_orders" || k == "NURBS_weights")
+      tk.fail(k,
+              "a space of other orders or weights than the mesh's is not supported (only the "
+              "mesh's own NURBS space)");
+    if (k == "NURBS_periodic") tk.fail(k, "periodic NURBS spaces are not supported");
+    tk.fail("FiniteElementSpace",
+            fmt::format("expected 'End: MFEM FiniteElementSpace v1.0', found '{}'", k));
   }
   while (!tk.done()) b.values.push_back(tk.real("FiniteElementSpace values"));
   return b;
