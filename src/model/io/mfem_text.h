@@ -2,6 +2,7 @@
 // errors, knot vectors and FiniteElementSpace blocks.
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -15,13 +16,14 @@ namespace igacast::mfem {
 
 class Tokens {
  public:
-  Tokens(const std::string& text, const std::string& file) : file_(file) {
+  // hasHeader: the first line is the format's header (a mesh), not tokens (a GridFunction).
+  Tokens(const std::string& text, const std::string& file, bool hasHeader = true) : file_(file) {
     std::istringstream in(text);
     std::string line;
     int n = 0;
     while (std::getline(in, line)) {
       ++n;
-      if (n == 1) {
+      if (n == 1 && hasHeader) {
         header_ = line;
         continue;
       }
@@ -36,8 +38,8 @@ class Tokens {
   bool done() const { return p_ >= t_.size(); }
   std::string peek() const { return done() ? std::string() : t_[p_]; }
   [[noreturn]] void fail(const std::string& field, const std::string& msg, int patch = -1) const {
-    const int ln = done() ? (line_.empty() ? 1 : line_.back()) : line_[p_];
-    throw ModelError(file_, patch, field, fmt::format("line {}: {}", ln, msg));
+    // "mesh:12: field: ..." (file:line, as compilers write it).
+    throw ModelError(fmt::format("{}:{}", file_, line()), patch, field, msg);
   }
   std::string next(const std::string& field) {
     if (done()) fail(field, "unexpected end of file");
@@ -50,6 +52,8 @@ class Tokens {
       fail(word, fmt::format("expected section '{}', found '{}'", word, w));
     }
   }
+  // The line of the next token (of the last one at the end).
+  int line() const { return done() ? (line_.empty() ? 1 : line_.back()) : line_[p_]; }
   long integer(const std::string& field) {
     const std::string w = next(field);
     char* end = nullptr;
@@ -67,6 +71,10 @@ class Tokens {
     if (end == w.c_str() || *end) {
       --p_;
       fail(field, fmt::format("'{}' is not a number", w));
+    }
+    if (!std::isfinite(v)) {  // MFEM writes no inf or nan: a broken file, named here
+      --p_;
+      fail(field, fmt::format("'{}' is not a finite number", w));
     }
     return v;
   }
@@ -117,8 +125,27 @@ struct FespaceBlock {
   std::vector<double> values;
 };
 
+// The two headers MFEM 4.x writes: "FiniteElementSpace" (v0.9, a fixed order:
+// "NURBS2") and "MFEM FiniteElementSpace v1.0" (variable orders, "NURBS"; its sections end
+// at "End: MFEM FiniteElementSpace v1.0").
+inline bool atFespace(const Tokens& tk) {
+  return tk.peek() == "FiniteElementSpace" || tk.peek() == "MFEM";
+}
+
+// Reads a space on the mesh's own NURBS extension and its values. The v1.0 sections that
+// define another space (NURBS_order(s), NURBS_weights) or periodic boundaries are refused.
 inline FespaceBlock readFespace(Tokens& tk) {
-  tk.expect("FiniteElementSpace");
+  const bool v10 = tk.peek() == "MFEM";
+  if (v10) {
+    tk.next("FiniteElementSpace");
+    tk.expect("FiniteElementSpace");
+    const std::string v = tk.next("FiniteElementSpace");
+    if (v != "v1.0") {
+      tk.fail("FiniteElementSpace", fmt::format("version '{}' is not supported (v1.0 is)", v));
+    }
+  } else {
+    tk.expect("FiniteElementSpace");
+  }
   FespaceBlock b;
   while (!tk.done()) {
     const std::string k = tk.peek();
@@ -130,6 +157,23 @@ inline FespaceBlock readFespace(Tokens& tk) {
       tk.next(k), b.ordering = static_cast<int>(tk.count("Ordering", 1));
     else
       break;
+  }
+  while (v10) {
+    const std::string k = tk.peek();
+    if (k == "End:") {
+      tk.next(k);
+      tk.expect("MFEM");
+      tk.expect("FiniteElementSpace");
+      tk.expect("v1.0");
+      break;
+    }
+    if (k == "NURBS_order" || k == "NURBS_orders" || k == "NURBS_weights")
+      tk.fail(k,
+              "a space of other orders or weights than the mesh's is not supported (only the "
+              "mesh's own NURBS space)");
+    if (k == "NURBS_periodic") tk.fail(k, "periodic NURBS spaces are not supported");
+    tk.fail("FiniteElementSpace",
+            fmt::format("expected 'End: MFEM FiniteElementSpace v1.0', found '{}'", k));
   }
   while (!tk.done()) b.values.push_back(tk.real("FiniteElementSpace values"));
   return b;
