@@ -27,6 +27,7 @@ add_library(igacast_model STATIC
   model/io/gismo.cpp
   model/io/mfem.cpp
   model/io/mfem_dofs.cpp
+  model/io/eval_points.cpp
 )
 target_link_libraries(igacast_model
   PUBLIC igacast_kernel TBB::tbb fmt::fmt

@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "kernel/evaluate.h"
 #include "model/error.h"
+#include "model/io/eval_points.h"
 
 namespace igacast::cli {
 
@@ -17,35 +18,11 @@ int runEval(const EvalOptions& o) {
   Input in = setup::readInput(o.input);
   Model m = setup::preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
   setup::printWarnings(m.warnings);
-  nlohmann::json pts;
-  try {
-    pts = nlohmann::json::parse(readTextFile(o.points));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ModelError(o.points, -1, "json", e.what());
-  }
-  if (!pts.is_array()) throw ModelError(o.points, -1, "points", "expected a list of {patch, uvw}");
+  const std::vector<EvalPoint> pts = readEvalPoints(readTextFile(o.points), o.points, m.nurbs);
   nlohmann::json out = nlohmann::json::array();
-  for (size_t i = 0; i < pts.size(); ++i) {
-    const nlohmann::json& e = pts[i];
-    const std::string f = fmt::format("[{}]", i);
-    if (!e.is_object() || !e.contains("patch") || !e["patch"].is_number_integer())
-      throw ModelError(o.points, -1, f + ".patch", "expected an integer patch index");
-    const int patch = e["patch"].get<int>();
-    if (patch < 0 || patch >= static_cast<int>(m.nurbs.patches.size()))
-      throw ModelError(
-          o.points, -1, f + ".patch",
-          fmt::format("patch {} does not exist (the model has {})", patch, m.nurbs.patches.size()));
-    if (!e.contains("uvw") || !e["uvw"].is_array() || e["uvw"].size() != 3)
-      throw ModelError(o.points, patch, f + ".uvw", "expected [u, v, w]");
-    glm::dvec3 uvw;
-    for (int d = 0; d < 3; ++d) {
-      if (!e["uvw"][d].is_number()) throw ModelError(o.points, patch, f + ".uvw", "not a number");
-      uvw[d] = e["uvw"][d].get<double>();
-      const auto r = knotRange(m.nurbs.patches[patch], d);
-      if (!(uvw[d] >= r[0] && uvw[d] <= r[1]))
-        throw ModelError(o.points, patch, fmt::format("{}.uvw[{}]", f, d),
-                         fmt::format("{} is outside the knot range [{}, {}]", uvw[d], r[0], r[1]));
-    }
+  for (const EvalPoint& p : pts) {
+    const int patch = p.patch;
+    const glm::dvec3 uvw = p.uvw;
     const CellLocation loc = locateCell(m.patches[patch], uvw);
     const auto& span = m.cells.spanBounds[loc.cell];
     nlohmann::json r;
