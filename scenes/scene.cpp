@@ -38,7 +38,7 @@ Scene loadScene(const std::string& path) {
   json doc;
   try {
     doc = json::parse(content);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw ModelError(path, -1, "json", e.what());
   }
   if (!doc.is_object() || doc.value("format", "") != "igacast-scene")

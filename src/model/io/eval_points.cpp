@@ -12,7 +12,7 @@ std::vector<EvalPoint> readEvalPoints(const std::string& content, const std::str
   nlohmann::json pts;
   try {
     pts = nlohmann::json::parse(content);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw ModelError(path, -1, "json", e.what());
   }
   if (!pts.is_array()) throw ModelError(path, -1, "points", "expected a list of {patch, uvw}");

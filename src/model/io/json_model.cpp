@@ -50,7 +50,7 @@ NurbsModel readJsonModel(const std::string& content, const std::string& path) {
   json doc;
   try {
     doc = json::parse(content);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw ModelError(path, -1, "json", e.what());
   }
   const Ctx top{path, -1};
