@@ -13,6 +13,8 @@ endif()
 
 option(IGACAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(IGACAST_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(IGACAST_TSAN "Build with ThreadSanitizer" OFF)
+option(IGACAST_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; with ASan and UBSan)" OFF)
 
 # Eigen before CGAL: CGAL ships a FindEigen3.cmake that defines no target.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -31,6 +33,19 @@ if(IGACAST_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(IGACAST_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(IGACAST_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "IGACAST_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  # Coverage feedback in every library; the fuzz targets alone link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Invariants are asserted in debug and sanitizer builds; release builds define NDEBUG.
 
 add_subdirectory(src)
@@ -40,6 +55,10 @@ add_subdirectory(scenes)
 add_subdirectory(src/setup)
 add_subdirectory(bench)
 add_subdirectory(src/cli)
+if(IGACAST_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
+endif()
 
 if(IGACAST_BUILD_TESTS)
   find_package(GTest REQUIRED)

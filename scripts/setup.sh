@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages igacast needs (docs/toolchain.md) when any is
 # missing. Idempotent: with everything installed it returns in about a second.
+# clang-14 with libclang-rt-14-dev (libFuzzer and clang's sanitizer runtimes) builds the
+# fuzz preset; llvm brings llvm-symbolizer, which turns sanitizer stacks into lines.
 set -euo pipefail
 
 packages=(
@@ -9,6 +11,7 @@ packages=(
   mesa-vulkan-drivers libvulkan-dev vulkan-tools vulkan-validationlayers libcli11-dev
   nlohmann-json3-dev libeigen3-dev libfmt-dev clang-format clang-tidy g++ zlib1g-dev
   python3-matplotlib python3-numpy
+  clang-14 libclang-rt-14-dev llvm
 )
 
 missing=()
