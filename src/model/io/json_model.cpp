@@ -36,7 +36,9 @@ double number(const Ctx& c, const json& j, const std::string& field) {
 int integer(const Ctx& c, const json& j, const std::string& field) {
   if (!j.is_number_integer() && !(j.is_number() && j.get<double>() == std::floor(j.get<double>())))
     c.fail(field, fmt::format("expected an integer, found {}", j.dump()));
-  return static_cast<int>(j.get<double>());
+  const double v = j.get<double>();
+  if (!(std::abs(v) <= 1e9)) c.fail(field, fmt::format("{} is out of range", j.dump()));
+  return static_cast<int>(v);
 }
 
 const json& array(const Ctx& c, const json& j, const std::string& field) {
