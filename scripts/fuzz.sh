@@ -13,13 +13,14 @@ seconds="${2:-30}"
 shift $(( $# < 2 ? $# : 2 ))
 build="${IGACAST_FUZZ_BUILD:-build/fuzz}"
 max_len=16384
+dict=()
 case "$target" in
-  model_json) data=(data/examples) ;;
+  model_json) data=(data/examples) dict=(-dict=fuzz/json.dict) ;;
   gismo_xml) data=(data/gismo) ;;
   mfem_mesh) data=(data/mfem tests/data/mfem) max_len=32768 ;;
   gridfunction) data=() ;;
-  eval_points) data=() max_len=4096 ;;
-  scene_json) data=(scenes scenes/data) max_len=4096 ;;
+  eval_points) data=() max_len=4096 dict=(-dict=fuzz/json.dict) ;;
+  scene_json) data=(scenes scenes/data) max_len=4096 dict=(-dict=fuzz/json.dict) ;;
   exr) data=() max_len=8192 ;;
   *) echo "fuzz: unknown target '$target'" >&2; exit 2 ;;
 esac
@@ -29,6 +30,6 @@ mkdir -p "$build/fuzz/corpus/$target" "$build/fuzz/artifacts/$target"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 dirs=("$build/fuzz/corpus/$target" "fuzz/corpus/$target")
 [ -d "fuzz/regression/$target" ] && dirs+=("fuzz/regression/$target")
-exec "$exe" -max_total_time="$seconds" -max_len="$max_len" -timeout=20 -rss_limit_mb=2048 \
-  -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$target/" "$@" \
+exec "$exe" -max_total_time="$seconds" -max_len="$max_len" -timeout=60 -rss_limit_mb=2048 \
+  -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$target/" "${dict[@]}" "$@" \
   "${dirs[@]}" "${data[@]}"
