@@ -34,6 +34,8 @@ if(IGACAST_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(IGACAST_TSAN)
+  # TBB's headers notify its task hand-offs (tests/tsan/tbb_itt_tsan.cpp).
+  add_compile_definitions(TBB_USE_PROFILING_TOOLS=2)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()

@@ -25,6 +25,13 @@ target_compile_definitions(igacast_tests PRIVATE
 add_dependencies(igacast_tests igacast)
 gtest_discover_tests(igacast_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120)
 
+# The tsan preset: the ITT collector that shows TBB's hand-offs to ThreadSanitizer
+# (tests/tsan/tbb_itt_tsan.cpp; the tsan test preset names it in INTEL_LIBITTNOTIFY64).
+if(IGACAST_TSAN)
+  add_library(igacast_tsan_itt MODULE tsan/tbb_itt_tsan.cpp)
+  add_dependencies(igacast_tests igacast_tsan_itt)
+endif()
+
 # The layers point one way (scripts/check_layers.sh).
 add_test(NAME Layers.IncludesPointDown COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)
 
