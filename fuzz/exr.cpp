@@ -1,50 +1,92 @@
 // The OpenEXR reader of `igacast diff` (readExr), whose documented error is
 // std::runtime_error naming the file.
 //
-// Debian's OpenEXR 3.1.5 allocates a header attribute's declared size (up to 2 GB)
-// before reading it, so a 1 kB file can make it allocate 1.9 GB (Imf::StringAttribute
-// and OpaqueAttribute::readValueFrom, under Imf::Header::readFrom): that is the
-// library's, found by this target and reported in the README, not igacast's. Inputs
-// whose header declares an attribute longer than the rest of the input are skipped,
-// so that the fuzzer spends its time on what follows the header.
+// Debian's OpenEXR 3.1.5 allocates what a header attribute declares before reading it:
+// a string's or an unknown type's size (up to 2 GB), a preview's width x height pixels,
+// each string of a stringvector. A 1 kB file can so make it allocate 1.9 GB (under
+// Imf::Header::readFrom): that is the library's, found by this target and reported in
+// the README, not igacast's. Inputs whose header declares more than the rest of the
+// input holds are skipped, so that the fuzzer spends its time on what follows.
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "fuzz_util.h"
 #include "render/image_io.h"
 
 namespace {
 
-bool attributeSizesFit(const uint8_t* data, size_t size) {
-  if (size < 8) return true;
-  const bool multipart = data[5] & 0x10;
-  size_t p = 8;
-  const auto skipString = [&] {
-    while (p < size && data[p]) ++p;
-    ++p;
-  };
-  while (p < size) {
-    if (data[p] == 0) {  // the end of one header; multipart files end with an empty one
-      ++p;
-      if (!multipart || p >= size || data[p] == 0) return true;
-      continue;
+// Walks the header(s) the way Header::readFrom reads them; false for a header it cannot
+// follow (a name past 255 characters, or cut short).
+class HeaderWalk {
+ public:
+  HeaderWalk(const uint8_t* data, size_t size) : d_(data), n_(size) {}
+
+  bool fits() {
+    if (n_ < 8) return true;
+    const bool multipart = d_[5] & 0x10;
+    p_ = 8;
+    while (p_ < n_) {
+      if (d_[p_] == 0) {  // the end of one header; multipart files end with an empty one
+        ++p_;
+        if (!multipart || p_ >= n_ || d_[p_] == 0) return true;
+        continue;
+      }
+      std::string type;
+      int32_t size = 0;
+      if (!string() || !string(&type) || !int32(&size)) return false;
+      if (size < 0 || !left(static_cast<size_t>(size))) return false;
+      const size_t end = p_ + static_cast<size_t>(size);
+      if (type == "chlist") {  // read up to its empty name, whatever the size says
+        while (p_ < n_ && d_[p_] != 0) {
+          if (!string() || !left(16)) return false;
+          p_ += 16;  // pixel type, linear, reserved, x and y sampling
+        }
+        ++p_;
+        continue;
+      }
+      if (type == "preview") {
+        int32_t w = 0, h = 0;
+        if (!int32(&w) || !int32(&h)) return false;
+        const uint64_t bytes = 4ull * static_cast<uint32_t>(w) * static_cast<uint32_t>(h);
+        if (bytes > n_ - p_) return false;
+      }
+      if (type == "stringvector") {
+        for (int32_t len = 0; p_ < end && int32(&len);) {
+          if (len < 0 || !left(static_cast<size_t>(len))) return false;
+          p_ += static_cast<size_t>(len);
+        }
+      }
+      p_ = end;
     }
-    skipString();  // name
-    skipString();  // type
-    if (p + 4 > size) return true;
-    int32_t n;
-    std::memcpy(&n, data + p, 4);  // little endian, as the file and x86
-    p += 4;
-    if (n < 0 || static_cast<size_t>(n) > size - p) return false;
-    p += static_cast<size_t>(n);
+    return true;
   }
-  return true;
-}
+
+ private:
+  bool left(size_t k) const { return k <= n_ - p_; }
+  bool string(std::string* out = nullptr) {
+    const size_t start = p_;
+    while (p_ < n_ && d_[p_]) ++p_;
+    if (p_ >= n_ || p_ - start > 255) return false;
+    if (out) out->assign(reinterpret_cast<const char*>(d_ + start), p_ - start);
+    ++p_;
+    return true;
+  }
+  bool int32(int32_t* v) {
+    if (!left(4)) return false;
+    std::memcpy(v, d_ + p_, 4);  // little endian, as the file and x86
+    p_ += 4;
+    return true;
+  }
+
+  const uint8_t* d_;
+  size_t n_, p_ = 0;
+};
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace igacast;
-  if (!attributeSizesFit(data, size)) return -1;  // -1: not added to the corpus
+  if (!HeaderWalk(data, size).fits()) return -1;  // -1: not added to the corpus
   return fuzz::expectOnly<std::runtime_error>([&] { readExr(fuzz::asFile(data, size, ".exr")); });
 }
