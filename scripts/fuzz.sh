@@ -28,8 +28,8 @@ exe="$build/fuzz/fuzz_$target"
 [ -x "$exe" ] || { echo "fuzz: $exe missing: scripts/build.sh fuzz" >&2; exit 2; }
 mkdir -p "$build/fuzz/corpus/$target" "$build/fuzz/artifacts/$target"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-dirs=("$build/fuzz/corpus/$target" "fuzz/corpus/$target")
-[ -d "fuzz/regression/$target" ] && dirs+=("fuzz/regression/$target")
+dirs=("$build/fuzz/corpus/$target")
+for d in "fuzz/corpus/$target" "fuzz/regression/$target"; do [ -d "$d" ] && dirs+=("$d"); done
 exec "$exe" -max_total_time="$seconds" -max_len="$max_len" -timeout=60 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$target/" "${dict[@]}" "$@" \
   "${dirs[@]}" "${data[@]}"
