@@ -2,6 +2,7 @@
 // errors, knot vectors and FiniteElementSpace blocks.
 #pragma once
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -97,6 +98,8 @@ inline KnotVec readKnotVector(Tokens& tk, const std::string& field) {
   KnotVec kv;
   kv.degree = static_cast<int>(tk.count(field, 64));
   const long n = tk.count(field);
+  if (n < std::max(2, kv.degree + 1))
+    tk.fail(field, fmt::format("{} control points are too few for degree {}", n, kv.degree));
   for (long i = 0; i < n + kv.degree + 1; ++i) kv.knots.push_back(tk.real(field));
   return kv;
 }
