@@ -2,6 +2,7 @@
 // three BSplineBasis/KnotVector elements and <coefs geoDim="3"> (cartesian, first
 // index fastest); TensorNurbs3 keeps its <weights> in a TensorNurbsBasis3 around the
 // B-spline basis. A <MultiPatch> lists which geometries form the model.
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -133,12 +134,22 @@ NurbsModel readGismoModel(const std::string& content, const std::string& path) {
     if (!pl) throw ModelError(path, -1, "MultiPatch", "has no <patches>");
     const std::string* t = pl->attribute("type");
     const std::vector<double> v = numbers(pl->text, path, -1, "MultiPatch patches");
+    const auto id = [&](double x) {
+      if (!(std::abs(x) <= 1e9) || x != std::floor(x))
+        throw ModelError(path, -1, "MultiPatch patches", fmt::format("{} is not a patch id", x));
+      return static_cast<int>(x);
+    };
     std::vector<int> ids;
     if (t && *t == "id_range") {
       if (v.size() != 2) throw ModelError(path, -1, "MultiPatch patches", "id_range needs 2 ids");
-      for (int i = static_cast<int>(v[0]); i <= static_cast<int>(v[1]); ++i) ids.push_back(i);
+      const int first = id(v[0]), last = id(v[1]);
+      if (last - first >= static_cast<int>(geoms.size()))
+        throw ModelError(path, -1, "MultiPatch patches",
+                         fmt::format("id_range {} {} names more patches than the file's {}", first,
+                                     last, geoms.size()));
+      for (int i = first; i <= last; ++i) ids.push_back(i);
     } else {
-      for (double x : v) ids.push_back(static_cast<int>(x));
+      for (double x : v) ids.push_back(id(x));
     }
     for (int id : ids) {
       const xml::Element* found = nullptr;
