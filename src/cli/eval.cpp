@@ -10,7 +10,7 @@
 #include "cli/commands.h"
 #include "kernel/evaluate.h"
 #include "model/error.h"
-#include "model/io/json_field.h"
+#include "model/io/eval_points.h"
 
 namespace igacast::cli {
 
@@ -18,25 +18,11 @@ int runEval(const EvalOptions& o) {
   Input in = setup::readInput(o.input);
   Model m = setup::preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
   setup::printWarnings(m.warnings);
-  const nlohmann::json pts = parseJsonFile(readTextFile(o.points), o.points);
-  const JsonField<nlohmann::json> list(pts, o.points);
+  const std::vector<EvalPoint> pts = readEvalPoints(readTextFile(o.points), o.points, m.nurbs);
   nlohmann::json out = nlohmann::json::array();
-  for (size_t i = 0; i < list.size(); ++i) {
-    const JsonField<nlohmann::json> e = list.at(i);
-    const int patch = e.at("patch").integer();
-    if (patch < 0 || patch >= static_cast<int>(m.nurbs.patches.size()))
-      e.at("patch").fail(
-          fmt::format("patch {} does not exist (the model has {})", patch, m.nurbs.patches.size()));
-    const JsonField<nlohmann::json> juvw = e.at("uvw");
-    juvw.array(3);
-    glm::dvec3 uvw;
-    for (int d = 0; d < 3; ++d) {
-      uvw[d] = juvw.at(d).number();
-      const auto r = knotRange(m.nurbs.patches[patch], d);
-      if (!(uvw[d] >= r[0] && uvw[d] <= r[1]))
-        juvw.at(d).fail(fmt::format("{} is outside the knot range [{}, {}] of patch {}", uvw[d],
-                                    r[0], r[1], patch));
-    }
+  for (const EvalPoint& p : pts) {
+    const int patch = p.patch;
+    const glm::dvec3 uvw = p.uvw;
     const CellLocation loc = locateCell(m.patches[patch], uvw);
     const auto& span = m.cells.spanBounds[loc.cell];
     nlohmann::json r;

@@ -147,7 +147,7 @@ template <class J = nlohmann::json>
 J parseJsonFile(const std::string& content, const std::string& file) {
   try {
     return J::parse(content);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, out_of_range (1e400)
     throw ModelError(file, -1, "json", e.what());
   }
 }
