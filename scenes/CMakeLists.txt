@@ -10,6 +10,7 @@ add_library(igacast_scenes STATIC
   generators/twisted.cpp
   generators/degenerate.cpp
   generators/thin.cpp
+  generators/singular.cpp
 )
 target_include_directories(igacast_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(igacast_scenes

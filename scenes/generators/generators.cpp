@@ -18,9 +18,10 @@ const std::string kParamsFile = "generator";
 using Generator = std::function<NurbsModel(const nlohmann::json&)>;
 const std::map<std::string, Generator>& registry() {
   static const std::map<std::string, Generator> r = {
-      {"block", gen::block},     {"bridge", gen::bridge},   {"degenerate", gen::degenerate},
-      {"ring", gen::ring},       {"thin", gen::thin},       {"tricubic", gen::tricubic},
-      {"turbine", gen::turbine}, {"twisted", gen::twisted},
+      {"block", gen::block},        {"bridge", gen::bridge},      {"degenerate", gen::degenerate},
+      {"disc_ball", gen::discBall}, {"disc_pipe", gen::discPipe}, {"disc_torus", gen::discTorus},
+      {"ring", gen::ring},          {"thin", gen::thin},          {"tricubic", gen::tricubic},
+      {"turbine", gen::turbine},    {"twisted", gen::twisted},
   };
   return r;
 }

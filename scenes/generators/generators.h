@@ -17,7 +17,7 @@ NurbsModel generateModel(const std::string& name, const nlohmann::json& params);
 std::vector<std::string> generatorNames();
 
 namespace gen {
-// One function per generator (generators/<name>.cpp).
+// One function per generator (generators/<name>.cpp; the disc_* ones in singular.cpp).
 NurbsModel ring(const nlohmann::json& params);
 NurbsModel bridge(const nlohmann::json& params);
 NurbsModel turbine(const nlohmann::json& params);
@@ -26,6 +26,9 @@ NurbsModel twisted(const nlohmann::json& params);
 NurbsModel degenerate(const nlohmann::json& params);
 NurbsModel thin(const nlohmann::json& params);
 NurbsModel block(const nlohmann::json& params);
+NurbsModel discPipe(const nlohmann::json& params);
+NurbsModel discTorus(const nlohmann::json& params);
+NurbsModel discBall(const nlohmann::json& params);
 
 // Parameter access with a clear error naming the parameter (JsonField).
 int intParam(const nlohmann::json& p, const char* key, int def, int lo, int hi);
