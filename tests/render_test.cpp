@@ -138,9 +138,12 @@ TEST(SingularScenes, DiscCornersAreSingularWithoutCollapsedFaces) {
 // just past the true face hit inverts, from the guess extrapolated by du/dt (unbounded
 // at the singular corner), to a preimage on the folded sheet of the polynomial map
 // (v = 1.06 > 1: "outside"), so no sign change is seen and the hit is lost; the
-// isosurface samples fail the same way. A check of det J's sign against the cell's
-// orientation with a second start (reflected into the cell) finds that hit, but the
-// extrapolated guesses still run far off (u = -4) elsewhere.
+// isosurface samples fail the same way. A CPU fix (not yet landed: its GLSL twin is to
+// follow) makes the disc views right at 128x128 (pipe: no error above 2.1e-5
+// footprints; torus: 1 kind mismatch of 16,384 pixels): the inversion checks det J's
+// sign against the cell's orientation and starts again from its end reflected into
+// the cell; extrapolated guesses move at most half the cube; and a crossing before the
+// first sample that inverts is looked for by Newton from the hull's entry guess.
 TEST_P(SingularVsTruth, DISABLED_LowResolutionRenderMatchesTheTruth) {
   const Case& c = GetParam();
   const Scene s = loadScene(test::sourcePath(c.scene));
