@@ -227,6 +227,12 @@ TEST(Cli, ImpossibleCameraNamesTheOptionOrTheKey) {
 // Buffers that would not fit in memory are refused before anything is allocated, naming
 // the option, its value and the estimate (ulimit -v makes the memory small here).
 TEST(Cli, FrameOrGridThatDoesNotFitInMemoryIsRefused) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space for its shadow memory, so an
+  // igacast built with it cannot start under `ulimit -v` (the asan preset; the release
+  // pass runs this test).
+  GTEST_SKIP() << "ulimit -v and AddressSanitizer's shadow memory do not mix";
+#endif
   const std::string scene = test::sourcePath("scenes/ring.json"),
                     out = " -o " + test::tempPath("x.exr");
   expectError(runLimited(3000000, "render -q " + scene + " --size 8000x8000" + out),
