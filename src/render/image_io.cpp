@@ -68,18 +68,24 @@ ExrImage readExr(const std::string& path) {
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
-    img.width = dw.max.x - dw.min.x + 1;
-    img.height = dw.max.y - dw.min.y + 1;
+    // igacast's images start at pixel (0, 0), as it writes them; another origin, or a
+    // size past 65536, is refused (it would also make the slice's base pointer, data
+    // minus the origin, point outside the buffer: found by the exr fuzz target).
+    if (dw.min.x != 0 || dw.min.y != 0 || dw.max.x < 0 || dw.max.y < 0 || dw.max.x >= 65536 ||
+        dw.max.y >= 65536)
+      throw std::runtime_error(fmt::format(
+          "data window ({}, {}) - ({}, {}): igacast reads images from (0, 0) up to 65536 pixels "
+          "wide and high",
+          dw.min.x, dw.min.y, dw.max.x, dw.max.y));
+    img.width = dw.max.x + 1;
+    img.height = dw.max.y + 1;
     Imf::FrameBuffer frame;
     const size_t n = static_cast<size_t>(img.width) * img.height;
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
       std::vector<float>& v = img.channels[it.name()];
       v.assign(n, 0.0f);
-      frame.insert(
-          it.name(),
-          Imf::Slice(Imf::FLOAT,
-                     (char*)(v.data() - dw.min.x - static_cast<size_t>(dw.min.y) * img.width),
-                     sizeof(float), sizeof(float) * static_cast<size_t>(img.width)));
+      frame.insert(it.name(), Imf::Slice(Imf::FLOAT, (char*)v.data(), sizeof(float),
+                                         sizeof(float) * static_cast<size_t>(img.width)));
     }
     file.setFrameBuffer(frame);
     file.readPixels(dw.min.y, dw.max.y);
