@@ -11,8 +11,10 @@ function(igacast_fuzz_target name)
   target_compile_definitions(fuzz_${name} PRIVATE IGACAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   add_dependencies(igacast_fuzz fuzz_${name})
+  # A fixed seed under ctest (CI): the same inputs in the same order each run, so that a
+  # red run is this change's, not chance's; scripts/fuzz.sh by hand picks a new seed.
   add_test(NAME Fuzz.${name}
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${name} ${IGACAST_FUZZ_SECONDS}
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${name} ${IGACAST_FUZZ_SECONDS} -seed=1
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   math(EXPR limit "${IGACAST_FUZZ_SECONDS} + 120")
   set_tests_properties(Fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${limit}

@@ -6,7 +6,12 @@
 // each string of a stringvector. A 1 kB file can so make it allocate 1.9 GB (under
 // Imf::Header::readFrom): that is the library's, found by this target and reported in
 // the README, not igacast's. Inputs whose header declares more than the rest of the
-// input holds are skipped, so that the fuzzer spends its time on what follows.
+// input holds are skipped, so that the fuzzer spends its time on what follows. So are
+// images whose channels would take more than 512 MB (readExr allocates what the data
+// window and channel list declare, as an image reader must: a 100-byte file can declare
+// 65536 x 65536 pixels, past libFuzzer's 2 GB limit).
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -29,18 +34,19 @@ class HeaderWalk {
     while (p_ < n_) {
       if (d_[p_] == 0) {  // the end of one header; multipart files end with an empty one
         ++p_;
-        if (!multipart || p_ >= n_ || d_[p_] == 0) return true;
+        if (!multipart || p_ >= n_ || d_[p_] == 0) return small();
         continue;
       }
-      std::string type;
+      std::string name, type;
       int32_t size = 0;
-      if (!string() || !string(&type) || !int32(&size)) return false;
+      if (!string(&name) || !string(&type) || !int32(&size)) return false;
       if (size < 0 || !left(static_cast<size_t>(size))) return false;
       const size_t end = p_ + static_cast<size_t>(size);
       if (type == "chlist") {  // read up to its empty name, whatever the size says
         while (p_ < n_ && d_[p_] != 0) {
           if (!string() || !left(16)) return false;
           p_ += 16;  // pixel type, linear, reserved, x and y sampling
+          ++channels_;
         }
         ++p_;
         continue;
@@ -51,6 +57,12 @@ class HeaderWalk {
         const uint64_t bytes = 4ull * static_cast<uint32_t>(w) * static_cast<uint32_t>(h);
         if (bytes > n_ - p_) return false;
       }
+      if (name == "dataWindow" && type == "box2i") {
+        int32_t box[4];
+        for (int32_t& v : box)
+          if (!int32(&v)) return false;
+        pixels_ = (int64_t(box[2]) - box[0] + 1) * (int64_t(box[3]) - box[1] + 1);
+      }
       if (type == "stringvector") {
         for (int32_t len = 0; p_ < end && int32(&len);) {
           if (len < 0 || !left(static_cast<size_t>(len))) return false;
@@ -59,10 +71,13 @@ class HeaderWalk {
       }
       p_ = end;
     }
-    return true;
+    return small();
   }
 
  private:
+  bool small() const {
+    return pixels_ * std::max<int64_t>(channels_, 1) * 4 <= (int64_t(512) << 20);
+  }
   bool left(size_t k) const { return k <= n_ - p_; }
   bool string(std::string* out = nullptr) {
     const size_t start = p_;
@@ -81,6 +96,7 @@ class HeaderWalk {
 
   const uint8_t* d_;
   size_t n_, p_ = 0;
+  int64_t pixels_ = 0, channels_ = 0;  // the data window's pixels, the channel list's length
 };
 
 }  // namespace
