@@ -61,7 +61,7 @@ class HeaderWalk {
         int32_t box[4];
         for (int32_t& v : box)
           if (!int32(&v)) return false;
-        pixels_ = (int64_t(box[2]) - box[0] + 1) * (int64_t(box[3]) - box[1] + 1);
+        pixels_ = (double(box[2]) - box[0] + 1) * (double(box[3]) - box[1] + 1);
       }
       if (type == "stringvector") {
         for (int32_t len = 0; p_ < end && int32(&len);) {
@@ -76,7 +76,7 @@ class HeaderWalk {
 
  private:
   bool small() const {
-    return pixels_ * std::max<int64_t>(channels_, 1) * 4 <= (int64_t(512) << 20);
+    return pixels_ * double(std::max<int64_t>(channels_, 1)) * 4 <= 512.0 * (1 << 20);
   }
   bool left(size_t k) const { return k <= n_ - p_; }
   bool string(std::string* out = nullptr) {
@@ -96,7 +96,8 @@ class HeaderWalk {
 
   const uint8_t* d_;
   size_t n_, p_ = 0;
-  int64_t pixels_ = 0, channels_ = 0;  // the data window's pixels, the channel list's length
+  double pixels_ = 0;     // the data window's pixels (double: two 32-bit extents)
+  int64_t channels_ = 0;  // the channel list's length
 };
 
 }  // namespace
