@@ -211,18 +211,17 @@ struct SceneOnGpu {
   std::vector<Buffer> buffers;
 };
 
-// One dispatch of `shader` over n cases with `bindings` and push constants `push`;
-// adds the dispatch time to `ms`.
-template <class Push>
-void dispatchCases(Context& ctx, const char* shader, std::vector<Buffer*> bindings,
-                   const Push& push, std::size_t n, double& ms) {
-  ComputePipeline pipe(ctx, shader, static_cast<uint32_t>(bindings.size()), sizeof(Push));
+// Binds `bindings` to `pipe`, records `dispatches(cmd)` between two timestamps in one
+// submit (results visible to the host after it), and adds the time between them to `ms`.
+template <class Record>
+void timedDispatches(Context& ctx, ComputePipeline& pipe, std::vector<Buffer*>& bindings,
+                     double& ms, const Record& dispatches) {
   pipe.bind(std::span<Buffer* const>(bindings.data(), bindings.size()));
   TimestampQueries times(ctx, 2);
   ctx.submitAndWait([&](VkCommandBuffer cmd) {
     times.reset(cmd);
     times.write(cmd, 0);
-    pipe.dispatchWith(cmd, push, groupsFor(n, 64));
+    dispatches(cmd);
     times.write(cmd, 1);
     computeToHostBarrier(cmd);
   });
@@ -235,16 +234,17 @@ void dispatchCases(Context& ctx, const char* shader, std::vector<Buffer*> bindin
 template <class Push>
 void dispatchCasesOn(Context& ctx, ComputePipeline& pipe, std::vector<Buffer*> bindings,
                      const Push& push, std::size_t n, double& ms) {
-  pipe.bind(std::span<Buffer* const>(bindings.data(), bindings.size()));
-  TimestampQueries times(ctx, 2);
-  ctx.submitAndWait([&](VkCommandBuffer cmd) {
-    times.reset(cmd);
-    times.write(cmd, 0);
-    pipe.dispatchWith(cmd, push, groupsFor(n, 64));
-    times.write(cmd, 1);
-    computeToHostBarrier(cmd);
-  });
-  ms += times.millis(times.ticks(), 0, 1);
+  timedDispatches(ctx, pipe, bindings, ms,
+                  [&](VkCommandBuffer cmd) { pipe.dispatchWith(cmd, push, groupsFor(n, 64)); });
+}
+
+// One dispatch of `shader` over n cases with `bindings` and push constants `push`;
+// adds the dispatch time to `ms`.
+template <class Push>
+void dispatchCases(Context& ctx, const char* shader, std::vector<Buffer*> bindings,
+                   const Push& push, std::size_t n, double& ms) {
+  ComputePipeline pipe(ctx, shader, static_cast<uint32_t>(bindings.size()), sizeof(Push));
+  dispatchCasesOn(ctx, pipe, std::move(bindings), push, n, ms);
 }
 
 // lavapipe's loop limiter (src/gpu/shaders/loop_limit.glsl): runs each of `cases`
@@ -254,16 +254,9 @@ template <class Push>
 void dispatchAlone(Context& ctx, ComputePipeline& pipe, std::vector<Buffer*> bindings,
                    const std::vector<uint32_t>& cases, double& ms) {
   if (cases.empty()) return;
-  pipe.bind(std::span<Buffer* const>(bindings.data(), bindings.size()));
-  TimestampQueries times(ctx, 2);
-  ctx.submitAndWait([&](VkCommandBuffer cmd) {
-    times.reset(cmd);
-    times.write(cmd, 0);
+  timedDispatches(ctx, pipe, bindings, ms, [&](VkCommandBuffer cmd) {
     for (uint32_t i : cases) pipe.dispatchWith(cmd, Push{1, i}, 1);
-    times.write(cmd, 1);
-    computeToHostBarrier(cmd);
   });
-  ms += times.millis(times.ticks(), 0, 1);
 }
 
 struct CliResult {
