@@ -220,20 +220,18 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   report.castMs = times.millis(times.ticks(), 0, 1);
   const std::span<const uint32_t> count = intervalCount->as<uint32_t>();
   const std::span<const uint32_t> limited = outLimited.as<uint32_t>();
-  const auto limitedPixels = [&] {
-    std::vector<std::pair<int, int>> v;
-    for (int r = w.row0; r < w.row1; ++r)
-      for (int c = w.col0; c < w.col1; ++c) {
-        const std::size_t p = static_cast<std::size_t>(r) * camera.width + c;
-        if (count[p] != 0 && limited[p] != 0) v.emplace_back(r, c);
-      }
-    return v;
+  const auto isLimited = [&](int r, int c) {
+    const std::size_t p = static_cast<std::size_t>(r) * camera.width + c;
+    return count[p] != 0 && limited[p] != 0;
   };
   // lavapipe's loop limiter (loop_limit.glsl): the pixels of the bundles that ran into
   // it are cast again, each alone in its workgroup (and so in its SIMD bundle); those
   // that hit it even alone are counted (the CLI warns), their values not the kernel's.
   // (A traced frame casts its one pixel alone already.)
-  const std::vector<std::pair<int, int>> again = limitedPixels();
+  std::vector<std::pair<int, int>> again;
+  for (int r = w.row0; r < w.row1; ++r)
+    for (int c = w.col0; c < w.col1; ++c)
+      if (isLimited(r, c)) again.emplace_back(r, c);
   if (!again.empty() && sink != nullptr) {
     report.counters["loop_limited_pixels"] = double(again.size());
   } else if (!again.empty()) {
@@ -246,7 +244,9 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
       computeToHostBarrier(cmd);
     });
     report.counters["loop_limit_recasts"] = double(again.size());
-    report.counters["loop_limited_pixels"] = double(limitedPixels().size());
+    std::size_t stillLimited = 0;  // only the pixels cast again can be
+    for (const auto& [r, c] : again) stillLimited += isLimited(r, c);
+    report.counters["loop_limited_pixels"] = double(stillLimited);
   }
   const double castWallMs = msSince(c0);
 
