@@ -5,7 +5,10 @@
 // the counters and memory. Then the job is rendered once more at its error size and
 // compared with the brute-force truth (igacast truth), which is cached on disk by
 // scene file content, view, size, attribute, isovalues and boundary mode, so a
-// second run does not redo it. Writes DIR/results.json and DIR/results.csv.
+// second run does not redo it. Writes DIR/results.json and DIR/results.csv. With
+// --group, only the named groups run, and their results take the place of the same
+// groups' in DIR/results.json (the rest is kept; `reruns` records when and at which
+// commit), so that one group can be measured again without the whole matrix.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +23,8 @@
 
 #include "matrix.h"
 #include "model/error.h"
+#include "model/io/json_field.h"
+#include "model/io/model_io.h"
 #include "render/camera.h"
 #include "render/compare.h"
 #include "render/image_io.h"
@@ -252,6 +257,22 @@ void writeCsv(const fs::path& path, const json& results) {
   if (!f) throw ModelError(path.string(), -1, "", "cannot be written");
 }
 
+// The document a --group run merges into: DIR/results.json as it is (a fresh one if
+// there is none). Results measured on another machine are not mixed with this one's.
+json mergeBase(const fs::path& path, const json& fresh) {
+  json base = fresh;
+  base["results"] = json::array();
+  if (!fs::exists(path)) return base;
+  const json old = parseJsonFile<json>(readTextFile(path.string()), path.string());
+  if (!old.is_object() || !old.contains("results") || !old["results"].is_array())
+    throw ModelError(path.string(), -1, "results", "is not a list of results");
+  if (old.value("machine", json()) != fresh["machine"])
+    throw ModelError(path.string(), -1, "machine",
+                     fmt::format("is {}, this machine is {}: run the whole matrix here",
+                                 old.value("machine", json()).dump(), fresh["machine"].dump()));
+  return old;
+}
+
 }  // namespace
 
 int runBench(const BenchOptions& o) {
@@ -263,23 +284,47 @@ int runBench(const BenchOptions& o) {
   if (!fs::is_directory(out)) throw ModelError(o.out, -1, "--out", "is not a directory");
   const fs::path images = out / "images";
 
+  const std::string commit = o.commit.empty() ? "unknown" : o.commit;
   json doc;
   doc["matrix"] = matrix.name;
   doc["matrix_file"] = o.matrix;
   doc["machine"] = {{"cpu", cpuModel()}, {"cores", cores}};
   doc["date"] = utcNow();
-  doc["commit"] = o.commit.empty() ? "unknown" : o.commit;
+  doc["commit"] = commit;
   json results = json::array();
+  std::vector<size_t> selected;  // indices into matrix.jobs (ids keep the full index)
+  if (o.groups.empty()) {
+    for (size_t k = 0; k < matrix.jobs.size(); ++k) selected.push_back(k);
+  } else {
+    for (const std::string& g : o.groups) {
+      const bool known = std::any_of(matrix.jobs.begin(), matrix.jobs.end(),
+                                     [&](const Job& j) { return j.group == g; });
+      if (!known)
+        throw ModelError("command line", -1, "--group",
+                         fmt::format("'{}': the matrix {} has no such group", g, o.matrix));
+    }
+    for (size_t k = 0; k < matrix.jobs.size(); ++k)
+      if (std::count(o.groups.begin(), o.groups.end(), matrix.jobs[k].group))
+        selected.push_back(k);
+    doc = mergeBase(out / "results.json", doc);
+    json kept = json::array();
+    for (json& r : doc["results"])
+      if (!std::count(o.groups.begin(), o.groups.end(), r["group"].get<std::string>()))
+        kept.push_back(std::move(r));
+    results = std::move(kept);
+    doc["reruns"].push_back({{"groups", o.groups}, {"date", utcNow()}, {"commit", commit}});
+  }
 
   ProgressBar bar("bench", !o.quiet);
   std::string loaded;
   std::optional<Input> in;
   std::optional<Model> model;
   std::string sceneText, sceneName;
-  const size_t n = matrix.jobs.size();
-  for (size_t k = 0; k < n; ++k) {
+  const size_t n = selected.size();
+  for (size_t q = 0; q < n; ++q) {
+    const size_t k = selected[q];
     const Job& j = matrix.jobs[k];
-    bar.update(double(k) / double(n), fmt::format("bench {} {} {}", j.group, j.view, j.label));
+    bar.update(double(q) / double(n), fmt::format("bench {} {} {}", j.group, j.view, j.label));
     if (j.scene != loaded) {
       model.reset();
       in.reset();
@@ -348,7 +393,7 @@ int runBench(const BenchOptions& o) {
     last.reset();
 
     if (!j.errorSize.empty()) {
-      bar.update(double(k) / double(n),
+      bar.update(double(q) / double(n),
                  fmt::format("bench {} {} {} (error)", j.group, j.view, j.label));
       const JobSettings es = parseJob(j, j.errorSize, o.matrix);
       const ResolvedRender ev =

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace igacast::bench {
 
@@ -11,6 +12,9 @@ struct BenchOptions {
   std::string cache;       // truth renders (default OUT/truth-cache)
   std::string root = ".";  // scene paths in the matrix are relative to it
   std::string commit;      // recorded in results.json
+  // Only these groups of the matrix (all if empty); their results replace those of
+  // the same groups in an existing DIR/results.json, whose other results are kept.
+  std::vector<std::string> groups;
   bool quiet = false;
 };
 

@@ -105,6 +105,9 @@ int main(int argc, char** argv) {
   cBench->add_option("--cache", bench.cache, "truth render cache (default OUT/truth-cache)");
   cBench->add_option("--root", bench.root, "folder the matrix's scene paths are relative to");
   cBench->add_option("--commit", bench.commit, "commit recorded in results.json");
+  cBench->add_option("--group", bench.groups,
+                     "only this group of the matrix (repeatable); its results replace the "
+                     "group's in OUT/results.json, the others are kept");
   cBench->add_flag("--quiet,-q", bench.quiet, "no progress output on stderr");
 
   igacast::cli::DevicesOptions devices;

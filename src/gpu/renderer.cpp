@@ -204,20 +204,18 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   const CastPush push{ctrl.address(), attr.address(), camera.width, camera.height,     w.row0,
                       w.row1,         w.col0,         w.col1,       hasAttr ? 1u : 0u, traceRow,
                       traceCol};
-  TimestampQueries times(ctx, 2);
+  // The cast's time is the host's around its submit, not Vulkan timestamps: lavapipe
+  // (Mesa 22.3) writes both timestamps around this dispatch before it runs, barriers
+  // or not (measured: 0.08 ms for a dispatch the submit waits seconds for). The
+  // generate and sort timestamps do add up: with the upload they make the passes'
+  // host time (passes_wall) to within 3% (bridge closeup, 128x128).
   const auto c0 = Clock::now();
   ctx.submitAndWait([&](VkCommandBuffer cmd) {
-    times.reset(cmd);
-    times.write(cmd, 0);
     cast.dispatchWith(cmd, push, groupsFor(uint64_t(w.col1 - w.col0), 8),
                       groupsFor(uint64_t(w.row1 - w.row0), 8));
-    // lavapipe writes a timestamp when the command is reached, not when the dispatch
-    // before it has finished, unless a barrier makes it wait (seen: 0.0 ms casts).
-    computeToComputeBarrier(cmd);
-    times.write(cmd, 1);
     computeToHostBarrier(cmd);
   });
-  report.castMs = times.millis(times.ticks(), 0, 1);
+  report.castMs = msSince(c0);
   const std::span<const uint32_t> count = intervalCount->as<uint32_t>();
   const std::span<const uint32_t> limited = outLimited.as<uint32_t>();
   const auto isLimited = [&](int r, int c) {
