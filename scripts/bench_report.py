@@ -8,7 +8,8 @@ Figures (the paper's numbering): Fig. 15 frame time per view and front end, Tabl
 passes per view, Fig. 16 point evaluations adaptive vs equidistant (totals and heat
 maps), Fig. 12 tmax_scale against error and time, Fig. 13 rootiso vs heuristic
 (mismatch images), Fig. 8 list memory overhead, speed against error with the Pareto
-front, thread scaling, point evaluation against the FMA peak. Every figure carries
+front, thread scaling, the GPU twin's passes against the CPU's and its allocation grid
+(Fig. 8/9 on Vulkan), point evaluation against the FMA peak. Every figure carries
 the machine, the date and the commit. Groups missing from the results are skipped.
 """
 import json
@@ -117,6 +118,19 @@ class Report:
                 return f
         return labels[0] if labels else None
 
+    def have_images(self, r, keys):
+        """Whether the per-pixel images of a job are in DIR (they are not committed: a
+        `--group` rerun or a fresh clone reports from results.json alone)."""
+        im = r.get("images", {})
+        return all(k in im and os.path.exists(os.path.join(self.out, im[k])) for k in keys)
+
+    def kept_plot(self, name, title):
+        """A plot drawn from per-pixel images DIR no longer has: the PNG of the run that
+        had them, if there is one."""
+        if os.path.exists(os.path.join(self.plots, name)):
+            self.md.append("![{}](plots/{})\n".format(title, name))
+            self.p("(Drawn by the run that had the per-pixel images, which are not committed.)")
+
     # ---- sections ---------------------------------------------------------------
     def header(self):
         d = self.doc
@@ -135,6 +149,10 @@ class Report:
                "double-precision depths of render and truth (the EXR's float32 depths "
                "resolve only about 1e-5 footprints at 128x128). "
                "Regenerate with `scripts/bench.sh` (full) or `scripts/bench.sh --quick`.")
+        for rr in d.get("reruns", []):
+            self.p("Measured again later (`scripts/bench.sh --group`): group {} on {}, commit `{}`."
+                   .format(", ".join("`{}`".format(g) for g in rr["groups"]), rr["date"],
+                           rr["commit"]))
 
     def frontends(self, group="frontends", title="Front ends: frame time per view (Fig. 15 analogue)",
                   figure="fig15_frontends.png"):
@@ -252,7 +270,9 @@ class Report:
         self.table(["sampling", "evaluations (M)", "total ms", "wrong-kind px",
                     "p99 depth err (px)"], rows)
         imgs = [r for r in rs if "images" in r]
-        if imgs:
+        if imgs and not all(self.have_images(r, ["evals"]) for r in imgs):
+            self.kept_plot("fig16_heatmaps.png", "per-pixel point evaluations")
+        elif imgs:
             maps = []
             for r in imgs:
                 im = r["images"]
@@ -322,6 +342,17 @@ class Report:
         if not rs:
             return
         self.h("Face intersection: rootiso vs heuristic (Fig. 13 analogue)")
+        if not all(self.have_images(r, ["kind", "truth_kind"]) for r in rs):
+            self.kept_plot("fig13_faces.png", "rootiso vs heuristic: wrong-kind pixels in red")
+            self.p("Red: wrong kind; orange: same kind, depth more than one footprint off. "
+                   "The count of the orange pixels needs the images, so it is left out here.")
+            self.table(["view", "faces", "wrong-kind px", "wrong kind interior",
+                        "p99 depth err (px)", "evaluations (M)", "total ms"],
+                       [[self.view_key(r), r["label"], r["error"]["kind_mismatch"],
+                         r["error"]["kind_mismatch_interior"], "{:.3g}".format(self.err(r)),
+                         "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
+                         "{:.0f}".format(r["timings_ms"]["total"])] for r in rs])
+            return
         fig, axes = plt.subplots(1, len(rs), figsize=(3.0 * len(rs), 3.3))
         axes = np.atleast_1d(axes)
         rows = []
@@ -476,6 +507,77 @@ class Report:
                      r.get("error", {}).get("kind_mismatch", ""),
                      "{:.3g}".format(self.err(r)) if r.get("error") else ""] for r in rs])
 
+    def gpu(self):
+        # Two parts of one group: the passes of lists on the CPU and on Vulkan (labels
+        # cpu-* and vulkan-*, the same views, sizes and precisions), and the allocation
+        # grid against the page size on Vulkan (labels vulkan-gridN-pageM).
+        rs = self.group("gpu")
+        if not rs:
+            return
+        alloc = [r for r in rs if r["label"].startswith("vulkan-grid")]
+        passes = [r for r in rs if r not in alloc]
+        device = next((r["stats"].get("device_name") for r in rs if r["stats"].get("device_name")), "?")
+        self.h("The GPU twin: lists on the CPU and on Vulkan ({})".format(device))
+        if passes:
+            self.p("Per pass, medians in ms at each job's size; generate and sort from Vulkan "
+                   "timestamps, cast from the host's clock around its submit (lavapipe's "
+                   "timestamps do not bracket a compute dispatch: docs/gpu.md), upload (scene "
+                   "and lists) and readback from the host's clock; `total` is the host's clock "
+                   "around generate, sort and cast (the lists' upload inside). `x cpu`: the Vulkan "
+                   "frame's total over the CPU's of the same view and precision. Errors "
+                   "against the truth at the error size, as elsewhere.")
+            cpu = {(self.view_key(r), r["stats"]["precision"]): r for r in passes
+                   if r["stats"].get("device", "cpu") != "vulkan"}
+            rows = []
+            for r in passes:
+                t = r["timings_ms"]
+                key = (self.view_key(r), r["stats"]["precision"])
+                base = cpu.get(key)
+                ratio = ("{:.1f}".format(t["total"] / base["timings_ms"]["total"])
+                         if base is not None and r is not base else "")
+                e = r.get("error") or {}
+                rows.append([key[0], r["label"], r["size"],
+                             "{:.0f}".format(t.get("generate", 0)), "{:.0f}".format(t.get("sort", 0)),
+                             "{:.0f}".format(t.get("cast", 0)),
+                             "{:.0f}".format(t.get("upload", 0) + t.get("readback", 0)),
+                             "{:.0f}".format(t["total"]), ratio, e.get("kind_mismatch", ""),
+                             "{:.3g}".format(self.err(r)) if e else ""])
+            self.table(["view", "config", "size", "generate ms", "sort ms", "cast ms",
+                        "upload + readback ms", "total ms", "x cpu", "wrong-kind px",
+                        "p99 depth err (px)"], rows)
+        if alloc:
+            self.h("Allocation grid against page size on Vulkan (Fig. 8/9 analogue)")
+            self.p("The generate pass of {} at {} (medians in ms) and the list memory's "
+                   "overhead (unused entries of handed-out pages over the fragments). "
+                   "`x one counter`: the generate time of one counter over this one's, at "
+                   "the same page size (the paper reports up to 100x on its GPU).".format(
+                       self.view_key(alloc[0]), alloc[0]["size"]))
+            pts = {}
+            for r in alloc:
+                o = r["stats"]["options"]
+                pts.setdefault(o["page_size"], []).append(
+                    (o["alloc_grid"], r["timings_ms"]["generate"],
+                     self.counter(r, "list_memory_overhead")))
+            fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 3.6))
+            rows = []
+            for page, v in sorted(pts.items()):
+                v.sort()
+                one = v[0][1] if v[0][0] == 1 else None
+                ax.plot([a for a, _, _ in v], [g for _, g, _ in v], "o-", label="page {}".format(page))
+                bx.plot([a for a, _, _ in v], [100 * o for _, _, o in v], "o-",
+                        label="page {}".format(page))
+                rows += [[page, a, "{:.1f}".format(g), "{:.2f}".format(one / g) if one else "",
+                          "{:.1f}".format(100 * o)] for a, g, o in v]
+            for a in (ax, bx):
+                a.set_xscale("log", base=2)
+                a.set_xlabel("allocation grid (counters per side)")
+                a.legend(fontsize=7)
+            ax.set_ylabel("generate [ms]")
+            bx.set_ylabel("memory overhead [%]")
+            ax.set_title("{} on {}".format(self.view_key(alloc[0]), device), fontsize=9)
+            self.save(fig, "fig8_gpu_alloc.png", "allocation grid and page size on Vulkan")
+            self.table(["page size", "alloc grid", "generate ms", "x one counter", "overhead %"], rows)
+
     def micro_section(self):
         if not self.micro:
             return
@@ -547,7 +649,7 @@ class Report:
     def write(self):
         self.header()
         for s in (self.frontends, self.reference, self.passes, self.sampling, self.tmax, self.faces,
-                  self.memory, self.speed_vs_error, self.threads, self.precision,
+                  self.memory, self.speed_vs_error, self.threads, self.precision, self.gpu,
                   self.micro_section):
             s()
         with open(os.path.join(self.out, "report.md"), "w") as f:
