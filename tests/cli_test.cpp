@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -448,6 +449,62 @@ TEST(Bench, ResultsAgreeWithSingleRendersAndTheTruthIsCached) {
   size_t lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, 1 + ra["results"].size());
+}
+
+// igacast bench --group: only that group runs again; its results take the place of the
+// group's in results.json (same ids: the index in the whole matrix), the other group's
+// are kept as they were, and the rerun is recorded. An unknown group, or a results.json
+// from another machine, is refused (exit 2).
+TEST(Bench, GroupRerunReplacesOnlyThatGroup) {
+  const std::string dir = test::tempPath("bench_group");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string matrix = dir + "/m.json";
+  {
+    std::ofstream f(matrix);
+    f << R"({"size": "16x16", "warmup": 0, "repeat": 1, "groups": [
+          {"name": "g", "views": {"scenes/ring.json": ["default"]}, "configs": {"lists": ""}},
+          {"name": "h", "views": {"scenes/ring.json": ["side"]},
+           "configs": {"lists": "", "grid": "--accel grid"}}]})";
+  }
+  const std::string args = "bench -q " + matrix + " --root " + test::sourcePath("") + " --out " +
+                           dir + "/o";
+  ASSERT_EQ(run(args).code, 0);
+  const auto before = nlohmann::json::parse(readTextFile(dir + "/o/results.json"));
+  const CliResult r = run(args + " --group g --commit abc");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto after = nlohmann::json::parse(readTextFile(dir + "/o/results.json"));
+  ASSERT_EQ(after["results"].size(), before["results"].size());
+  std::map<std::string, nlohmann::json> old;
+  for (const auto& x : before["results"]) old[x["id"]] = x;
+  size_t rerun = 0;
+  for (const auto& x : after["results"]) {
+    ASSERT_TRUE(old.count(x["id"])) << x["id"];
+    if (x["group"] == "h") {
+      EXPECT_EQ(x, old[x["id"]]);  // kept, timings and all
+    } else {
+      ++rerun;  // measured again: its own repetition times
+      EXPECT_NE(x["timings_ms_reps"], old[x["id"]]["timings_ms_reps"]);
+    }
+  }
+  EXPECT_EQ(rerun, 1u);
+  ASSERT_EQ(after["reruns"].size(), 1u);
+  EXPECT_EQ(after["reruns"][0]["groups"], nlohmann::json::array({"g"}));
+  EXPECT_EQ(after["reruns"][0]["commit"], "abc");
+  EXPECT_EQ(after["date"], before["date"]);
+
+  const CliResult u = run(args + " --group nope");
+  EXPECT_EQ(u.code, 2);
+  EXPECT_NE(u.out.find("--group: 'nope': the matrix"), std::string::npos) << u.out;
+  auto other = after;
+  other["machine"]["cpu"] = "another CPU";
+  {
+    std::ofstream f(dir + "/o/results.json");
+    f << other.dump();
+  }
+  const CliResult m = run(args + " --group g");
+  EXPECT_EQ(m.code, 2);
+  EXPECT_NE(m.out.find("results.json: machine"), std::string::npos) << m.out;
 }
 
 TEST(Bench, BadMatrixNamesTheFileAndTheField) {
