@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -50,24 +51,50 @@ TEST(MfemMesh, MatchesPyMfemReferencePoints) {
 
 // These random meshes share dofs but list a knot vector on parallel edges whose vertex
 // ids ascend in opposite directions, so MFEM 4.10 (and we, matching it above) place
-// the knot breaks of two neighbouring patches at mirrored positions: the patch
-// surfaces coincide, the cell faces do not. That is a non-conforming interface, which
-// must be found and reported (faces wholly on the other side become inner transitions,
-// faces only partly covered stay outer), never silently joined.
-TEST(MfemMesh, MirroredKnotInterfacesAreReportedAsNonConforming) {
+// the knot breaks of two neighbouring patches at mirrored positions: with the control
+// points shared, the two sides' surfaces are slightly different (up to 8e-6 of the
+// model size apart in c200, 6e-4 in c204) and their cell faces do not match. The file declares these
+// interfaces (the elements share the face), so every face on them is joined as an
+// inner transition without a twin (none stays outer, none is left partly in contact),
+// and a warning names the patches and the gap.
+TEST(MfemMesh, MirroredKnotInterfacesAreJoinedAsTheFileDeclares) {
   for (const char* name : {"c200.mesh", "c204.mesh", "s01.mesh"}) {
     SCOPED_TRACE(name);
     const Model m = preprocess(loadModel(meshPath(name)));
-    size_t flagged = 0;
-    for (uint8_t f : m.faces.flags)
-      flagged += (f & (kFaceNonConforming | kFacePartialContact)) != 0;
-    EXPECT_GT(flagged, 0u);
-    ASSERT_GE(m.warnings.size(), 1u);
+    ASSERT_FALSE(m.nurbs.interfaces.empty());
+    std::set<std::pair<int, int>> declared;  // (patch, cell face)
+    for (const PatchInterface& pi : m.nurbs.interfaces)
+      for (int s = 0; s < 2; ++s) declared.insert({pi.patch[s], pi.face[s]});
+    size_t onDeclared = 0, joined = 0;
+    for (size_t c = 0; c < m.cells.count(); ++c) {
+      const int p = static_cast<int>(m.cells.patch[c]);
+      for (int f = 0; f < kFacesPerCell; ++f) {
+        const int d = faceDirection(f), s = m.cells.span[c][d];
+        const bool onPatchFace = faceSide(f) ? s == m.patches[p].spans[d] - 1 : s == 0;
+        if (!onPatchFace || !declared.count({p, f})) continue;
+        const size_t id = c * kFacesPerCell + f;
+        ++onDeclared;
+        EXPECT_EQ(m.faces.kind[id], FaceKind::Inner) << "cell " << c << " face " << f;
+        EXPECT_EQ(m.faces.flags[id] & kFacePartialContact, 0) << "cell " << c << " face " << f;
+        joined += (m.faces.flags[id] & kFaceNonConforming) != 0;
+      }
+    }
+    EXPECT_GT(onDeclared, 0u);
+    EXPECT_GT(joined, 0u);  // some do not match (else this mesh tests nothing here)
     bool reported = false;
     for (const std::string& w : m.warnings) {
+      EXPECT_EQ(w.find("partly in contact"), std::string::npos) << w;
+      const size_t at = w.find("faces on interfaces the file declares");
+      if (at == std::string::npos) continue;
+      reported = true;
       EXPECT_NE(w.find(name), std::string::npos) << w;
-      reported = reported || w.find("non-conforming interface") != std::string::npos ||
-                 w.find("partly in contact") != std::string::npos;
+      // "... ({:.2g} of the model size)": c200 7.8e-6, s01 3.2e-5, c204 6.4e-4 (MFEM's
+      // own surfaces, measured by projection), below the 1e-2 that joins, above rounding.
+      const size_t of = w.rfind(" of the model size");
+      ASSERT_NE(of, std::string::npos) << w;
+      const double rel = std::stod(w.substr(w.rfind('(', of) + 1));
+      EXPECT_LT(rel, 1e-3) << w;
+      EXPECT_GT(rel, 1e-12) << w;
     }
     EXPECT_TRUE(reported);
   }

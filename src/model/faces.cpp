@@ -316,20 +316,61 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
           for (int64_t x = a.x; x <= b.x; ++x)
             parallelepipeds[{x, y, z}].push_back(static_cast<uint32_t>(r));
     }
+    // Faces on an interface the file declares (NurbsModel::interfaces): the patch
+    // across, whose faces alone they are probed against, within declaredTolerance.
+    std::map<std::pair<int, int>, int> across;  // (patch, cell face) -> patch
+    for (const PatchInterface& pi : model.interfaces) {
+      across[{pi.patch[0], pi.face[0]}] = pi.patch[1];
+      across[{pi.patch[1], pi.face[1]}] = pi.patch[0];
+    }
+    const double looseTol = opt.declaredTolerance * modelSize;
+    std::vector<int> declared(rest.size(), -1);  // the patch across, or -1
+    std::map<int, std::vector<uint32_t>> restOfPatch;
+    for (size_t r = 0; r < rest.size(); ++r) {
+      const uint32_t id = cand[rest[r]], c = id / kFacesPerCell;
+      const int f = id % kFacesPerCell, p = static_cast<int>(cells.patch[c]);
+      restOfPatch[p].push_back(static_cast<uint32_t>(r));
+      const int d = faceDirection(f), s = cells.span[c][d];
+      const bool onPatchFace = faceSide(f) ? s == patches[p].spans[d] - 1 : s == 0;
+      const auto it = across.find({p, f});
+      if (onPatchFace && it != across.end()) declared[r] = it->second;
+    }
     // Probe 5x5 points of each face (the outer ones close to its edges) against the
     // faces of other cells. On a non-conforming interface every probe lies on some face
     // of the other side (points on edges count): the face is an inner transition. A face
     // only partly covered (a column standing on a beam) stays outer: its uncovered part
-    // is boundary.
+    // is boundary. A face on a declared interface is probed against the faces of the
+    // patch across within looseTol (their surfaces need not coincide: mirrored knot
+    // breaks with shared control points make two slightly different surfaces).
     std::vector<uint8_t> covered(rest.size(), 0);
+    std::vector<double> gap(rest.size(), 0.0);  // largest probe distance, declared faces
     tbb::parallel_for(size_t(0), rest.size(), [&](size_t r) {
       const uint32_t id = cand[rest[r]];
       const uint32_t cell = id / kFacesPerCell;
       const int f = id % kFacesPerCell;
       const double at[5] = {0.02, 0.25, 0.5, 0.75, 0.98};
+      const double e = 1e-6;
+      std::vector<uint32_t> near;  // declared: the faces across whose boxes meet this one's
+      const auto acrossFaces = restOfPatch.find(declared[r]);  // find: threads read it
+      if (acrossFaces != restOfPatch.end())
+        for (uint32_t o : acrossFaces->second)
+          if (!glm::any(glm::lessThan(hi[r] + looseTol, lo[o])) &&
+              !glm::any(glm::greaterThan(lo[r] - looseTol, hi[o])))
+            near.push_back(o);
       for (int q = 0; q < 25; ++q) {
         const glm::dvec2 s(at[q % 5], at[q / 5]);
         const glm::dvec3 x = evaluateCell(cells.view(cell), faceToCell(f, s)).x;
+        if (declared[r] >= 0) {
+          double best = 1e300;
+          for (uint32_t o : near) {
+            const uint32_t oid = cand[rest[o]];
+            glm::dvec2 st(0.5);
+            const double d = projectOnFace(cells, oid / kFacesPerCell, oid % kFacesPerCell, x, st);
+            if (st.x >= -e && st.x <= 1 + e && st.y >= -e && st.y <= 1 + e) best = std::min(best, d);
+          }
+          if (best <= looseTol) ++covered[r], gap[r] = std::max(gap[r], best);
+          continue;
+        }
         const auto it = parallelepipeds.find(keyOf(x, cellSize));
         if (it == parallelepipeds.end()) continue;
         for (uint32_t o : it->second) {
@@ -338,7 +379,6 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
           if (glm::any(glm::lessThan(x, lo[o])) || glm::any(glm::greaterThan(x, hi[o]))) continue;
           glm::dvec2 st(0.5);
           const double d = projectOnFace(cells, oid / kFacesPerCell, oid % kFacesPerCell, x, st);
-          const double e = 1e-6;
           if (d <= 10.0 * tol && st.x >= -e && st.x <= 1 + e && st.y >= -e && st.y <= 1 + e) {
             ++covered[r];
             break;
@@ -348,6 +388,8 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
     });
     std::map<int, int> pairs;    // patch -> faces on a non-conforming interface
     std::map<int, int> partial;  // patch -> faces partly in contact with another patch
+    std::map<int, int> joined;   // patch -> faces joined on a declared interface
+    double joinedGap = 0.0;
     for (size_t r = 0; r < rest.size(); ++r) {
       if (!covered[r]) continue;
       const uint32_t id = cand[rest[r]];
@@ -355,7 +397,10 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
       if (covered[r] == 25) {
         faces.kind[id] = FaceKind::Inner;
         faces.flags[id] |= kFaceNonConforming;
-        ++pairs[patch];
+        if (declared[r] >= 0)
+          ++joined[patch], joinedGap = std::max(joinedGap, gap[r]);
+        else
+          ++pairs[patch];
       } else {
         faces.flags[id] |= kFacePartialContact;
         ++partial[patch];
@@ -377,6 +422,15 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
           .push_back(fmt::format("{}: {} patch-boundary faces are partly in contact with faces of "
                                  "another patch (patches {}); they stay outer boundary",
                                  model.source, total, list));
+    }
+    if (!joined.empty()) {
+      size_t total = 0;
+      const std::string list = listOf(joined, total);
+      warnings.push_back(fmt::format(
+          "{}: {} faces on interfaces the file declares do not match the faces across them "
+          "(their knot breaks differ; patches {}); they are joined as inner transitions "
+          "without a twin; the two sides are up to {:.3g} apart ({:.2g} of the model size)",
+          model.source, total, list, joinedGap, joinedGap / modelSize));
     }
     if (!pairs.empty()) {
       size_t total = 0;

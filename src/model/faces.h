@@ -58,6 +58,11 @@ FaceNet faceNet(const CellSet& cells, uint32_t cell, int local);
 
 struct FaceOptions {
   double matchTolerance = 1e-7;       // relative to the model size
+  // How far apart (relative to the model size) the two sides of an interface that the
+  // file declares (NurbsModel::interfaces) may be and still be joined where their faces
+  // do not match (MFEM's test meshes with mirrored knot breaks: c200 7.8e-6, s01
+  // 3.2e-5, c204 6.4e-4 apart); a guard against a misread file, not a measure of fit.
+  double declaredTolerance = 1e-2;
   double degenerateTolerance = 1e-9;  // relative to the model size
 };
 

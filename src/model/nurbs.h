@@ -23,6 +23,14 @@ struct NurbsPatch {
   int index(int i, int j, int k) const { return i + size[0] * (j + size[1] * k); }
 };
 
+// Two patch faces that the file declares joined (MFEM: two elements share a face),
+// face = 2 d + side as a cell's (kernel/face.h). The matcher joins the cells on them even
+// where their Bezier faces do not match (knot breaks at mirrored positions).
+struct PatchInterface {
+  std::array<int, 2> patch{};
+  std::array<int, 2> face{};
+};
+
 struct NurbsModel {
   std::string name;
   std::string source;  // the file (or generator) it came from; named in every error
@@ -32,6 +40,7 @@ struct NurbsModel {
   // Set by generators whose parts touch on purpose (the bridge's columns stand on the
   // ribs): the non-conforming interfaces found are reported as notes, not warnings.
   bool contactsByDesign = false;
+  std::vector<PatchInterface> interfaces;  // declared by the file; may be empty
 
   int attributeIndex(const std::string& name) const;  // -1 if absent
 };

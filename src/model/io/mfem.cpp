@@ -250,6 +250,18 @@ NurbsModel readMfemModel(const std::string& content, const std::string& path, Mf
     map.dofOf.push_back(std::move(dofs));
     model.patches.push_back(std::move(p));
   }
+  // The faces two elements share are the interfaces the file declares: the matcher
+  // (faces.cpp) joins the cells on them even where the two sides' knot breaks differ.
+  // kHexFaces[lf] as a cell face 2 d + side: {3,2,1,0} is w = 0, {0,1,5,4} v = 0, {1,2,6,5}
+  // u = 1, {2,3,7,6} v = 1, {3,0,4,7} u = 0, {4,5,6,7} w = 1.
+  constexpr int kCellFaceOfHexFace[6] = {4, 2, 1, 3, 0, 5};
+  std::map<int, std::vector<std::pair<int, int>>> users;  // mesh face -> (patch, cell face)
+  for (size_t ei = 0; ei < m.elemFaces.size(); ++ei)
+    for (int lf = 0; lf < 6; ++lf)
+      users[m.elemFaces[ei][lf]].emplace_back(static_cast<int>(ei), kCellFaceOfHexFace[lf]);
+  for (const auto& [face, u] : users)
+    if (u.size() == 2)
+      model.interfaces.push_back({{u[0].first, u[1].first}, {u[0].second, u[1].second}});
   if (dofsOut) *dofsOut = std::move(map);
   return model;
 }
