@@ -131,6 +131,35 @@ class Report:
             self.md.append("![{}](plots/{})\n".format(title, name))
             self.p("(Drawn by the run that had the per-pixel images, which are not committed.)")
 
+    @staticmethod
+    def alloc_points(rs):
+        """Per page size, (alloc grid, overhead, generate ms, list extent bytes) of each
+        job, sorted by grid: the Fig. 8 / 9 axes."""
+        pts = {}
+        for r in rs:
+            o = r["stats"]["options"]
+            pts.setdefault(o["page_size"], []).append(
+                (o["alloc_grid"], r["stats"]["counters"].get("list_memory_overhead", 0.0),
+                 r["timings_ms"]["generate"], r["stats"]["memory_bytes"].get("list_extent", 0)))
+        for v in pts.values():
+            v.sort()
+        return dict(sorted(pts.items()))
+
+    def alloc_plot(self, pts, title, name, alt):
+        """Memory overhead and generate time against the allocation grid, a line per page."""
+        fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 3.6))
+        for page, v in pts.items():
+            ax.plot([a for a, *_ in v], [100 * o for _, o, *_ in v], "o-", label="page {}".format(page))
+            bx.plot([a for a, *_ in v], [g for _, _, g, _ in v], "o-", label="page {}".format(page))
+        for a in (ax, bx):
+            a.set_xscale("log", base=2)
+            a.set_xlabel("allocation grid (counters per side)")
+            a.legend(fontsize=7)
+        ax.set_ylabel("memory overhead [%] (unused pages)")
+        bx.set_ylabel("generate [ms]")
+        ax.set_title(title, fontsize=9)
+        self.save(fig, name, alt)
+
     # ---- sections ---------------------------------------------------------------
     def header(self):
         d = self.doc
@@ -391,29 +420,11 @@ class Report:
         if not rs:
             return
         self.h("Fragment list memory against allocation grid and page size (Fig. 8 analogue)")
-        pts = {}
-        for r in rs:
-            o = r["stats"]["options"]
-            pts.setdefault(o["page_size"], []).append(
-                (o["alloc_grid"], self.counter(r, "list_memory_overhead"),
-                 r["timings_ms"]["generate"], r["stats"]["memory_bytes"].get("list_extent", 0)))
-        fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 3.6))
-        for page, v in sorted(pts.items()):
-            v.sort()
-            ax.plot([a for a, *_ in v], [100 * o for _, o, *_ in v], "o-",
-                    label="page {}".format(page))
-            bx.plot([a for a, *_ in v], [g for _, _, g, _ in v], "o-", label="page {}".format(page))
-        for a in (ax, bx):
-            a.set_xscale("log", base=2)
-            a.set_xlabel("allocation grid (counters per side)")
-            a.legend(fontsize=7)
-        ax.set_ylabel("memory overhead [%] (unused pages)")
-        bx.set_ylabel("generate [ms]")
-        ax.set_title(self.view_key(rs[0]), fontsize=9)
-        self.save(fig, "fig8_memory.png", "list memory overhead")
+        pts = self.alloc_points(rs)
+        self.alloc_plot(pts, self.view_key(rs[0]), "fig8_memory.png", "list memory overhead")
         self.table(["page size", "alloc grid", "overhead %", "list extent MB", "generate ms"],
                    [[p, a, "{:.1f}".format(100 * o), "{:.1f}".format(e / 2**20),
-                     "{:.1f}".format(g)] for p, v in sorted(pts.items()) for a, o, g, e in v])
+                     "{:.1f}".format(g)] for p, v in pts.items() for a, o, g, e in v])
 
     def speed_vs_error(self):
         rs = [r for r in self.results if r.get("error")]
@@ -552,30 +563,14 @@ class Report:
                    "`x one counter`: the generate time of one counter over this one's, at "
                    "the same page size (the paper reports up to 100x on its GPU).".format(
                        self.view_key(alloc[0]), alloc[0]["size"]))
-            pts = {}
-            for r in alloc:
-                o = r["stats"]["options"]
-                pts.setdefault(o["page_size"], []).append(
-                    (o["alloc_grid"], r["timings_ms"]["generate"],
-                     self.counter(r, "list_memory_overhead")))
-            fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 3.6))
+            pts = self.alloc_points(alloc)
+            self.alloc_plot(pts, "{} on {}".format(self.view_key(alloc[0]), device),
+                            "fig8_gpu_alloc.png", "allocation grid and page size on Vulkan")
             rows = []
-            for page, v in sorted(pts.items()):
-                v.sort()
-                one = v[0][1] if v[0][0] == 1 else None
-                ax.plot([a for a, _, _ in v], [g for _, g, _ in v], "o-", label="page {}".format(page))
-                bx.plot([a for a, _, _ in v], [100 * o for _, _, o in v], "o-",
-                        label="page {}".format(page))
+            for page, v in pts.items():
+                one = v[0][2] if v[0][0] == 1 else None
                 rows += [[page, a, "{:.1f}".format(g), "{:.2f}".format(one / g) if one else "",
-                          "{:.1f}".format(100 * o)] for a, g, o in v]
-            for a in (ax, bx):
-                a.set_xscale("log", base=2)
-                a.set_xlabel("allocation grid (counters per side)")
-                a.legend(fontsize=7)
-            ax.set_ylabel("generate [ms]")
-            bx.set_ylabel("memory overhead [%]")
-            ax.set_title("{} on {}".format(self.view_key(alloc[0]), device), fontsize=9)
-            self.save(fig, "fig8_gpu_alloc.png", "allocation grid and page size on Vulkan")
+                          "{:.1f}".format(100 * o)] for a, o, g, _ in v]
             self.table(["page size", "alloc grid", "generate ms", "x one counter", "overhead %"], rows)
 
     def micro_section(self):
