@@ -329,6 +329,15 @@ TEST_F(Gpu, EvaluateCellDoubleMatchesTheCpu) {
   checkEval<double>(ctx, "eval_test_double");
 }
 
+// The degree variants (evaluate.glsl IGACAST_DEGREE_VARIANTS, contract.glsl's unrolled
+// tri-quadratic and tri-cubic contractions, as the cast pass uses them on GPUs): the
+// same cases, bit-identical to the CPU's too.
+TEST_F(Gpu, EvaluateCellDegreeVariantsMatchTheCpu) {
+  Context ctx(options());
+  checkEval<float>(ctx, "eval_test_variants_float");
+  checkEval<double>(ctx, "eval_test_variants_double");
+}
+
 // ---- the other twins: face.glsl and evaluateFace, invert.glsl (with linalg.glsl and
 // glm.glsl), camera.glsl and ray.glsl -------------------------------------------------
 
@@ -431,6 +440,12 @@ TEST_F(Gpu, EvaluateFaceFloatMatchesTheCpu) {
 TEST_F(Gpu, EvaluateFaceDoubleMatchesTheCpu) {
   Context ctx(options());
   checkFace<double>(ctx, "face_test_double");
+}
+
+TEST_F(Gpu, EvaluateFaceDegreeVariantsMatchTheCpu) {
+  Context ctx(options());
+  checkFace<float>(ctx, "face_test_variants_float");
+  checkFace<double>(ctx, "face_test_variants_double");
 }
 
 // linalg_test.comp: solve3 on general, rank-deficient, near-singular and zero matrices,
@@ -864,7 +879,9 @@ TEST(GpuShaders, EveryModuleIsEmbeddedAndFoundByName) {
   for (const char* name :
        {"selftest_float", "selftest_double", "eval_test_float", "eval_test_double",
         "face_test_float", "face_test_double", "invert_test_float", "invert_test_double",
-        "camera_test_float", "camera_test_double", "linalg_test_float", "linalg_test_double"}) {
+        "camera_test_float", "camera_test_double", "linalg_test_float", "linalg_test_double",
+        "eval_test_variants_float", "face_test_variants_double", "cast_float", "cast_double",
+        "cast_variants_float", "cast_variants_double"}) {
     const EmbeddedShader& s = embeddedShader(name);
     EXPECT_GT(s.wordCount, 5u) << name;
     EXPECT_EQ(s.words[0], 0x07230203u) << name << ": no SPIR-V magic number";

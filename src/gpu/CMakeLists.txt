@@ -28,6 +28,12 @@ igacast_add_scalar_shaders(SOURCE linalg_test.comp)
 igacast_add_scalar_shaders(SOURCE face_hits_test.comp)
 igacast_add_scalar_shaders(SOURCE iso_test.comp)
 igacast_add_scalar_shaders(SOURCE shade_test.comp)
+# The evaluation twins again with the degree variants (evaluate.glsl), which the cast
+# pass uses on devices other than CPUs (renderer.cpp).
+igacast_add_scalar_shaders(SOURCE eval_test.comp NAME eval_test_variants
+                           DEFINES IGACAST_DEGREE_VARIANTS=1)
+igacast_add_scalar_shaders(SOURCE face_test.comp NAME face_test_variants
+                           DEFINES IGACAST_DEGREE_VARIANTS=1)
 # The same tests with IGACAST_TRACE (trace.glsl's events and buffers), so that the
 # twins' trace path compiles and validates too; the tests run them once as well.
 foreach(test face_hits_test iso_test)
@@ -46,4 +52,5 @@ igacast_add_shader(SOURCE prefix.comp)
 # Pass 3, cast: the kernel's walk; its trace variant records one pixel's events.
 igacast_add_scalar_shaders(SOURCE cast.comp)
 igacast_add_scalar_shaders(SOURCE cast.comp NAME cast_trace DEFINES IGACAST_TRACE=1)
+igacast_add_scalar_shaders(SOURCE cast.comp NAME cast_variants DEFINES IGACAST_DEGREE_VARIANTS=1)
 igacast_embed_shaders(TARGET igacast_gpu)

@@ -183,8 +183,14 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
 
   // Cast.
   static_assert(kChannelCount == 15, "cast.comp writes 15 channels per pixel");
+  // A GPU gets the degree variants of the contractions (evaluate.glsl, unrolled loops of
+  // constant trip count); a CPU device (lavapipe) the generic loop, whose bits are the
+  // same: there the variants made the cast 3.4x slower and its compile 3.5x longer
+  // (bridge closeup 256x256, docs/gpu.md). A trace is the reference walk of one pixel.
+  const bool variants = ctx.device().type != VK_PHYSICAL_DEVICE_TYPE_CPU;
   const char* shader = sink ? (sizeof(T) == 4 ? "cast_trace_float" : "cast_trace_double")
-                            : (sizeof(T) == 4 ? "cast_float" : "cast_double");
+                       : variants ? (sizeof(T) == 4 ? "cast_variants_float" : "cast_variants_double")
+                                  : (sizeof(T) == 4 ? "cast_float" : "cast_double");
   ComputePipeline& cast = ctx.pipeline(shader, kCastBindings, sizeof(CastPush));
   std::vector<Buffer*> bind;
   for (Buffer& b : scene) bind.push_back(&b);

@@ -1,11 +1,10 @@
 // GLSL twin of src/kernel/evaluate.h: point evaluation of a rational Bezier cell,
 // position, Jacobian, and optionally one attribute with its parameter gradient.
 //
-// The same names and the same operations in the same order as the C++, for the
-// generic loop paths (contractCellN with N0..N2 = -1, contractFace with NA, NB = -1):
-// the C++'s unrolled tri-quadratic and tri-cubic contractions do the same operations
-// in the same order, so the one generic loop here gives their bits too. withAttr is a
-// run-time bool here (a template parameter there).
+// The same names and the same operations in the same order as the C++, the degree
+// variants of its contractions included: contract.glsl is their one source, included
+// here once per variant with the degrees as macros (fixed degrees give loops of
+// constant trip count, unrolled as the C++ templates' are).
 //
 // Reads the control points from cell.glsl's sceneCtrl / sceneAttr (layout there).
 // Vector arithmetic is glm's component-wise arithmetic, which GLSL's is too; no dot,
@@ -31,88 +30,78 @@ struct CellSample {
   SCALAR3 da;    // d Psi / d u_c, eq. (12)
 };
 
-// Homogeneous sums H = sum B w P (4 comps) and A = sum B w a with their three
-// parameter derivatives (detail::contractCellN<T, withAttr, -1, -1, -1>).
-void contractCell(CellView cell, SCALAR3 uvw, bool withAttr, out SCALAR4 H[4], out SCALAR A[4]) {
-  const int n0 = cell.degree[0];
-  const int n1 = cell.degree[1];
-  const int n2 = cell.degree[2];
-  SCALAR bu[kMaxOrder], du[kMaxOrder], bv[kMaxOrder], dv[kMaxOrder], bw[kMaxOrder], dw[kMaxOrder];
-  bernsteinBasis(n0, uvw.x, bu, du);
-  bernsteinBasis(n1, uvw.y, bv, dv);
-  bernsteinBasis(n2, uvw.z, bw, dw);
-  for (int q = 0; q < 4; ++q) {
-    H[q] = SCALAR4(SCALAR(0));
-    A[q] = SCALAR(0);
-  }
-  const uint P = cell.ctrl;
-  const uint a = cell.attr;
-  for (int k = 0; k <= n2; ++k) {
-    SCALAR4 hk = SCALAR4(SCALAR(0)), huk = SCALAR4(SCALAR(0)), hvk = SCALAR4(SCALAR(0));
-    SCALAR ak = SCALAR(0), auk = SCALAR(0), avk = SCALAR(0);
-    for (int j = 0; j <= n1; ++j) {
-      SCALAR4 hj = SCALAR4(SCALAR(0)), huj = SCALAR4(SCALAR(0));
-      SCALAR aj = SCALAR(0), auj = SCALAR(0);
-      const int row = j * cell.stride[0] + k * cell.stride[1];
-      for (int i = 0; i <= n0; ++i) {
-        const int idx = row + i;
-        const uint q = P + 4u * uint(idx);
-        const SCALAR4 p = SCALAR4(sceneCtrl[q], sceneCtrl[q + 1u], sceneCtrl[q + 2u], sceneCtrl[q + 3u]);
-        hj += bu[i] * p;
-        huj += du[i] * p;
-        if (withAttr) {
-          const SCALAR wa = p.w * sceneAttr[a + uint(idx)];
-          aj += bu[i] * wa;
-          auj += du[i] * wa;
-        }
-      }
-      hk += bv[j] * hj;
-      huk += bv[j] * huj;
-      hvk += dv[j] * hj;
-      if (withAttr) {
-        ak += bv[j] * aj;
-        auk += bv[j] * auj;
-        avk += dv[j] * aj;
-      }
-    }
-    H[0] += bw[k] * hk;
-    H[1] += bw[k] * huk;
-    H[2] += bw[k] * hvk;
-    H[3] += dw[k] * hk;
-    if (withAttr) {
-      A[0] += bw[k] * ak;
-      A[1] += bw[k] * auk;
-      A[2] += bw[k] * avk;
-      A[3] += dw[k] * ak;
-    }
-  }
-}
+// The contractions (contract.glsl, one source), named as the C++ templates' instances:
+// contractCellN is detail::contractCellN<T, withAttr, -1, -1, -1>, contractCellN_2_2_2
+// the <.., 2, 2, 2> one; the same for contractFace. With IGACAST_DEGREE_VARIANTS (the
+// *_variants shaders) contractCell and evaluateFace pick the tri-quadratic and
+// tri-cubic variants as the C++ does; without, the generic loop serves every degree
+// with the same bits (on lavapipe the variants made the cast pass 3.4x slower and its
+// compile 3.5x longer: docs/gpu.md).
+#ifndef IGACAST_DEGREE_VARIANTS
+#define IGACAST_DEGREE_VARIANTS 0
+#endif
+#define IGACAST_CONTRACT_NAME contractCellN
+#define IGACAST_CONTRACT_N0 -1
+#define IGACAST_CONTRACT_N1 -1
+#define IGACAST_CONTRACT_N2 -1
+#include "contract.glsl"
+#undef IGACAST_CONTRACT_NAME
+#undef IGACAST_CONTRACT_N0
+#undef IGACAST_CONTRACT_N1
+#undef IGACAST_CONTRACT_N2
+#define IGACAST_CONTRACT_NAME contractFace
+#define IGACAST_CONTRACT_NA -1
+#define IGACAST_CONTRACT_NB -1
+#include "contract.glsl"
+#undef IGACAST_CONTRACT_NAME
+#undef IGACAST_CONTRACT_NA
+#undef IGACAST_CONTRACT_NB
+#if IGACAST_DEGREE_VARIANTS
+#define IGACAST_CONTRACT_NAME contractCellN_2_2_2
+#define IGACAST_CONTRACT_N0 2
+#define IGACAST_CONTRACT_N1 2
+#define IGACAST_CONTRACT_N2 2
+#include "contract.glsl"
+#undef IGACAST_CONTRACT_NAME
+#undef IGACAST_CONTRACT_N0
+#undef IGACAST_CONTRACT_N1
+#undef IGACAST_CONTRACT_N2
+#define IGACAST_CONTRACT_NAME contractCellN_3_3_3
+#define IGACAST_CONTRACT_N0 3
+#define IGACAST_CONTRACT_N1 3
+#define IGACAST_CONTRACT_N2 3
+#include "contract.glsl"
+#undef IGACAST_CONTRACT_NAME
+#undef IGACAST_CONTRACT_N0
+#undef IGACAST_CONTRACT_N1
+#undef IGACAST_CONTRACT_N2
+#define IGACAST_CONTRACT_NAME contractFace_2_2
+#define IGACAST_CONTRACT_NA 2
+#define IGACAST_CONTRACT_NB 2
+#include "contract.glsl"
+#undef IGACAST_CONTRACT_NAME
+#undef IGACAST_CONTRACT_NA
+#undef IGACAST_CONTRACT_NB
+#define IGACAST_CONTRACT_NAME contractFace_3_3
+#define IGACAST_CONTRACT_NA 3
+#define IGACAST_CONTRACT_NB 3
+#include "contract.glsl"
+#undef IGACAST_CONTRACT_NAME
+#undef IGACAST_CONTRACT_NA
+#undef IGACAST_CONTRACT_NB
+#endif
 
-// The face's net contracted in s, then t (detail::contractFace<T, -1, -1>).
-void contractFace(CellView cell, int f, SCALAR2 st, out SCALAR4 h, out SCALAR4 hs, out SCALAR4 ht) {
-  const int a = faceAxisS(f), b = faceAxisT(f), d = faceDirection(f);
-  const int na = cell.degree[a];
-  const int nb = cell.degree[b];
-  SCALAR bs[kMaxOrder], ds[kMaxOrder], bt[kMaxOrder], dt[kMaxOrder];
-  bernsteinBasis(na, st.x, bs, ds);
-  bernsteinBasis(nb, st.y, bt, dt);
-  // Index strides of the net along the cell's three local directions.
-  const int strides[3] = {1, cell.stride[0], cell.stride[1]};
-  const int sa = strides[a], sb = strides[b];
-  const uint P = cell.ctrl + 4u * uint(faceSide(f) * cell.degree[d] * strides[d]);
-  h = hs = ht = SCALAR4(SCALAR(0));
-  for (int j = 0; j <= nb; ++j) {
-    SCALAR4 hj = SCALAR4(SCALAR(0)), hsj = SCALAR4(SCALAR(0));
-    for (int i = 0; i <= na; ++i) {
-      const uint q = P + 4u * uint(i * sa + j * sb);
-      const SCALAR4 p = SCALAR4(sceneCtrl[q], sceneCtrl[q + 1u], sceneCtrl[q + 2u], sceneCtrl[q + 3u]);
-      hj += bs[i] * p;
-      hsj += ds[i] * p;
-    }
-    h += bt[j] * hj;
-    hs += bt[j] * hsj;
-    ht += dt[j] * hj;
-  }
+// detail::contractCell: the variant for the cell's degrees.
+void contractCell(CellView cell, SCALAR3 uvw, bool withAttr, out SCALAR4 H[4], out SCALAR A[4]) {
+#if IGACAST_DEGREE_VARIANTS
+  const int n0 = cell.degree[0], n1 = cell.degree[1], n2 = cell.degree[2];
+  if (n0 == 2 && n1 == 2 && n2 == 2)
+    contractCellN_2_2_2(cell, uvw, withAttr, H, A);
+  else if (n0 == 3 && n1 == 3 && n2 == 3)
+    contractCellN_3_3_3(cell, uvw, withAttr, H, A);
+  else
+#endif
+    contractCellN(cell, uvw, withAttr, H, A);
 }
 
 // Position and Jacobian at local parameters uvw in [0,1]^3 (extrapolates outside).
@@ -157,7 +146,15 @@ struct FacePoint {
 
 FacePoint evaluateFace(CellView cell, int f, SCALAR2 st) {
   SCALAR4 h, hs, ht;
-  contractFace(cell, f, st, h, hs, ht);
+#if IGACAST_DEGREE_VARIANTS
+  const int na = cell.degree[faceAxisS(f)], nb = cell.degree[faceAxisT(f)];
+  if (na == 2 && nb == 2)
+    contractFace_2_2(cell, f, st, h, hs, ht);
+  else if (na == 3 && nb == 3)
+    contractFace_3_3(cell, f, st, h, hs, ht);
+  else
+#endif
+    contractFace(cell, f, st, h, hs, ht);
   FacePoint r;
   r.w = h.w;
   const SCALAR inv = SCALAR(1) / r.w;
