@@ -36,14 +36,23 @@ namespace {
 
 struct ViewCase {
   std::string scene, view;
+  int size = 256;
+  bool limitedAllowed = false;  // see compareViews
 };
 
-// Every view of every scene in scenes/ but turbine_full (705k cells), and the
-// default view of every shared data model's scene (scenes/data/: each has an
-// isosurface). `scene` is the path below scenes/ without ".json".
+// Every view of every scene in scenes/ but turbine_full (705k cells), the default
+// view of every shared data model's scene (scenes/data/: each has an isosurface), and
+// every view of the singular parametrizations (scenes/singular/: the inversion's fold
+// check and its second start) at 128x128. `scene` is the path below scenes/ without
+// ".json". In the disc scenes rays that pass the singular corners outside the cells
+// sample on with inversions that run to the iteration cap (over a thousand evaluations
+// for a pixel that misses), past lavapipe's loop limiter even alone; those pixels may
+// differ (disc_torus default, corner, grazing: float 53, 61, 65 pixels limited alone,
+// 49, 52, 65 differ; double 55, 51, 67 and 51, 45, 63; the disc_pipe and disc_ball
+// views are bit-identical).
 std::vector<ViewCase> sceneViews() {
   std::vector<ViewCase> out;
-  for (const char* dir : {"", "data/"}) {
+  for (const char* dir : {"", "data/", "singular/"}) {
     std::vector<std::string> names;
     for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes/") + dir))
       if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
@@ -53,6 +62,8 @@ std::vector<ViewCase> sceneViews() {
       const Scene s = loadScene(test::sourcePath("scenes/" + n + ".json"));
       if (*dir == 0)
         for (const auto& v : s.views) out.push_back({n, v.first});
+      else if (std::string(dir) == "singular/")
+        for (const auto& v : s.views) out.push_back({n, v.first, 128, true});
       else
         out.push_back({n, ""});
     }
@@ -129,17 +140,17 @@ class GpuRender : public Gpu {
   // per precision, so that the cast pipeline is compiled once (about a minute on
   // lavapipe: docs/gpu.md). Every pixel bit-identical, both ways (the stats'
   // loop_limited_pixels, pixels that ran past lavapipe's loop limiter even alone, must
-  // be none in these views).
+  // be none in these views but the disc scenes', see sceneViews).
   void renderAndCompare(Precision precision) {
     Context ctx(options());
     std::size_t pixels = 0, identical[2] = {0, 0};
     for (const ViewCase& vc : sceneViews()) {
       const Scene scene = loadScene(test::sourcePath("scenes/" + vc.scene + ".json"));
       Model m = preprocess(loadSceneModel(scene));
-      setup::ResolvedRender view = test::sceneRender(scene, m, vc.view, 256, 256);
+      setup::ResolvedRender view = test::sceneRender(scene, m, vc.view, vc.size, vc.size);
       view.settings.precision = precision;
       const std::string what = vc.scene + "/" + vc.view;
-      compareViews(ctx, m, view, what, pixels, identical);
+      compareViews(ctx, m, view, what, pixels, identical, vc.limitedAllowed);
     }
     // A view whose equidistant steps of a tenth of a footprint through the tricubic
     // cell (no boundary: 72 evaluations per pixel on average, some pixels thousands)
@@ -197,7 +208,9 @@ class GpuRender : public Gpu {
         std::printf("  first difference: %s\n", a.firstDifference.c_str());
       std::fflush(stdout);
       if (limitedAllowed) {
-        EXPECT_LT(limited, recast) << name << " " << what[k];
+        if (limited > 0) {
+          EXPECT_LT(limited, recast) << name << " " << what[k];
+        }
         EXPECT_GE(double(a.identical), double(a.pixels) - limited) << name << " " << what[k];
       } else {
         EXPECT_EQ(limited, 0.0) << name << " " << what[k];

@@ -578,7 +578,7 @@ struct InvertPush {
 
 template <class T>
 void runInvert(Context& ctx, const char* shader, const EvalScene& es, std::size_t n, uint64_t seed,
-               Agreement& agree, std::size_t statusCount[2][3]) {
+               Agreement& agree, std::size_t statusCount[2][4]) {
   SceneOnGpu<T> sg(ctx, es);
   const KernelScene<T>& ks = sg.scene();
   const std::size_t count = es.model.cells.count();
@@ -689,7 +689,7 @@ void checkInvert(Context& ctx, const char* shader) {
   ASSERT_GE(scenes.size(), 8u);
   Agreement agree({"u", "residual", "point.x", "point.J", "point.w", "point.a", "point.da",
                    "status", "iterations", "counters", "insideUnitCube"});
-  std::size_t statusCount[2][3] = {};
+  std::size_t statusCount[2][4] = {};
   for (std::size_t k = 0; k < scenes.size(); ++k) {
     SCOPED_TRACE(scenes[k].name);
     runInvert<T>(ctx, shader, scenes[k], 1500, 20240801 + k, agree, statusCount);
@@ -697,9 +697,9 @@ void checkInvert(Context& ctx, const char* shader) {
   ASSERT_GE(agree.cases, 10000u);
   agree.report(shader, "(cell, point, guess) x 2 inversions");
   for (int a = 0; a < 2; ++a)
-    std::printf("  %s (CPU): %zu converged, %zu not converged, %zu singular\n",
+    std::printf("  %s (CPU): %zu converged, %zu not converged, %zu singular, %zu folded\n",
                 a ? "invertPointWithAttribute" : "invertPoint", statusCount[a][0],
-                statusCount[a][1], statusCount[a][2]);
+                statusCount[a][1], statusCount[a][2], statusCount[a][3]);
   EXPECT_GT(statusCount[0][0], 0u);  // both outcomes are covered
   EXPECT_GT(statusCount[0][1], 0u);
 }

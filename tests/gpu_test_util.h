@@ -78,8 +78,9 @@ bool sameBits(T x, T y) {
   return std::bit_cast<U>(x) == std::bit_cast<U>(y);
 }
 
-// Every scene of scenes/ but turbine_full (705k cells: bench only), preprocessed once
-// for the float and the double test.
+// Every scene of scenes/ but turbine_full (705k cells: bench only) and of
+// scenes/singular/ (the fold check of the inversion), preprocessed once for the float
+// and the double test.
 struct EvalScene {
   std::string name;
   Model model;
@@ -90,9 +91,11 @@ struct EvalScene {
 inline const std::vector<EvalScene>& evalScenes() {
   static const std::vector<EvalScene> scenes = [] {
     std::vector<std::string> files;
-    for (const auto& e : std::filesystem::directory_iterator(IGACAST_SOURCE_DIR "/scenes"))
-      if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
-        files.push_back(e.path().string());
+    for (const char* dir : {"/scenes", "/scenes/singular"})
+      for (const auto& e :
+           std::filesystem::directory_iterator(IGACAST_SOURCE_DIR + std::string(dir)))
+        if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
+          files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
     std::vector<EvalScene> out;
     for (const std::string& f : files) {
@@ -185,8 +188,8 @@ struct Agreement {
   std::string firstDifference, worst;
 };
 
-// A scene's KernelScene arrays in bindings 0..4, as scene.glsl reads them (no conversion
-// on the way).
+// A scene's KernelScene arrays in bindings 0..5, as scene.glsl reads them (no conversion
+// on the way): ctrl, attr, cellOffset, cellStride, cellDegree, cellOrientation.
 template <class T>
 struct SceneOnGpu {
   SceneOnGpu(Context& ctx, const EvalScene& es) {
@@ -203,6 +206,8 @@ struct SceneOnGpu {
         Buffer::of<int32_t>(ctx, std::span<const int32_t>(ks.cellStride, 2 * count), "cellStride"));
     buffers.push_back(
         Buffer::of<uint8_t>(ctx, std::span<const uint8_t>(ks.cellDegree, 3 * count), "cellDegree"));
+    buffers.push_back(Buffer::of<int8_t>(ctx, std::span<const int8_t>(ks.cellOrientation, count),
+                                         "cellOrientation"));
     EXPECT_LT(cells.ctrl.size(), std::size_t(1) << 32) << "scene.glsl reads 32-bit offsets";
   }
   const KernelScene<T>& scene() const { return kd.scene; }

@@ -385,5 +385,87 @@ TEST(IsoSearch, AdaptiveAndEquidistantFindTheSameRoots) {
   EXPECT_LT(evalsAdaptive, evalsFine);
 }
 
+// Singular parametrizations (issue 11 item 1): disc_pipe maps the square onto a disc
+// with its corners on the circle, so det J = 0 on the cells' corner lines there. Near
+// such a corner the polynomial map folds over itself: a point of the cell has a second
+// preimage beyond the corner, on the folded sheet (det J of the other sign), and Newton
+// from a guess there (as an extrapolated guess can be) converges to it. The inversion
+// must see the sign and start again from its end reflected into the cell, which lands
+// on the cell's own preimage.
+TEST(Invert, FoldedSheetStartsAgainFromTheReflectedEnd) {
+  const Model m = preprocess(generateModel("disc_pipe", nlohmann::json::object()));
+  size_t c = 0;
+  while (c < m.cells.count() && m.cells.span[c] != std::array<int, 3>{1, 1, 0}) ++c;
+  ASSERT_LT(c, m.cells.count());
+  const CellView<double> v = m.cells.view(c);
+  const glm::dvec3 corner(1, 1, 0.5);  // on the circle: the patch's corner (1, 1)
+  const double centre = glm::determinant(evaluateCell(v, glm::dvec3(0.5)).J);
+  ASSERT_EQ(v.orientation, centre < 0 ? -1 : 1);
+  ASSERT_LT(std::abs(glm::determinant(evaluateCell(v, corner).J)), 1e-9 * std::abs(centre));
+  CellView<double> plain = v;
+  plain.orientation = 0;  // no fold check
+  const double eps = 1e-12 * m.size;
+  int foldedPlain = 0;
+  for (double a : {0.02, 0.05, 0.1}) {
+    const glm::dvec3 inside = corner - glm::dvec3(a, a, 0);
+    const glm::dvec3 p = evaluateCell(v, inside).x;
+    for (double gu : {0.02, 0.05, 0.1, 0.2, 0.3})
+      for (double gv : {0.0, 0.02, 0.05, 0.1, 0.2, 0.3}) {
+        const glm::dvec3 guess = corner + glm::dvec3(gu, gv, 0);  // beyond the corner
+        RayCounters n0, n1;
+        const InvertResult<double> r0 = invertPoint(plain, p, guess, eps, 50, n0);
+        if (r0.status != InvertStatus::Converged ||
+            glm::determinant(r0.point.J) * v.orientation >= 0)
+          continue;
+        ++foldedPlain;  // plain Newton: a preimage on the folded sheet, outside the cell
+        EXPECT_FALSE(insideUnitCube(r0.u, 1e-6));
+        const InvertResult<double> r = invertPoint(v, p, guess, eps, 50, n1);
+        SCOPED_TRACE(::testing::Message() << "a " << a << " guess " << guess.x << " " << guess.y);
+        EXPECT_EQ(r.status, InvertStatus::Converged);
+        EXPECT_TRUE(insideUnitCube(r.u, 1e-9));
+        EXPECT_LE(glm::length(evaluateCell(v, r.u).x - p), eps);
+        EXPECT_LT(glm::length(r.u - inside), 1e-6);
+        EXPECT_GT(n1.pointEvaluations, n0.pointEvaluations);  // the second start's
+      }
+  }
+  EXPECT_GE(foldedPlain, 40);  // of 90: the case arises
+  // At the singular corner itself det J is zero but for rounding: no sign, no fold.
+  RayCounters n;
+  const InvertResult<double> atCorner =
+      invertPoint(v, evaluateCell(v, corner).x, corner, eps, 50, n);
+  EXPECT_EQ(atCorner.status, InvertStatus::Converged);
+  EXPECT_EQ(atCorner.u, corner);
+  // Both starts ending on the other sheet: Folded. (Here the cell is told the other
+  // orientation, so that every preimage is "folded"; in the disc the second start
+  // finds a preimage of the right sign for every point tried.)
+  CellView<double> flipped = v;
+  flipped.orientation = -v.orientation;
+  const glm::dvec3 q = evaluateCell(v, glm::dvec3(0.3, 0.6, 0.5)).x;
+  RayCounters nf, np;
+  const InvertResult<double> f = invertPoint(flipped, q, glm::dvec3(0.35, 0.5, 0.4), eps, 50, nf);
+  const InvertResult<double> once = invertPoint(plain, q, glm::dvec3(0.35, 0.5, 0.4), eps, 50, np);
+  ASSERT_EQ(once.status, InvertStatus::Converged);
+  EXPECT_EQ(f.status, InvertStatus::Folded);
+  // The first start ended inside the cube, so the second starts where it ended: one
+  // evaluation more, no iteration.
+  EXPECT_EQ(f.u, once.u);
+  EXPECT_LE(f.residual, eps);
+  EXPECT_EQ(f.iterations, once.iterations);
+  EXPECT_EQ(nf.pointEvaluations, np.pointEvaluations + 1);
+}
+
+// The extrapolated guess moves at most half the parameter cube (max norm), in the
+// extrapolation's direction; a shorter move is the plain u + du dt.
+TEST(Invert, ExtrapolatedGuessesMoveAtMostHalfTheCube) {
+  const glm::dvec3 u(0.5, 0.25, 0.75), du(2.0, -1.0, 0.5);
+  EXPECT_EQ(detail::extrapolateParameters(u, du, 0.1), u + du * 0.1);
+  EXPECT_EQ(detail::extrapolateParameters(u, du, 2.0), u + glm::dvec3(0.5, -0.25, 0.125));
+  EXPECT_EQ(detail::extrapolateParameters(u, -du * 1e6, 1.0), u - glm::dvec3(0.5, -0.25, 0.125));
+  EXPECT_EQ(detail::reflectIntoUnit(1.25), 0.75);
+  EXPECT_EQ(detail::reflectIntoUnit(-0.25), 0.25);
+  EXPECT_EQ(detail::reflectIntoUnit(0.5), 0.5);
+  EXPECT_EQ(detail::reflectIntoUnit(3.5), 1.0);
+}
+
 }  // namespace
 }  // namespace igacast

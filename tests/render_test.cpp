@@ -84,14 +84,6 @@ INSTANTIATE_TEST_SUITE_P(Scenes, RenderVsTruth, ::testing::ValuesIn(kCases), [](
 // Singular parametrizations (issue 11 item 1): scenes/singular/, the square mapped
 // onto a disc by one quadratic NURBS patch with its corners on the circle (a pipe and
 // a torus section), and a ball of revolved half-discs with polar singular points.
-const Case kSingularCases[] = {
-    {"scenes/singular/disc_pipe.json", "default"}, {"scenes/singular/disc_pipe.json", "corner"},
-    {"scenes/singular/disc_pipe.json", "grazing"}, {"scenes/singular/disc_torus.json", "default"},
-    {"scenes/singular/disc_torus.json", "corner"}, {"scenes/singular/disc_torus.json", "grazing"},
-    {"scenes/singular/disc_ball.json", "default"}, {"scenes/singular/disc_ball.json", "pole"},
-    {"scenes/singular/disc_ball.json", "grazing"},
-};
-
 class SingularVsTruth : public ::testing::TestWithParam<Case> {};
 
 // What the scenes are built to be: the disc scenes have no collapsed face, yet det J
@@ -125,37 +117,49 @@ TEST(SingularScenes, DiscCornersAreSingularWithoutCollapsedFaces) {
   EXPECT_GT(degenerate, 0u);
 }
 
-// DISABLED (issue 11 item 1, open): the kernel gets these wrong, while the truth is
-// right. At 128x128 (igacast render vs igacast truth, igacast diff):
-//   disc_pipe corner: Z up to 217 footprints off (a deeper face), 361 isosurface hits
-//     lost; default: Ziso up to 62 footprints, 79 lost;
-//   disc_torus: 2.4 % (default), 9.7 % (corner), 4.6 % (grazing) of the pixels of the
-//     wrong kind, away from silhouettes;
-//   disc_ball: right at 96x96 (these three pass); at 128x128 the pole view has
-//     Ziso errors up to 107 footprints.
-// At 96x96 the disc_pipe grazing view passes too; the other five fail.
-// The mechanism (igacast trace, disc_pipe corner, pixel 65,42): root isolation's sample
-// just past the true face hit inverts, from the guess extrapolated by du/dt (unbounded
-// at the singular corner), to a preimage on the folded sheet of the polynomial map
-// (v = 1.06 > 1: "outside"), so no sign change is seen and the hit is lost; the
-// isosurface samples fail the same way. A CPU fix (not yet landed: its GLSL twin is to
-// follow) makes the disc views right at 128x128 (pipe: no error above 2.1e-5
-// footprints; torus: 1 kind mismatch of 16,384 pixels): the inversion checks det J's
-// sign against the cell's orientation and starts again from its end reflected into
-// the cell; extrapolated guesses move at most half the cube; and a crossing before the
-// first sample that inverts is looked for by Newton from the hull's entry guess.
-TEST_P(SingularVsTruth, DISABLED_LowResolutionRenderMatchesTheTruth) {
+// The kernel against the truth on the singular views (issue 11 item 1). Before the fix
+// below, at 96x96 (igacast render vs igacast truth, igacast diff), five views failed:
+//   disc_pipe default, corner: 52, 184 isosurface hits lost, Ziso up to 47, 133
+//     footprints off;
+//   disc_torus default, corner, grazing: 200, 888, 422 pixels of the wrong kind away from
+//     silhouettes, Z up to 39, 136, 265 footprints off;
+// disc_pipe grazing and the three disc_ball views were right. The mechanism (igacast
+// trace, disc_pipe corner at 128x128, pixel 65,42): root isolation's sample just past
+// the true face hit inverted, from the guess extrapolated by du/dt (unbounded at the
+// singular corner), to a preimage on the folded sheet of the polynomial map (v = 1.06:
+// "outside"), so no sign change was seen and the hit was lost; the isosurface samples
+// failed the same way. The fix: the inversion checks det J's sign against the cell's
+// orientation and, converged on the other sheet, starts again from its end reflected
+// into the cell (kernel/invert.h); extrapolated guesses move at most half the cube; a
+// crossing before the first sample that inverts is looked for by Newton from the
+// hull's entry guess (kernel/face_hits.h). Now at 96x96 and at 64x64 all nine views
+// match: no kind mismatch away from silhouettes (2 at them in disc_pipe default at
+// 96x96), no isosurface hit in one image only, every depth error 0 as igacast diff
+// reports it (disc_pipe default at 64x64: Ziso 7.8e-6 footprints).
+// CI runs the five views that failed (at 64x64 as at 96x96) at 64x64: the truth's
+// sampling takes most of the time, about 110 s together on 2 busy cores. The ball's
+// views and disc_pipe grazing were right before the fix too.
+const Case kSingularCheckedCases[] = {
+    {"scenes/singular/disc_pipe.json", "default"},
+    {"scenes/singular/disc_pipe.json", "corner"},
+    {"scenes/singular/disc_torus.json", "default"},
+    {"scenes/singular/disc_torus.json", "corner"},
+    {"scenes/singular/disc_torus.json", "grazing"},
+};
+
+TEST_P(SingularVsTruth, LowResolutionRenderMatchesTheTruth) {
   const Case& c = GetParam();
   const Scene s = loadScene(test::sourcePath(c.scene));
   Model m = preprocess(loadSceneModel(s));
-  const setup::ResolvedRender r = test::sceneRender(s, m, c.view, 96, 96);
+  const setup::ResolvedRender r = test::sceneRender(s, m, c.view, 64, 64);
   const RenderOutput out = renderFrame(m, r.camera, r.settings);
   const TruthRenderer truth(m.nurbs, setup::truthSettings(r.settings, c.truthStepPx));
   const DiffReport d = compareImages(toImage(out.fb), toImage(truth.render(r.camera)), r.camera);
   test::expectMatchesTheTruth(d, r.settings);
+  RecordProperty("report", d.json().dump());
 }
 
-INSTANTIATE_TEST_SUITE_P(Singular, SingularVsTruth, ::testing::ValuesIn(kSingularCases),
+INSTANTIATE_TEST_SUITE_P(Singular, SingularVsTruth, ::testing::ValuesIn(kSingularCheckedCases),
                          [](const auto& p) {
                            std::string n = p.param.scene.substr(p.param.scene.rfind('/') + 1);
                            n = n.substr(0, n.size() - 5) + "_" + p.param.view;

@@ -26,6 +26,7 @@ struct SyntheticCell {
     v.stride[1] = (n + 1) * (n + 1);
     v.ctrl = ctrl.data();
     v.attr = attr.data();
+    v.orientation = 1;  // a jittered identity grid: det J > 0
     return v;
   }
 };

@@ -17,8 +17,9 @@ template <class T>
 struct CellView {
   int degree[3];
   int stride[2];
-  const T* ctrl;  // the cell's first control point (4 values per index)
-  const T* attr;  // the cell's first value of one attribute, or nullptr
+  const T* ctrl;    // the cell's first control point (4 values per index)
+  const T* attr;    // the cell's first value of one attribute, or nullptr
+  int orientation;  // sign of det J inside the cell (+1, -1), 0 if not known
 };
 
 template <class T>

@@ -295,6 +295,7 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   detail::RootSample<T> prev =
       detail::rootSample(cell, f, ray, tIn, faceToCell(f, stIn), opt, counters, trace, surface);
   int samples = 1;
+  bool anyOk = prev.ok;  // some sample so far inverted in the cell
   while (prev.t < tOut) {
     if (++samples > opt.maxSamples) {
       ++counters.anomalies;
@@ -313,7 +314,8 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
         step = delta + std::min(footprint(ray, prev.t), T(0.5) * maxStep);
     }
     const T t = std::min(prev.t + std::max(step, fpIn * T(1e-3)), tOut);
-    const Vec3<T> guess = prev.ok ? prev.u + prev.du * (t - prev.t) : faceToCell(f, stOut);
+    const Vec3<T> guess =
+        prev.ok ? detail::extrapolateParameters(prev.u, prev.du, t - prev.t) : faceToCell(f, stOut);
     const detail::RootSample<T> cur =
         detail::rootSample(cell, f, ray, t, guess, opt, counters, trace, surface);
     if (prev.ok && cur.ok) {
@@ -324,9 +326,9 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
         const T h = cur.t - prev.t;
         const T s = cubicMissedCrossing(prev.g, prev.dg, cur.g, cur.dg, h);
         if (s > T(0)) {
-          const detail::RootSample<T> mid =
-              detail::rootSample(cell, f, ray, prev.t + s * h, prev.u + prev.du * (s * h), opt,
-                                 counters, trace, surface);
+          const detail::RootSample<T> mid = detail::rootSample(
+              cell, f, ray, prev.t + s * h, detail::extrapolateParameters(prev.u, prev.du, s * h),
+              opt, counters, trace, surface);
           ++samples;
           if (mid.ok && (mid.g < T(0)) != (prev.g < T(0))) {
             detail::refineBracket(cell, f, ray, prev, mid, tIn, tOut, slackT, dupT, opt, counters,
@@ -337,6 +339,20 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
         }
       }
     }
+    // Near a singular edge the ray's first points may have no preimage in the cell (the
+    // polynomial map folds there): a crossing before the first sample that inverts has
+    // no sign change to show. Newton from the hull's entry guess looks for it, accepted
+    // before that sample to the hits' resolution (dupT): the sample's parameters are as
+    // good as the inversion's tolerance, and a crossing within it reads as behind the
+    // sample (disc_torus default at 64x64, pixel 7,34: g = -7.5e-4 at the sample, the
+    // hit 5e-5 after it, 6e-4 footprints).
+    if (cur.ok && !anyOk) {
+      const FaceNewtonResult<T> r =
+          detail::faceNewton(cell, f, ray, startIn, tIn, opt, counters, trace);
+      if (r.hit.t <= cur.t + dupT)
+        detail::addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
+    }
+    anyOk = anyOk || cur.ok;
     if (cur.ok || !prev.ok)
       prev = cur;
     else

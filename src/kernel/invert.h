@@ -4,13 +4,18 @@
 // step J^{-1} f is the same in any orthonormal frame, so world coordinates are used.
 #pragma once
 
+#include <algorithm>
+#include <limits>
+
 #include "kernel/evaluate.h"
 #include "kernel/linalg.h"
 #include "kernel/options.h"
 
 namespace igacast {
 
-enum class InvertStatus : uint8_t { Converged = 0, NotConverged = 1, Singular = 2 };
+// Folded: Newton converged, twice, on a folded sheet of the polynomial map (see
+// invert), not at a point of the cell.
+enum class InvertStatus : uint8_t { Converged = 0, NotConverged = 1, Singular = 2, Folded = 3 };
 
 template <class T>
 struct InvertResult {
@@ -39,47 +44,105 @@ inline CellSample<T> evaluateFor(const CellView<T>& cell, const Vec3<T>& u) {
   }
 }
 
+// Whether the Jacobian where Newton converged has the sign opposite to the cell's: the
+// point lies on a folded sheet of the polynomial map, not in the cell. A det J that is
+// zero to rounding (at a singular point itself, where the sheets meet) has no sign:
+// |det| must exceed 16 epsilon times the product of the columns' lengths (its
+// rounding error is a few epsilon of that).
+template <class T>
+inline bool foldedSheet(const CellView<T>& cell, const Mat3<T>& J) {
+  const T det = glm::determinant(J);
+  const T scale = glm::length(J[0]) * glm::length(J[1]) * glm::length(J[2]);
+  const T tiny = T(16) * std::numeric_limits<T>::epsilon() * scale;
+  return cell.orientation != 0 && (cell.orientation > 0 ? det < -tiny : det > tiny);
+}
+
+// The parameters dt along the ray from a sample at u with du/dt = du: the first-order
+// extrapolation, its move limited to half the parameter cube (max norm). du/dt is
+// unbounded near a singular point of the parametrization (J^-1 d), where the plain
+// extrapolation puts Newton's start far outside the cell.
+template <class T>
+inline Vec3<T> extrapolateParameters(const Vec3<T>& u, const Vec3<T>& du, T dt) {
+  Vec3<T> move = du * dt;
+  const T len = std::max(std::max(std::abs(move.x), std::abs(move.y)), std::abs(move.z));
+  if (len > T(0.5)) move *= T(0.5) / len;
+  return u + move;
+}
+
+// x reflected at 0 or 1 if it lies beyond, then clamped to [0, 1].
+template <class T>
+inline T reflectIntoUnit(T x) {
+  if (x > T(1)) x = T(2) - x;
+  if (x < T(0)) x = -x;
+  return std::clamp(x, T(0), T(1));
+}
+
 // Newton from `guess` until |C(u) - p| <= eps or maxIterations. A step that increases
 // the residual is halved (up to 4 times); parameter steps are capped at 1 so that a
 // poor guess cannot jump far outside the cell. With withAttr every evaluation carries
 // the attribute, so the converged one serves the isosurface search as it is.
+//
+// Near a singular point of the parametrization (det J = 0 in or on the cell: the
+// square mapped onto a disc with its corners on the circle, say) the polynomial map
+// folds over itself, and Newton from a guess beyond the fold converges to a preimage
+// on the folded sheet, where det J has the sign opposite to the cell's: its parameters
+// say nothing of where the point is in the cell (a point inside the cell then reads as
+// outside a face). Newton that converges there starts again, once, from its end
+// reflected at the faces of the parameter cube it lies beyond (such folds lie along the
+// cell's faces, mirrored to first order); if that converges on a folded sheet too, the
+// status is Folded. (From the cell's centre, Newton runs into the near-singular
+// Jacobian at the corner and goes astray.) Newton that does not converge is not
+// started again: its end says nothing of a sheet, and a point outside the cell, whose
+// Newton runs to the cap, would pay for the cap twice.
 template <class T, bool withAttr>
 inline InvertResult<T> invert(const CellView<T>& cell, const Vec3<T>& p, const Vec3<T>& guess,
                               T eps, int maxIterations, RayCounters& counters) {
   InvertResult<T> r;
-  r.u = guess;
-  r.point = evaluateFor<T, withAttr>(cell, r.u);
-  ++counters.pointEvaluations;
-  r.residual = glm::length(r.point.x - p);
   r.iterations = 0;
-  r.status = InvertStatus::NotConverged;
-  while (r.residual > eps && r.iterations < maxIterations) {
-    ++r.iterations;
-    ++counters.newtonIterations;
-    Vec3<T> step;
-    if (!solve3(r.point.J, r.point.x - p, step)) {
-      r.status = InvertStatus::Singular;
+  for (int start = 0;; ++start) {
+    if (start == 0) {
+      r.u = guess;
+    } else {
+      for (int d = 0; d < 3; ++d) r.u[d] = reflectIntoUnit(r.u[d]);
+    }
+    r.point = evaluateFor<T, withAttr>(cell, r.u);
+    ++counters.pointEvaluations;
+    r.residual = glm::length(r.point.x - p);
+    r.status = InvertStatus::NotConverged;
+    int iterations = 0;
+    while (r.residual > eps && iterations < maxIterations) {
+      ++iterations;
+      ++r.iterations;
+      ++counters.newtonIterations;
+      Vec3<T> step;
+      if (!solve3(r.point.J, r.point.x - p, step)) {
+        r.status = InvertStatus::Singular;
+        return r;
+      }
+      const T len = glm::length(step);
+      if (len > T(1)) step *= T(1) / len;
+      T scale = T(1);
+      for (int k = 0; k < 5; ++k) {
+        const Vec3<T> u = r.u - scale * step;
+        const CellSample<T> q = evaluateFor<T, withAttr>(cell, u);
+        ++counters.pointEvaluations;
+        const T res = glm::length(q.x - p);
+        if (res < r.residual || k == 4) {
+          r.u = u;
+          r.point = q;
+          r.residual = res;
+          break;
+        }
+        scale *= T(0.5);
+      }
+    }
+    if (r.residual <= eps) r.status = InvertStatus::Converged;
+    if (r.status != InvertStatus::Converged || !foldedSheet(cell, r.point.J)) return r;
+    if (start == 1) {
+      r.status = InvertStatus::Folded;
       return r;
     }
-    const T len = glm::length(step);
-    if (len > T(1)) step *= T(1) / len;
-    T scale = T(1);
-    for (int k = 0; k < 5; ++k) {
-      const Vec3<T> u = r.u - scale * step;
-      const CellSample<T> q = evaluateFor<T, withAttr>(cell, u);
-      ++counters.pointEvaluations;
-      const T res = glm::length(q.x - p);
-      if (res < r.residual || k == 4) {
-        r.u = u;
-        r.point = q;
-        r.residual = res;
-        break;
-      }
-      scale *= T(0.5);
-    }
   }
-  if (r.residual <= eps) r.status = InvertStatus::Converged;
-  return r;
 }
 
 }  // namespace detail

@@ -144,7 +144,8 @@ inline IsoSample<T> bisectIsoCrossing(const CellView<T>& cell, const Ray<T>& ray
     const T reach = std::max(b.t - a.t, footprint(ray, a.t));
     if (!(tn >= a.t - reach && tn <= b.t + reach)) break;
     const IsoSample<T> next =
-        isoSample(cell, ray, tn, m.u + m.du * (tn - m.t), opt, counters, silent, cellId, T(0));
+        isoSample(cell, ray, tn, detail::extrapolateParameters(m.u, m.du, tn - m.t), opt, counters,
+                  silent, cellId, T(0));
     if (!next.ok || !(std::abs(next.s.a - rho) < std::abs(m.s.a - rho))) break;
     m = next;
   }
@@ -236,7 +237,8 @@ inline bool isoSearchNext(IsoSearch<T>& s, const Ray<T>& ray, const KernelOption
     const T tmin = footprint(ray, prev.t);  // one pixel (6.5)
     const T t = std::min(prev.t + detail::isoStep(prev, tmin, s.tmax, opt), s.tb);
     const IsoSample<T> cur =
-        isoSample(cell, ray, t, prev.u + prev.du * (t - prev.t), opt, counters, trace, s.cellId);
+        isoSample(cell, ray, t, detail::extrapolateParameters(prev.u, prev.du, t - prev.t), opt,
+                  counters, trace, s.cellId);
     out.count = 0;
     if (prev.ok && cur.ok) {
       bool any = false;
@@ -252,9 +254,9 @@ inline bool isoSearchNext(IsoSearch<T>& s, const Ray<T>& ray, const KernelOption
           const T rho = opt.iso[i].value;
           const T sc = cubicMissedCrossing(prev.s.a - rho, prev.dPsi, cur.s.a - rho, cur.dPsi, h);
           if (sc < T(0)) continue;
-          const IsoSample<T> mid =
-              isoSample(cell, ray, prev.t + sc * h, prev.u + prev.du * (sc * h), opt, counters,
-                        trace, s.cellId);
+          const IsoSample<T> mid = isoSample(cell, ray, prev.t + sc * h,
+                                             detail::extrapolateParameters(prev.u, prev.du, sc * h),
+                                             opt, counters, trace, s.cellId);
           ++s.samples;
           if (mid.ok && (mid.s.a < rho) != (prev.s.a < rho)) {
             detail::isoCrossings(s, ray, prev, mid, opt, counters, trace, out);

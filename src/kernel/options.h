@@ -44,7 +44,7 @@ struct KernelOptions {
   int maxSamples = 4096;  // per face or segment: a hard bound, counted when reached
   BoundaryMode boundary = BoundaryMode::Opaque;
   T boundaryOpacity = T(0.35);  // for Transparent (Opaque forces 1)
-  T opacityCutoff = T(0.995);  // early ray termination
+  T opacityCutoff = T(0.995);   // early ray termination
   int isoCount = 0;
   IsoStyle<T> iso[kMaxIsovalues];
   T legendLo = T(0), legendHi = T(1);  // colour map range of the boundary attribute

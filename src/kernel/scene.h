@@ -54,6 +54,7 @@ struct KernelScene {
     v.stride[1] = cellStride[2 * c + 1];
     v.ctrl = ctrl + 4 * cellOffset[c];
     v.attr = attr ? attr + cellOffset[c] : nullptr;
+    v.orientation = cellOrientation ? cellOrientation[c] : 0;
     return v;
   }
 };

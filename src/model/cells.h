@@ -44,6 +44,7 @@ struct CellSet {
     v.stride[1] = stride[c][1];
     v.ctrl = ctrl.data() + 4 * offset[c];
     v.attr = attribute >= 0 ? attr[attribute].data() + offset[c] : nullptr;
+    v.orientation = c < orientation.size() ? orientation[c] : 0;  // 0 while being computed
     return v;
   }
   // Global point index of the cell's control point (i, j, k), or of local index

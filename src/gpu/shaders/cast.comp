@@ -9,7 +9,7 @@
 // Bindings (set 0): 0..4 the cells (cell.glsl, scene.glsl; 0 and 1 unused: the control
 // points and attribute values are reached by the device addresses in the push
 // constants, IGACAST_SCENE_BY_ADDRESS, as a large model's exceed one binding), 5..13 the walk's tables
-// (scene.glsl IGACAST_WALK_TABLES), 14 the kernel options (options.glsl), 15..16 the
+// (scene.glsl IGACAST_WALK_TABLES; the cells' orientation, which sceneCell reads, at 7), 14 the kernel options (options.glsl), 15..16 the
 // trace buffers (trace variant only), 17 the frame (doubles: eye, f, r, u, tanHalf,
 // aspect, tNear), 18..20 the sort pass's intervalBegin, intervalCount, intervals,
 // 21..23 the results: outChannels (float, kChannels per pixel in framebuffer.h's
@@ -19,6 +19,7 @@
 // alone).
 #define IGACAST_SCENE_BY_ADDRESS
 #define IGACAST_WALK_TABLES
+#define IGACAST_BINDING_CELL_ORIENTATION 7  // among the walk's tables (renderer.cpp's order)
 #define IGACAST_BINDING_OPTIONS 14
 #define IGACAST_BINDING_TRACE_INTS 15
 #define IGACAST_BINDING_TRACE_VALUES 16

@@ -61,6 +61,7 @@ struct CellView {
   uint ctrl;     // the cell's first control point: index of its first value in sceneCtrl
   uint attr;     // the cell's first attribute value in sceneAttr (valid if hasAttr)
   bool hasAttr;  // the C++ attr != nullptr
+  int orientation;  // sign of det J inside the cell (+1, -1), 0 if not known
 };
 
 int controlIndex(CellView c, int i, int j, int k) {

@@ -4,16 +4,16 @@
 // evaluateCellWithAttribute. out[kOut i ..] holds, in this order:
 //   0..2 x, 3..11 J (column c at 3 + 3c), 12 w          (evaluateCell)
 //   13..15 x, 16..24 J, 25 w, 26 a, 27..29 da            (evaluateCellWithAttribute)
-// Bindings 0..4: the scene (cell.glsl, scene.glsl); 5..7: cases and results.
+// Bindings 0..5: the scene (cell.glsl, scene.glsl); 6..8: cases and results.
 
 #include "evaluate.glsl"
 #include "scene.glsl"
 
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 5) readonly buffer CaseCell { uint caseCell[]; };
-layout(std430, set = 0, binding = 6) readonly buffer CaseUvw { SCALAR caseUvw[]; };
-layout(std430, set = 0, binding = 7) writeonly buffer Out { SCALAR outValues[]; };
+layout(std430, set = 0, binding = 6) readonly buffer CaseCell { uint caseCell[]; };
+layout(std430, set = 0, binding = 7) readonly buffer CaseUvw { SCALAR caseUvw[]; };
+layout(std430, set = 0, binding = 8) writeonly buffer Out { SCALAR outValues[]; };
 
 layout(push_constant) uniform Push {
   uint count;

@@ -229,7 +229,7 @@ FaceNewtonResult faceNewton(CellView cell, int f, Ray ray, SCALAR2 st, SCALAR tI
 const int kFhHeuristicIn = 0, kFhHeuristicOut = 1, kFhFlat = 2, kFhFirstSample = 3,
           kFhNextSample = 4, kFhAfterSample = 5, kFhAfterMid = 6, kFhAdvance = 7,
           kFhRefineNewton = 8, kFhRefineAfterNewton = 9, kFhRefineAfterSample = 10,
-          kFhRefineSecond = 11, kFhDone = 12;
+          kFhRefineSecond = 11, kFhEntryNewton = 12, kFhDone = 13;
 
 // All hits of the ray with face f of the cell inside the hull interval [tIn, tOut],
 // whose hull fragments carry the face-parameter guesses stIn and stOut.
@@ -285,6 +285,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
   // The sampling loop's state, and refineBracket's (bracket a, b; its continuation).
   RootSample prev, cur, mid, a, b;
   int samples = 0, refine = 0, afterRefine = kFhAdvance;
+  bool anyOk = false;  // some sample so far inverted in the cell
   SCALAR w = SCALAR(0);
   for (;;) {
     wantNewton = false;
@@ -330,7 +331,8 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       const SCALAR least = exactMul(fpIn, SCALAR(1e-3LF));
       const SCALAR ahead = prev.t + (step < least ? least : step);
       reqT = tOut < ahead ? tOut : ahead;
-      reqGuess = prev.ok ? prev.u + prev.du * (reqT - prev.t) : faceToCell(f, stOut);
+      reqGuess = prev.ok ? extrapolateParameters(prev.u, prev.du, reqT - prev.t)
+                         : faceToCell(f, stOut);
       wantSample = true;
     } else if (state == kFhAfterSample) {
       cur = sampled;
@@ -344,13 +346,21 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
           const SCALAR sc = cubicMissedCrossing(prev.g, prev.dg, cur.g, cur.dg, h);
           if (sc > SCALAR(0)) {
             reqT = prev.t + sc * h;
-            reqGuess = prev.u + prev.du * (sc * h);
+            reqGuess = extrapolateParameters(prev.u, prev.du, sc * h);
             wantSample = true;
             state = kFhAfterMid;
           }
         }
       }
-      if (!wantSample) continue;
+      // Near a singular edge the ray's first points may have no preimage in the cell:
+      // Newton from the hull's entry guess looks for a crossing before the first sample
+      // that inverts (prev.ok is false here, so nothing above was asked for).
+      if (cur.ok && !anyOk) {
+        reqSt = startIn;
+        wantNewton = true;
+        state = kFhEntryNewton;
+      }
+      if (!wantSample && !wantNewton) continue;
     } else if (state == kFhAfterMid) {
       ++samples;
       state = kFhAdvance;
@@ -364,6 +374,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       state = kFhRefineNewton;
       continue;
     } else if (state == kFhAdvance) {
+      anyOk = anyOk || cur.ok;
       if (cur.ok || !prev.ok)
         prev = cur;
       else
@@ -424,6 +435,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
     } else if (state == kFhFirstSample) {
       prev = sampled;
       samples = 1;
+      anyOk = prev.ok;
       state = kFhNextSample;
     } else if (state == kFhNextSample) {
       state = kFhAfterSample;
@@ -433,6 +445,10 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       state = kFhRefineAfterNewton;
     } else if (state == kFhRefineAfterNewton) {
       state = kFhRefineAfterSample;
+    } else if (state == kFhEntryNewton) {
+      if (newton.hit.t <= cur.t + dupT)  // before that sample, to the hits' resolution
+        addFaceHit(hits, newton, tIn, tOut, slackT, dupT, opt, counters, surface);
+      state = kFhAdvance;
     }
   }
 }

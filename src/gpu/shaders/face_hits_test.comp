@@ -6,24 +6,26 @@
 // heuristic with the options buffer's other fields, and rayFaceBounds with pad 0.
 // outValues[kOut i ..]: per method m (at m kPerMethod), per hit h < kMaxFaceHits (at 6 h)
 // t, st (2), tangents (3); then rayFaceBounds' t0, t1. outInts[kInts i ..]: per method
-// (at 9 m) the hit count and the 8 RayCounters fields.
-// Bindings 0..4: the scene; 5: the KernelOptions; 6..9: cases and results; with
-// IGACAST_TRACE (the trace variant, which traces every case it runs) 10, 11:
+// (at 9 m) the hit count and the 8 RayCounters fields; last (18), 1 if lavapipe's loop
+// limiter was hit (loop_limit.glsl).
+// Bindings 0..5: the scene; 6: the KernelOptions; 7..10: cases and results; with
+// IGACAST_TRACE (the trace variant, which traces every case it runs) 11, 12:
 // the trace buffers (trace.glsl).
-#define IGACAST_BINDING_OPTIONS 5
+#define IGACAST_BINDING_OPTIONS 6
 #ifdef IGACAST_TRACE
-#define IGACAST_BINDING_TRACE_INTS 10
-#define IGACAST_BINDING_TRACE_VALUES 11
+#define IGACAST_BINDING_TRACE_INTS 11
+#define IGACAST_BINDING_TRACE_VALUES 12
 #endif
 
 #include "face_hits.glsl"
+#include "loop_limit.glsl"
 
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 6) readonly buffer CaseInt { int caseInt[]; };
-layout(std430, set = 0, binding = 7) readonly buffer CaseIn { SCALAR caseIn[]; };
-layout(std430, set = 0, binding = 8) writeonly buffer Out { SCALAR outValues[]; };
-layout(std430, set = 0, binding = 9) writeonly buffer OutInts { int outInts[]; };
+layout(std430, set = 0, binding = 7) readonly buffer CaseInt { int caseInt[]; };
+layout(std430, set = 0, binding = 8) readonly buffer CaseIn { SCALAR caseIn[]; };
+layout(std430, set = 0, binding = 9) writeonly buffer Out { SCALAR outValues[]; };
+layout(std430, set = 0, binding = 10) writeonly buffer OutInts { int outInts[]; };
 
 // first: the case of invocation 0 (the trace variant runs one traced case).
 layout(push_constant) uniform Push {
@@ -34,7 +36,7 @@ layout(push_constant) uniform Push {
 const uint kIn = 20u;
 const uint kPerMethod = uint(6 * kMaxFaceHits);
 const uint kOut = 2u * kPerMethod + 2u;
-const uint kInts = 18u;
+const uint kInts = 19u;  // + whether the loop limiter was hit
 
 SCALAR3 in3(uint b) { return SCALAR3(caseIn[b], caseIn[b + 1u], caseIn[b + 2u]); }
 
@@ -87,4 +89,5 @@ void main() {
   rayFaceBounds(cell, f, ray, SCALAR(0), t0, t1);
   outValues[kOut * i + 2u * kPerMethod] = t0;
   outValues[kOut * i + 2u * kPerMethod + 1u] = t1;
+  outInts[kInts * i + 18u] = loopLimitHit() ? 1 : 0;
 }

@@ -6,18 +6,18 @@
 //   13..14 cellToFace(f, faceToCell(f, st))
 // outInts[kInts i ..]: faceDirection, faceSide, faceAxisS, faceAxisT, and
 // faceControlPoint(degree, f, 1, degree[faceAxisT(f)]) (3).
-// Bindings 0..4: the scene (cell.glsl, scene.glsl); 5..9: cases and results.
+// Bindings 0..5: the scene (cell.glsl, scene.glsl); 6..10: cases and results.
 
 #include "evaluate.glsl"
 #include "scene.glsl"
 
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 5) readonly buffer CaseCell { uint caseCell[]; };
-layout(std430, set = 0, binding = 6) readonly buffer CaseFace { int caseFace[]; };
-layout(std430, set = 0, binding = 7) readonly buffer CaseSt { SCALAR caseSt[]; };
-layout(std430, set = 0, binding = 8) writeonly buffer Out { SCALAR outValues[]; };
-layout(std430, set = 0, binding = 9) writeonly buffer OutInts { int outInts[]; };
+layout(std430, set = 0, binding = 6) readonly buffer CaseCell { uint caseCell[]; };
+layout(std430, set = 0, binding = 7) readonly buffer CaseFace { int caseFace[]; };
+layout(std430, set = 0, binding = 8) readonly buffer CaseSt { SCALAR caseSt[]; };
+layout(std430, set = 0, binding = 9) writeonly buffer Out { SCALAR outValues[]; };
+layout(std430, set = 0, binding = 10) writeonly buffer OutInts { int outInts[]; };
 
 layout(push_constant) uniform Push {
   uint count;

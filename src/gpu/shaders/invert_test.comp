@@ -8,17 +8,17 @@
 //   17 point.a, 18..20 point.da
 // outInts[kInts i ..], per inversion (the second at +5): status, iterations, the
 // counters' pointEvaluations and newtonIterations, insideUnitCube(u, 1e-6).
-// Bindings 0..4: the scene (cell.glsl, scene.glsl); 5..8: cases and results.
+// Bindings 0..5: the scene (cell.glsl, scene.glsl); 6..9: cases and results.
 
 #include "invert.glsl"
 #include "scene.glsl"
 
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 5) readonly buffer CaseCell { uint caseCell[]; };
-layout(std430, set = 0, binding = 6) readonly buffer CaseIn { SCALAR caseIn[]; };
-layout(std430, set = 0, binding = 7) writeonly buffer Out { SCALAR outValues[]; };
-layout(std430, set = 0, binding = 8) writeonly buffer OutInts { int outInts[]; };
+layout(std430, set = 0, binding = 6) readonly buffer CaseCell { uint caseCell[]; };
+layout(std430, set = 0, binding = 7) readonly buffer CaseIn { SCALAR caseIn[]; };
+layout(std430, set = 0, binding = 8) writeonly buffer Out { SCALAR outValues[]; };
+layout(std430, set = 0, binding = 9) writeonly buffer OutInts { int outInts[]; };
 
 layout(push_constant) uniform Push {
   uint count;

@@ -146,7 +146,7 @@ IsoSample bisectIsoCrossing(CellView cell, Ray ray, IsoSample a, IsoSample b, in
       const SCALAR reach = len < fp ? fp : len;  // std::max(b.t - a.t, footprint)
       if (!(tn >= a.t - reach && tn <= b.t + reach)) return m;
       t = tn;
-      guess = m.u + m.du * exactSub(tn, m.t);  // exactSub: linalg.glsl
+      guess = extrapolateParameters(m.u, m.du, exactSub(tn, m.t));  // exactSub: linalg.glsl
       eps = SCALAR(0);
     }
     const IsoSample x = isoSample(cell, ray, t, guess, opt, counters, cellId, eps, false);
@@ -267,7 +267,7 @@ bool isoSearchNext(inout IsoSearch s, Ray ray, KernelOptions opt, inout RayCount
         const SCALAR tmin = footprint(ray, prev.t);  // one pixel (6.5)
         const SCALAR ahead = prev.t + isoStep(prev, tmin, s.tmax, opt);
         reqT = s.tb < ahead ? s.tb : ahead;
-        reqGuess = prev.u + prev.du * exactSub(reqT, prev.t);
+        reqGuess = extrapolateParameters(prev.u, prev.du, exactSub(reqT, prev.t));
         wantSample = true;
         state = kIsAfterCur;
       } else if (state == kIsAfterCur) {
@@ -291,7 +291,7 @@ bool isoSearchNext(inout IsoSearch s, Ray ray, KernelOptions opt, inout RayCount
                   cubicMissedCrossing(prev.s.a - rho, prev.dPsi, cur.s.a - rho, cur.dPsi, h);
               if (sc < SCALAR(0)) continue;
               reqT = prev.t + sc * h;
-              reqGuess = prev.u + prev.du * (sc * h);
+              reqGuess = extrapolateParameters(prev.u, prev.du, sc * h);
               wantSample = true;
               midIso = i;
               state = kIsAfterMid;

@@ -9,13 +9,13 @@
 // 9 h) t, u (3), s.a, s.x (3), dPsi. outInts[kInts i ..]: per method (at kIntsPer m)
 // the hit count, the 8 RayCounters fields, the hits' isovalue indices (kTake); last,
 // 1 if lavapipe's loop limiter was hit (loop_limit.glsl).
-// Bindings 0..4: the scene; 5: the KernelOptions; 6..9: cases and results; with
-// IGACAST_TRACE (the trace variant, which traces every case it runs) 10, 11:
+// Bindings 0..5: the scene; 6: the KernelOptions; 7..10: cases and results; with
+// IGACAST_TRACE (the trace variant, which traces every case it runs) 11, 12:
 // the trace buffers (trace.glsl).
-#define IGACAST_BINDING_OPTIONS 5
+#define IGACAST_BINDING_OPTIONS 6
 #ifdef IGACAST_TRACE
-#define IGACAST_BINDING_TRACE_INTS 10
-#define IGACAST_BINDING_TRACE_VALUES 11
+#define IGACAST_BINDING_TRACE_INTS 11
+#define IGACAST_BINDING_TRACE_VALUES 12
 #endif
 
 #include "iso.glsl"
@@ -24,10 +24,10 @@
 
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 6) readonly buffer CaseInt { int caseInt[]; };
-layout(std430, set = 0, binding = 7) readonly buffer CaseIn { SCALAR caseIn[]; };
-layout(std430, set = 0, binding = 8) writeonly buffer Out { SCALAR outValues[]; };
-layout(std430, set = 0, binding = 9) writeonly buffer OutInts { int outInts[]; };
+layout(std430, set = 0, binding = 7) readonly buffer CaseInt { int caseInt[]; };
+layout(std430, set = 0, binding = 8) readonly buffer CaseIn { SCALAR caseIn[]; };
+layout(std430, set = 0, binding = 9) writeonly buffer Out { SCALAR outValues[]; };
+layout(std430, set = 0, binding = 10) writeonly buffer OutInts { int outInts[]; };
 
 // first: the case of invocation 0 (the trace variant runs one traced case).
 layout(push_constant) uniform Push {

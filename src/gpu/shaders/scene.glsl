@@ -8,15 +8,18 @@
 //   sceneCellDegree[]  uint, the uint8 degrees, 3 per cell, packed 4 to a word (byte b
 //                      of the array is bits 8 (b % 4).. of word b / 4; the buffer is
 //                      padded to a whole word), so no 8-bit storage feature is needed
+//   sceneCellOrientation[] the int8 signs of det J, 1 per cell, packed 4 to a word as
+//                      the degrees (read by sceneCellOrientation(c))
 // plus cell.glsl's sceneCtrl and sceneAttr. Bindings IGACAST_BINDING_CELL_OFFSET (2),
-// IGACAST_BINDING_CELL_STRIDE (3), IGACAST_BINDING_CELL_DEGREE (4) of set
-// IGACAST_SCENE_SET.
+// IGACAST_BINDING_CELL_STRIDE (3), IGACAST_BINDING_CELL_DEGREE (4),
+// IGACAST_BINDING_CELL_ORIENTATION (5) of set IGACAST_SCENE_SET.
 //
 // The walk's tables (defined only with IGACAST_WALK_TABLES), bindings 5..13 unless
-// their macros say otherwise, the uint8 / int8 arrays packed 4 to a word as above:
+// their macros say otherwise (a shader with them moves the orientation to 7, cast.comp),
+// the uint8 arrays packed 4 to a word as above:
 //   sceneCellSize[]         SCALAR, S per cell          (IGACAST_BINDING_CELL_SIZE, 5)
 //   sceneAttrBounds[]       SCALAR, 2 per cell          (IGACAST_BINDING_ATTR_BOUNDS, 6)
-//   sceneCellOrientation[]  int8 packed, 1 per cell     (IGACAST_BINDING_CELL_ORIENTATION, 7)
+//   (7: the orientation above)
 //   sceneCellLo[]           SCALAR, 3 per cell          (IGACAST_BINDING_CELL_LO, 8)
 //   sceneCellHi[]           SCALAR, 3 per cell          (IGACAST_BINDING_CELL_HI, 9)
 //   sceneSurfaceFace[]      uint, 1 per surface         (IGACAST_BINDING_SURFACE_FACE, 10)
@@ -37,6 +40,9 @@
 #ifndef IGACAST_BINDING_CELL_DEGREE
 #define IGACAST_BINDING_CELL_DEGREE 4
 #endif
+#ifndef IGACAST_BINDING_CELL_ORIENTATION
+#define IGACAST_BINDING_CELL_ORIENTATION 5
+#endif
 
 layout(std430, set = IGACAST_SCENE_SET,
        binding = IGACAST_BINDING_CELL_OFFSET) readonly buffer SceneCellOffset {
@@ -51,9 +57,20 @@ layout(std430, set = IGACAST_SCENE_SET,
   uint sceneCellDegree[];
 };
 
+layout(std430, set = IGACAST_SCENE_SET,
+       binding = IGACAST_BINDING_CELL_ORIENTATION) readonly buffer SceneCellOrientation {
+  uint sceneCellOrientationWords[];
+};
+
+// Byte b of a packed uint8 array.
+uint packedByte(uint word, uint b) { return (word >> (8u * (b & 3u))) & 0xffu; }
+
 // Byte `b` of the packed uint8 degree array.
-uint sceneCellDegreeByte(uint b) {
-  return (sceneCellDegree[b >> 2] >> (8u * (b & 3u))) & 0xffu;
+uint sceneCellDegreeByte(uint b) { return packedByte(sceneCellDegree[b >> 2], b); }
+
+int sceneCellOrientation(uint c) {  // int8: sign-extended
+  const uint u = packedByte(sceneCellOrientationWords[c >> 2], c);
+  return u >= 128u ? int(u) - 256 : int(u);
 }
 
 // KernelScene::cell(c); `withAttr`: the scene has an attribute (the C++ attr != nullptr).
@@ -66,6 +83,7 @@ CellView sceneCell(uint c, bool withAttr) {
   v.ctrl = 4u * offset;
   v.attr = offset;
   v.hasAttr = withAttr;
+  v.orientation = sceneCellOrientation(c);
   return v;
 }
 
@@ -121,9 +139,6 @@ SCALAR2 toTwinFace(uint o, SCALAR2 st) {
 #ifndef IGACAST_BINDING_ATTR_BOUNDS
 #define IGACAST_BINDING_ATTR_BOUNDS 6
 #endif
-#ifndef IGACAST_BINDING_CELL_ORIENTATION
-#define IGACAST_BINDING_CELL_ORIENTATION 7
-#endif
 #ifndef IGACAST_BINDING_CELL_LO
 #define IGACAST_BINDING_CELL_LO 8
 #endif
@@ -147,8 +162,6 @@ layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_CELL_SIZE) rea
     SceneCellSize { SCALAR sceneCellSize[]; };
 layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_ATTR_BOUNDS) readonly buffer
     SceneAttrBounds { SCALAR sceneAttrBounds[]; };
-layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_CELL_ORIENTATION) readonly buffer
-    SceneCellOrientation { uint sceneCellOrientationWords[]; };
 layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_CELL_LO) readonly buffer
     SceneCellLo { SCALAR sceneCellLo[]; };
 layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_CELL_HI) readonly buffer
@@ -162,13 +175,6 @@ layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_FACE_TWIN) rea
 layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_TWIN_ORIENTATION) readonly buffer
     SceneTwinOrientation { uint sceneTwinOrientationWords[]; };
 
-// Byte b of a packed uint8 array.
-uint packedByte(uint word, uint b) { return (word >> (8u * (b & 3u))) & 0xffu; }
-
-int sceneCellOrientation(uint c) {  // int8: sign-extended
-  const uint u = packedByte(sceneCellOrientationWords[c >> 2], c);
-  return u >= 128u ? int(u) - 256 : int(u);
-}
 uint sceneFaceKind(uint f) { return packedByte(sceneFaceKindWords[f >> 2], f); }
 uint sceneTwinOrientation(uint f) { return packedByte(sceneTwinOrientationWords[f >> 2], f); }
 SCALAR3 sceneCellLoOf(uint c) {
