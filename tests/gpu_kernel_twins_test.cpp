@@ -273,13 +273,10 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
   // Cases whose bundle ran into lavapipe's loop limiter (loop_limit.glsl) run again
   // alone; those that hit it even alone are left out of the comparison and counted.
   const auto limitHit = [&](std::size_t i) { return gpuInts[kFhInts * i + kFhInts - 1] != 0; };
-  std::vector<uint32_t> limited;
-  for (std::size_t i = 0; i < n; ++i)
-    if (limitHit(i)) limited.push_back(static_cast<uint32_t>(i));
-  dispatchAlone<CasePush>(ctx, shader, bind, limited, agree.dispatchMs);
-  std::size_t stillLimited = 0;
-  for (uint32_t i : limited) stillLimited += limitHit(i);
-  stats.limited += limited.size();
+  const LimitCounts lc =
+      recastLimited<CasePush>(ctx, shader, bind, gpuInts, kFhInts, n, agree.dispatchMs);
+  const std::size_t stillLimited = lc.stillLimited;
+  stats.limited += lc.limited;
   stats.stillLimited += stillLimited;
   const T modelSize = static_cast<T>(es.model.size);
   std::size_t firstBad = n;
@@ -503,13 +500,10 @@ void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
   // Cases whose bundle ran into lavapipe's loop limiter (loop_limit.glsl) run again
   // alone; those that hit it even alone are left out of the comparison and counted.
   const auto limitHit = [&](std::size_t i) { return gpuInts[kIsoInts * i + kIsoInts - 1] != 0; };
-  std::vector<uint32_t> limited;
-  for (std::size_t i = 0; i < n; ++i)
-    if (limitHit(i)) limited.push_back(static_cast<uint32_t>(i));
-  dispatchAlone<CasePush>(ctx, shader, bind, limited, agree.dispatchMs);
-  std::size_t stillLimited = 0;
-  for (uint32_t i : limited) stillLimited += limitHit(i);
-  stats.limited += limited.size();
+  const LimitCounts lc =
+      recastLimited<CasePush>(ctx, shader, bind, gpuInts, kIsoInts, n, agree.dispatchMs);
+  const std::size_t stillLimited = lc.stillLimited;
+  stats.limited += lc.limited;
   stats.stillLimited += stillLimited;
   if (stillLimited > 0)
     std::printf("  %s: %zu of %zu segments hit the loop limiter alone\n", es.name.c_str(),

@@ -264,6 +264,28 @@ void dispatchAlone(Context& ctx, ComputePipeline& pipe, std::vector<Buffer*> bin
   });
 }
 
+// The cases of one dispatch whose bundle ran into lavapipe's loop limiter: each case's
+// last int of `ints` (stride ints per case) is loop_limit.glsl's loopLimitHit(). They run
+// again alone (dispatchAlone); `stillLimited` hit the limiter even alone, so their
+// outputs are not the kernel's and stay out of the comparison.
+struct LimitCounts {
+  std::size_t limited = 0, stillLimited = 0;
+};
+template <class Push>
+LimitCounts recastLimited(Context& ctx, ComputePipeline& pipe, std::vector<Buffer*> bindings,
+                          std::span<const int32_t> ints, std::size_t stride, std::size_t n,
+                          double& ms) {
+  const auto hit = [&](std::size_t i) { return ints[stride * i + stride - 1] != 0; };
+  std::vector<uint32_t> limited;
+  for (std::size_t i = 0; i < n; ++i)
+    if (hit(i)) limited.push_back(static_cast<uint32_t>(i));
+  dispatchAlone<Push>(ctx, pipe, std::move(bindings), limited, ms);
+  LimitCounts c;
+  c.limited = limited.size();
+  for (uint32_t i : limited) c.stillLimited += hit(i);
+  return c;
+}
+
 struct CliResult {
   int code;
   std::string out;  // stdout and stderr together
