@@ -37,19 +37,18 @@ namespace {
 struct ViewCase {
   std::string scene, view;
   int size = 256;
-  bool limitedAllowed = false;  // see compareViews
 };
 
 // Every view of every scene in scenes/ but turbine_full (705k cells), the default
 // view of every shared data model's scene (scenes/data/: each has an isosurface), and
 // every view of the singular parametrizations (scenes/singular/: the inversion's fold
 // check and its second start) at 128x128. `scene` is the path below scenes/ without
-// ".json". In the disc scenes rays that pass the singular corners outside the cells
-// sample on with inversions that run to the iteration cap (over a thousand evaluations
-// for a pixel that misses), past lavapipe's loop limiter even alone; those pixels may
-// differ (disc_torus default, corner, grazing: float 53, 61, 65 pixels limited alone,
-// 49, 52, 65 differ; double 55, 51, 67 and 51, 45, 63; the disc_pipe and disc_ball
-// views are bit-identical).
+// ".json". In the disc torus, rays that pass the singular corners outside the cells
+// meet points with no preimage in the cell; before the inversion stopped at its second
+// uphill stall (kernel/invert.h), each such inversion ran to the iteration cap, past
+// lavapipe's loop limiter even alone, and 45 to 67 pixels per view differed; now every
+// pixel is bit-identical (a few dozen are cast again alone in the corner and grazing
+// views, none is limited alone).
 std::vector<ViewCase> sceneViews() {
   std::vector<ViewCase> out;
   for (const char* dir : {"", "data/", "singular/"}) {
@@ -63,7 +62,7 @@ std::vector<ViewCase> sceneViews() {
       if (*dir == 0)
         for (const auto& v : s.views) out.push_back({n, v.first});
       else if (std::string(dir) == "singular/")
-        for (const auto& v : s.views) out.push_back({n, v.first, 128, true});
+        for (const auto& v : s.views) out.push_back({n, v.first, 128});
       else
         out.push_back({n, ""});
     }
@@ -140,7 +139,7 @@ class GpuRender : public Gpu {
   // per precision, so that the cast pipeline is compiled once (about a minute on
   // lavapipe: docs/gpu.md). Every pixel bit-identical, both ways (the stats'
   // loop_limited_pixels, pixels that ran past lavapipe's loop limiter even alone, must
-  // be none in these views but the disc scenes', see sceneViews).
+  // be none in these views, see sceneViews).
   void renderAndCompare(Precision precision) {
     Context ctx(options());
     std::size_t pixels = 0, identical[2] = {0, 0};
@@ -150,7 +149,7 @@ class GpuRender : public Gpu {
       setup::ResolvedRender view = test::sceneRender(scene, m, vc.view, vc.size, vc.size);
       view.settings.precision = precision;
       const std::string what = vc.scene + "/" + vc.view;
-      compareViews(ctx, m, view, what, pixels, identical, vc.limitedAllowed);
+      compareViews(ctx, m, view, what, pixels, identical);
     }
     // A view whose equidistant steps of a tenth of a footprint through the tricubic
     // cell (no boundary: 72 evaluations per pixel on average, some pixels thousands)

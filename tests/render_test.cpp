@@ -1,6 +1,7 @@
 // Renders against the brute-force truth (issue "The cell kernel, the lists front end
 // and the renderer"): every scene's hard view and every shared data model with an
 // isosurface, at 96x96, with lists, rootiso, adaptive sampling, double precision.
+#include <algorithm>
 #include <cmath>
 
 #include <tbb/global_control.h>
@@ -131,8 +132,8 @@ TEST(SingularScenes, DiscCornersAreSingularWithoutCollapsedFaces) {
 // failed the same way. The fix: the inversion checks det J's sign against the cell's
 // orientation and, converged on the other sheet, starts again from its end reflected
 // into the cell (kernel/invert.h); extrapolated guesses move at most half the cube; a
-// crossing before the first sample that inverts is looked for by Newton from the
-// hull's entry guess (kernel/face_hits.h). Now at 96x96 and at 64x64 all nine views
+// crossing where a run of samples that fail to invert begins or ends is looked for by
+// Newton from the good sample's parameters (kernel/face_hits.h). Now at 96x96 and at 64x64 all nine views
 // match: no kind mismatch away from silhouettes (2 at them in disc_pipe default at
 // 96x96), no isosurface hit in one image only, every depth error 0 as igacast diff
 // reports it (disc_pipe default at 64x64: Ziso 7.8e-6 footprints).
@@ -157,6 +158,27 @@ TEST_P(SingularVsTruth, LowResolutionRenderMatchesTheTruth) {
   const DiffReport d = compareImages(toImage(out.fb), toImage(truth.render(r.camera)), r.camera);
   test::expectMatchesTheTruth(d, r.settings);
   RecordProperty("report", d.json().dump());
+}
+
+// Rays that pass the disc torus's singular corners outside the cells meet points with
+// no preimage in the cell, whose inversions fail. Before the inversion stopped at its
+// second uphill stall (kernel/invert.h) and root isolation stepped a quarter of the
+// limit from a failed sample instead of one footprint (kernel/face_hits.h), each failed
+// inversion ran to the iteration cap and such a pixel spent up to 3,369 point
+// evaluations at 128x128 (136 to 195 pixels per view above 1,000; on lavapipe, past its
+// loop limiter); now at most 663. The bound, 1,000, holds with a margin of 1.5x.
+TEST(SingularScenes, RaysPastTheSingularCornersStayCheap) {
+  const Scene s = loadScene(test::sourcePath("scenes/singular/disc_torus.json"));
+  Model m = preprocess(loadSceneModel(s));
+  for (const char* view : {"default", "corner", "grazing"}) {
+    SCOPED_TRACE(view);
+    const setup::ResolvedRender r = test::sceneRender(s, m, view, 128, 128);
+    const RenderOutput out = renderFrame(m, r.camera, r.settings);
+    float most = 0;
+    for (float e : out.fb.plane[kEvals]) most = std::max(most, e);
+    EXPECT_LE(most, 1000.0f);
+    EXPECT_GT(most, 100.0f);  // the views do reach the corners
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Singular, SingularVsTruth, ::testing::ValuesIn(kSingularCheckedCases),

@@ -296,7 +296,11 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
       detail::rootSample(cell, f, ray, tIn, faceToCell(f, stIn), opt, counters, trace, surface);
   int samples = 1;
   bool anyOk = prev.ok;  // some sample so far inverted in the cell
-  while (prev.t < tOut) {
+  // prev is the last sample that inverted (while none has, the last sample); at and
+  // lastOk are the last sample's depth and whether it inverted.
+  T at = prev.t;
+  bool lastOk = prev.ok;
+  while (at < tOut) {
     if (++samples > opt.maxSamples) {
       ++counters.anomalies;
       break;
@@ -306,14 +310,16 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
     // The offset is one projected pixel, but at most half the step limit: on coarse
     // images a pixel can be longer than the whole hull interval.
     // After a failed inversion (no derivative to extrapolate with) a quarter of the
-    // limit: a pair of close roots must not hide between it and the next good sample.
-    T step = prev.ok ? maxStep : T(0.25) * maxStep;
-    if (prev.ok && prev.dg != T(0)) {
+    // limit from it: a pair of close roots must not hide between it and the next good
+    // sample, and a run of points without a preimage in the cell (past a singular
+    // corner) costs a few samples, not one per pixel footprint.
+    T step = lastOk ? maxStep : T(0.25) * maxStep;
+    if (lastOk && prev.dg != T(0)) {
       const T delta = -prev.g / prev.dg;
       if (delta >= T(0) && delta <= maxStep)
         step = delta + std::min(footprint(ray, prev.t), T(0.5) * maxStep);
     }
-    const T t = std::min(prev.t + std::max(step, fpIn * T(1e-3)), tOut);
+    const T t = std::min(at + std::max(step, fpIn * T(1e-3)), tOut);
     const Vec3<T> guess =
         prev.ok ? detail::extrapolateParameters(prev.u, prev.du, t - prev.t) : faceToCell(f, stOut);
     const detail::RootSample<T> cur =
@@ -339,24 +345,27 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
         }
       }
     }
-    // Near a singular edge the ray's first points may have no preimage in the cell (the
-    // polynomial map folds there): a crossing before the first sample that inverts has
-    // no sign change to show. Newton from the hull's entry guess looks for it, accepted
-    // before that sample to the hits' resolution (dupT): the sample's parameters are as
-    // good as the inversion's tolerance, and a crossing within it reads as behind the
-    // sample (disc_torus default at 64x64, pixel 7,34: g = -7.5e-4 at the sample, the
-    // hit 5e-5 after it, 6e-4 footprints).
-    if (cur.ok && !anyOk) {
+    // Near a singular edge points of the ray may have no preimage in the cell (the
+    // polynomial map folds there): where a run of samples that fail to invert begins or
+    // ends, the ray can cross the face with no sign change to show it. Newton from the
+    // good sample's parameters on the face looks for the crossing, accepted between the
+    // good sample and the failed one beside it, or anywhere before the first good
+    // sample, each end widened by the hits' resolution (dupT): the sample's parameters
+    // are as good as the inversion's tolerance, and a crossing within it reads as
+    // behind the sample (disc_torus default at 64x64, pixel 7,34: g = -7.5e-4 at the
+    // sample, the hit 5e-5 after it, 6e-4 footprints).
+    if (cur.ok != lastOk) {
+      const detail::RootSample<T>& good = cur.ok ? cur : prev;
       const FaceNewtonResult<T> r =
-          detail::faceNewton(cell, f, ray, startIn, tIn, opt, counters, trace);
-      if (r.hit.t <= cur.t + dupT)
+          detail::faceNewton(cell, f, ray, cellToFace(f, good.u), tIn, opt, counters, trace);
+      const T lo = cur.ok ? (anyOk ? at : tIn) : prev.t;
+      if (r.hit.t >= lo - dupT && r.hit.t <= cur.t + dupT)
         detail::addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
     }
     anyOk = anyOk || cur.ok;
-    if (cur.ok || !prev.ok)
-      prev = cur;
-    else
-      prev.t = cur.t;  // keep the last good parameters for the next guess
+    if (cur.ok || !prev.ok) prev = cur;  // a failed one keeps the last good sample
+    at = cur.t;
+    lastOk = cur.ok;
   }
 }
 

@@ -79,8 +79,15 @@ inline T reflectIntoUnit(T x) {
 
 // Newton from `guess` until |C(u) - p| <= eps or maxIterations. A step that increases
 // the residual is halved (up to 4 times); parameter steps are capped at 1 so that a
-// poor guess cannot jump far outside the cell. With withAttr every evaluation carries
-// the attribute, so the converged one serves the isosurface search as it is.
+// poor guess cannot jump far outside the cell. A step that no halving makes descend is
+// taken once per start: near a singular corner it crosses a fold of the map to the
+// sheet that holds the root. A second such stall ends the start, NotConverged: Newton
+// is oscillating across a fold around a point with no preimage nearby (a ray past the
+// singular corners outside the cell), which would otherwise run to the iteration cap.
+// (On the disc scenes at 128x128, no inversion that converged took more than one
+// uphill step; of those that ran to the cap, nearly all took 5 to 12.) With withAttr
+// every evaluation carries the attribute, so the converged one serves the isosurface
+// search as it is.
 //
 // Near a singular point of the parametrization (det J = 0 in or on the cell: the
 // square mapped onto a disc with its corners on the circle, say) the polynomial map
@@ -110,6 +117,7 @@ inline InvertResult<T> invert(const CellView<T>& cell, const Vec3<T>& p, const V
     r.residual = glm::length(r.point.x - p);
     r.status = InvertStatus::NotConverged;
     int iterations = 0;
+    bool climbed = false;  // this start took its one uphill step
     while (r.residual > eps && iterations < maxIterations) {
       ++iterations;
       ++r.iterations;
@@ -122,19 +130,24 @@ inline InvertResult<T> invert(const CellView<T>& cell, const Vec3<T>& p, const V
       const T len = glm::length(step);
       if (len > T(1)) step *= T(1) / len;
       T scale = T(1);
+      bool moved = false;
       for (int k = 0; k < 5; ++k) {
         const Vec3<T> u = r.u - scale * step;
         const CellSample<T> q = evaluateFor<T, withAttr>(cell, u);
         ++counters.pointEvaluations;
         const T res = glm::length(q.x - p);
-        if (res < r.residual || k == 4) {
+        const bool descends = res < r.residual;
+        if (descends || (k == 4 && !climbed)) {
+          climbed = climbed || !descends;
           r.u = u;
           r.point = q;
           r.residual = res;
+          moved = true;
           break;
         }
         scale *= T(0.5);
       }
+      if (!moved) break;  // stalled a second time
     }
     if (r.residual <= eps) r.status = InvertStatus::Converged;
     if (r.status != InvertStatus::Converged || !foldedSheet(cell, r.point.J)) return r;

@@ -229,7 +229,7 @@ FaceNewtonResult faceNewton(CellView cell, int f, Ray ray, SCALAR2 st, SCALAR tI
 const int kFhHeuristicIn = 0, kFhHeuristicOut = 1, kFhFlat = 2, kFhFirstSample = 3,
           kFhNextSample = 4, kFhAfterSample = 5, kFhAfterMid = 6, kFhAdvance = 7,
           kFhRefineNewton = 8, kFhRefineAfterNewton = 9, kFhRefineAfterSample = 10,
-          kFhRefineSecond = 11, kFhEntryNewton = 12, kFhDone = 13;
+          kFhRefineSecond = 11, kFhEntryNewton = 12, kFhDone = 13, kFhTransition = 14;
 
 // All hits of the ray with face f of the cell inside the hull interval [tIn, tOut],
 // whose hull fragments carry the face-parameter guesses stIn and stOut.
@@ -284,8 +284,12 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
   RootSample sampled;
   // The sampling loop's state, and refineBracket's (bracket a, b; its continuation).
   RootSample prev, cur, mid, a, b;
-  int samples = 0, refine = 0, afterRefine = kFhAdvance;
+  int samples = 0, refine = 0, afterRefine = kFhTransition;
   bool anyOk = false;  // some sample so far inverted in the cell
+  // prev is the last sample that inverted (while none has, the last sample); at and
+  // lastOk are the last sample's depth and whether it inverted.
+  SCALAR at = SCALAR(0);
+  bool lastOk = false;
   SCALAR w = SCALAR(0);
   for (;;) {
     wantNewton = false;
@@ -308,7 +312,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       reqGuess = faceToCell(f, stIn);
       wantSample = true;
     } else if (state == kFhNextSample) {
-      if (!(prev.t < tOut)) {
+      if (!(at < tOut)) {
         state = kFhDone;
         continue;
       }
@@ -318,10 +322,10 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
         continue;
       }
       // Next sample: just past the linearly extrapolated face crossing, unless that is
-      // behind us or further than the step limit; a quarter of the limit after a
+      // behind us or further than the step limit; a quarter of the limit from a
       // failed inversion.
-      SCALAR step = prev.ok ? maxStep : SCALAR(0.25LF) * maxStep;
-      if (prev.ok && prev.dg != SCALAR(0)) {
+      SCALAR step = lastOk ? maxStep : SCALAR(0.25LF) * maxStep;
+      if (lastOk && prev.dg != SCALAR(0)) {
         const SCALAR delta = -prev.g / prev.dg;
         if (delta >= SCALAR(0) && delta <= maxStep) {
           const SCALAR fp = footprint(ray, prev.t), halfStep = SCALAR(0.5LF) * maxStep;
@@ -329,17 +333,17 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
         }
       }
       const SCALAR least = exactMul(fpIn, SCALAR(1e-3LF));
-      const SCALAR ahead = prev.t + (step < least ? least : step);
+      const SCALAR ahead = at + (step < least ? least : step);
       reqT = tOut < ahead ? tOut : ahead;
       reqGuess = prev.ok ? extrapolateParameters(prev.u, prev.du, reqT - prev.t)
                          : faceToCell(f, stOut);
       wantSample = true;
     } else if (state == kFhAfterSample) {
       cur = sampled;
-      state = kFhAdvance;
+      state = kFhTransition;
       if (prev.ok && cur.ok) {
         if ((prev.g < SCALAR(0)) != (cur.g < SCALAR(0))) {
-          a = prev, b = cur, refine = 0, afterRefine = kFhAdvance;  // refineBracket(prev, cur)
+          a = prev, b = cur, refine = 0, afterRefine = kFhTransition;  // refineBracket(prev, cur)
           state = kFhRefineNewton;
         } else if (opt.cubicCheck) {
           const SCALAR h = cur.t - prev.t;
@@ -352,33 +356,34 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
           }
         }
       }
-      // Near a singular edge the ray's first points may have no preimage in the cell:
-      // Newton from the hull's entry guess looks for a crossing before the first sample
-      // that inverts (prev.ok is false here, so nothing above was asked for).
-      if (cur.ok && !anyOk) {
-        reqSt = startIn;
-        wantNewton = true;
-        state = kFhEntryNewton;
-      }
-      if (!wantSample && !wantNewton) continue;
+      if (!wantSample) continue;
     } else if (state == kFhAfterMid) {
       ++samples;
-      state = kFhAdvance;
+      state = kFhTransition;
       if (mid.ok && (mid.g < SCALAR(0)) != (prev.g < SCALAR(0))) {
         a = prev, b = mid, refine = 0, afterRefine = kFhRefineSecond;  // refineBracket(prev, mid)
         state = kFhRefineNewton;
       }
       continue;
     } else if (state == kFhRefineSecond) {
-      a = mid, b = cur, refine = 0, afterRefine = kFhAdvance;  // refineBracket(mid, cur)
+      a = mid, b = cur, refine = 0, afterRefine = kFhTransition;  // refineBracket(mid, cur)
       state = kFhRefineNewton;
       continue;
+    } else if (state == kFhTransition) {
+      // Near a singular edge points of the ray may have no preimage in the cell: where a
+      // run of samples that fail to invert begins or ends, Newton from the good
+      // sample's parameters on the face looks for a crossing with no sign change to
+      // show it.
+      state = kFhAdvance;
+      if (cur.ok == lastOk) continue;
+      reqSt = cellToFace(f, cur.ok ? cur.u : prev.u);
+      wantNewton = true;
+      state = kFhEntryNewton;
     } else if (state == kFhAdvance) {
       anyOk = anyOk || cur.ok;
-      if (cur.ok || !prev.ok)
-        prev = cur;
-      else
-        prev.t = cur.t;  // keep the last good parameters for the next guess
+      if (cur.ok || !prev.ok) prev = cur;  // a failed one keeps the last good sample
+      at = cur.t;
+      lastOk = cur.ok;
       state = kFhNextSample;
       continue;
     } else if (state == kFhRefineNewton) {
@@ -436,6 +441,8 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       prev = sampled;
       samples = 1;
       anyOk = prev.ok;
+      at = prev.t;
+      lastOk = prev.ok;
       state = kFhNextSample;
     } else if (state == kFhNextSample) {
       state = kFhAfterSample;
@@ -446,7 +453,10 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
     } else if (state == kFhRefineAfterNewton) {
       state = kFhRefineAfterSample;
     } else if (state == kFhEntryNewton) {
-      if (newton.hit.t <= cur.t + dupT)  // before that sample, to the hits' resolution
+      // Between the good sample and the failed one beside it, or before the first good
+      // sample, to the hits' resolution.
+      const SCALAR lo = cur.ok ? (anyOk ? at : tIn) : prev.t;
+      if (newton.hit.t >= lo - dupT && newton.hit.t <= cur.t + dupT)
         addFaceHit(hits, newton, tIn, tOut, slackT, dupT, opt, counters, surface);
       state = kFhAdvance;
     }

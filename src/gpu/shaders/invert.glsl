@@ -70,7 +70,8 @@ SCALAR reflectIntoUnit(SCALAR x) {
 
 // detail::invert<T, withAttr>: Newton from `guess` until |C(u) - p| <= eps or
 // maxIterations. A step that increases the residual is halved (up to 4 times);
-// parameter steps are capped at 1. Newton that converges on a folded sheet of the map
+// parameter steps are capped at 1. A step that no halving makes descend is taken once
+// per start; a second such stall ends the start (the C++ says why). Newton that converges on a folded sheet of the map
 // (foldedSheet) starts again, once, from its end reflected into the unit cube; if that
 // converges on a folded sheet too, the status is Folded (the C++ says why).
 //
@@ -92,6 +93,8 @@ InvertResult invert(CellView cell, SCALAR3 p, SCALAR3 guess, SCALAR eps, int max
   SCALAR3 step = SCALAR3(SCALAR(0));  // the C++ leaves it uninitialised; solve3 sets it
   SCALAR scale = SCALAR(1);
   int k = 0;
+  bool climbed = false;  // this start took its one uphill step
+  bool stalled = false;  // this start stalled a second time (it ends)
   for (;;) {
     const SCALAR3 u = first ? r.u : r.u - scale * step;
     const CellSample q = evaluateFor(cell, u, withAttr);
@@ -101,17 +104,20 @@ InvertResult invert(CellView cell, SCALAR3 p, SCALAR3 guess, SCALAR eps, int max
       r.point = q;
       r.residual = res;
       first = false;
-    } else if (res < r.residual || k == 4) {
+    } else if (res < r.residual || (k == 4 && !climbed)) {
+      climbed = climbed || !(res < r.residual);
       r.u = u;
       r.point = q;
       r.residual = res;
-    } else {
+    } else if (k < 4) {
       scale *= SCALAR(0.5LF);
       ++k;
       continue;
+    } else {
+      stalled = true;  // the C++'s break: stalled a second time
     }
     // The C++'s while: the next Newton iteration, if any.
-    if (!(r.residual > eps && iterations < maxIterations)) {
+    if (stalled || !(r.residual > eps && iterations < maxIterations)) {
       // This start's Newton ended.
       if (r.residual <= eps) r.status = InvertStatus_Converged;
       if (r.status != InvertStatus_Converged || !foldedSheet(cell, r.point.J)) return r;
@@ -124,6 +130,7 @@ InvertResult invert(CellView cell, SCALAR3 p, SCALAR3 guess, SCALAR eps, int max
       for (int d = 0; d < 3; ++d) r.u[d] = reflectIntoUnit(r.u[d]);
       r.status = InvertStatus_NotConverged;
       iterations = 0;
+      climbed = false;
       first = true;
       continue;
     }
