@@ -38,7 +38,7 @@ add_test(NAME Layers.IncludesPointDown COMMAND ${PROJECT_SOURCE_DIR}/scripts/che
 # The GPU twin on lavapipe (ctest -L gpu). Its own executable, so that the label and
 # the Vulkan dependency stay off the CPU suite; IGACAST_SKIP_GPU=1 skips its tests.
 add_executable(igacast_gpu_tests gpu_test.cpp gpu_lists_test.cpp gpu_render_test.cpp
-               gpu_kernel_twins_test.cpp test_util.cpp)
+               gpu_face_hits_twin_test.cpp gpu_iso_twin_test.cpp test_util.cpp)
 # igacast_scenes (and through it the model and render/kernel_data.h): the kernel twins'
 # tests evaluate the scenes' cells on both sides.
 target_link_libraries(igacast_gpu_tests PRIVATE igacast_gpu igacast_scenes igacast_setup igacast_truth GTest::gtest_main

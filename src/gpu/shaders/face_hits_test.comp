@@ -1,5 +1,5 @@
 #version 460
-// The bit-level check of face_hits.glsl (tests/gpu_kernel_twins_test.cpp
+// The bit-level check of face_hits.glsl (tests/gpu_face_hits_twin_test.cpp
 // Gpu.FaceHits*): per case i, face caseInt[3i + 1] of cell caseInt[3i] (surface id
 // caseInt[3i + 2], for the trace), the ray caseIn[kIn i ..] = o, d, n1, n2 (3 each),
 // pixelPerT, tNear, then tIn, tOut, stIn (2), stOut (2); findFaceHits by rootiso and by

@@ -1,5 +1,5 @@
 #version 460
-// The bit-level check of iso.glsl (tests/gpu_kernel_twins_test.cpp Gpu.IsoSearch*): per
+// The bit-level check of iso.glsl (tests/gpu_iso_twin_test.cpp Gpu.IsoSearch*): per
 // case i, a segment of cell caseInt[2i] with caseInt[2i + 1] isovalues, and
 // caseIn[kIn i ..] = the ray's o, d, n1, n2 (3 each), pixelPerT, tNear, then ta, tb,
 // ua (3), cellSize, the isovalues (kMaxIso). The search of walk.h

@@ -7,7 +7,7 @@
 // it, so each compute shader whose loops can run long asks at its end: a loop of two
 // iterations, with a trip count the compiler cannot know, runs once if the limiter is
 // spent. The host then runs the flagged invocations again, one to a bundle
-// (gpu/renderer.cpp, tests/gpu_kernel_twins_test.cpp), and counts those that still
+// (gpu/renderer.cpp, tests/gpu_iso_twin_test.cpp), and counts those that still
 // hit it. Compute shaders only (gl_NumWorkGroups).
 #ifndef IGACAST_LOOP_LIMIT_GLSL
 #define IGACAST_LOOP_LIMIT_GLSL

@@ -1,6 +1,6 @@
 #version 460
 // The bit-level check of shade.glsl, hermite.glsl and linalg.glsl's solve2
-// (tests/gpu_kernel_twins_test.cpp Gpu.ShadeHermiteSolve2*): per case i,
+// (tests/gpu_face_hits_twin_test.cpp Gpu.ShadeHermiteSolve2*): per case i,
 // caseIn[kIn i ..] =
 //   0      colormap's x
 //   1..3   headlight's base, 4..6 its normal, 7..9 its dir
