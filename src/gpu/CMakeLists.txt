@@ -9,6 +9,7 @@ add_library(igacast_gpu STATIC
   devices.cpp
   context.cpp
   buffer.cpp
+  descriptors.cpp
   compute.cpp
   shader_registry.cpp
   lists_passes.cpp

@@ -1,6 +1,6 @@
 // A compute pipeline from an embedded SPIR-V module, its descriptor set (N storage
-// buffers at bindings 0..N-1 of set 0) and push constants; barriers between passes;
-// timestamp queries that give each pass its time.
+// buffers at bindings 0..N-1 of set 0) and push constants (gpu/descriptors.h); barriers between
+// passes; timestamp queries that give each pass its time.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include "gpu/descriptors.h"
 
 namespace igacast::gpu {
 
@@ -34,7 +36,7 @@ class ComputePipeline {
 
   // Points binding i at buffers[i] (whole buffer). Only between submits: the
   // descriptor set is shared by every dispatch recorded from this pipeline.
-  void bind(std::span<Buffer* const> buffers);
+  void bind(std::span<Buffer* const> buffers) { set_.bind(buffers); }
   void bind(std::initializer_list<Buffer*> buffers) {
     bind(std::span<Buffer* const>(buffers.begin(), buffers.size()));
   }
@@ -54,19 +56,12 @@ class ComputePipeline {
   void record(VkCommandBuffer cmd, const void* push, std::size_t pushBytes, uint32_t groupsX,
               uint32_t groupsY, uint32_t groupsZ) const;
 
-  const std::string& shader() const { return shader_; }
+  const std::string& shader() const { return set_.owner(); }
 
  private:
-  void release() noexcept;
-
   VkDevice device_;
-  std::string shader_;
-  uint32_t bindings_, pushBytes_;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  StorageBufferSet set_;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 
 // Shader writes of one dispatch visible to the next dispatch's reads and writes.

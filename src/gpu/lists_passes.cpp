@@ -38,7 +38,12 @@ struct PrefixPush {
 };
 
 // status[]: what the passes report back.
-enum StatusWord : uint32_t { kOverflow = 0, kMaxPerPixel = 1, kTotalFragments = 2, kTotalIntervals = 3 };
+enum StatusWord : uint32_t {
+  kOverflow = 0,
+  kMaxPerPixel = 1,
+  kTotalFragments = 2,
+  kTotalIntervals = 3
+};
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -64,137 +69,84 @@ void fullBarrier(VkCommandBuffer cmd) {
 // side effects under a colour attachment), viewport and scissor dynamic.
 class GeneratePipeline {
  public:
-  GeneratePipeline(Context& ctx, uint32_t bindings) : device_(ctx.handle()), bindings_(bindings) {
+  GeneratePipeline(Context& ctx, uint32_t bindings)
+      : device_(ctx.handle()),
+        set_(ctx.handle(), "generate", bindings, kStages, sizeof(GeneratePush)) {
+    VkShaderModule modules[2] = {createShaderModule(device_, "generate_vert"), VK_NULL_HANDLE};
     try {
-      std::vector<VkDescriptorSetLayoutBinding> b(bindings_);
-      for (uint32_t i = 0; i < bindings_; ++i) {
-        b[i].binding = i;
-        b[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        b[i].descriptorCount = 1;
-        b[i].stageFlags = kStages;
-      }
-      VkDescriptorSetLayoutCreateInfo sl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-      sl.bindingCount = bindings_;
-      sl.pBindings = b.data();
-      vkCheck(vkCreateDescriptorSetLayout(device_, &sl, nullptr, &setLayout_),
-              "vkCreateDescriptorSetLayout");
-      VkPushConstantRange range{kStages, 0, sizeof(GeneratePush)};
-      VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-      pl.setLayoutCount = 1;
-      pl.pSetLayouts = &setLayout_;
-      pl.pushConstantRangeCount = 1;
-      pl.pPushConstantRanges = &range;
-      vkCheck(vkCreatePipelineLayout(device_, &pl, nullptr, &layout_), "vkCreatePipelineLayout");
-
-      VkShaderModule modules[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
-      const char* names[2] = {"generate_vert", "generate_frag"};
-      for (int i = 0; i < 2; ++i) {
-        const EmbeddedShader& spv = embeddedShader(names[i]);
-        VkShaderModuleCreateInfo mi{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-        mi.codeSize = spv.wordCount * sizeof(uint32_t);
-        mi.pCode = spv.words;
-        vkCheck(vkCreateShaderModule(device_, &mi, nullptr, &modules[i]), "vkCreateShaderModule");
-      }
-      VkPipelineShaderStageCreateInfo stages[2] = {
-          {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-          {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-      stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-      stages[0].module = modules[0];
-      stages[0].pName = "main";
-      stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-      stages[1].module = modules[1];
-      stages[1].pName = "main";
-      VkPipelineVertexInputStateCreateInfo vi{
-          VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-      VkPipelineInputAssemblyStateCreateInfo ia{
-          VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-      ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-      VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-      vp.viewportCount = 1;
-      vp.scissorCount = 1;
-      VkPipelineRasterizationStateCreateInfo rs{
-          VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-      rs.polygonMode = VK_POLYGON_MODE_FILL;
-      rs.cullMode = VK_CULL_MODE_NONE;
-      rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-      rs.lineWidth = 1.0f;
-      VkPipelineMultisampleStateCreateInfo ms{
-          VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-      ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-      VkPipelineDepthStencilStateCreateInfo ds{
-          VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-      VkPipelineColorBlendStateCreateInfo cb{
-          VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-      const VkDynamicState dyn[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-      VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-      dy.dynamicStateCount = 2;
-      dy.pDynamicStates = dyn;
-      VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-      ri.colorAttachmentCount = 0;
-      VkGraphicsPipelineCreateInfo gi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-      gi.pNext = &ri;
-      gi.stageCount = 2;
-      gi.pStages = stages;
-      gi.pVertexInputState = &vi;
-      gi.pInputAssemblyState = &ia;
-      gi.pViewportState = &vp;
-      gi.pRasterizationState = &rs;
-      gi.pMultisampleState = &ms;
-      gi.pDepthStencilState = &ds;
-      gi.pColorBlendState = &cb;
-      gi.pDynamicState = &dy;
-      gi.layout = layout_;
-      const VkResult r =
-          vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gi, nullptr, &pipeline_);
-      for (VkShaderModule m : modules) vkDestroyShaderModule(device_, m, nullptr);
-      if (r != VK_SUCCESS)
-        throw GpuError(fmt::format("generate: vkCreateGraphicsPipelines failed: {}", resultName(r)));
-      ctx.setName(VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), "generate");
-
-      VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindings_};
-      VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-      dp.maxSets = 1;
-      dp.poolSizeCount = 1;
-      dp.pPoolSizes = &size;
-      vkCheck(vkCreateDescriptorPool(device_, &dp, nullptr, &pool_), "vkCreateDescriptorPool");
-      VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-      ai.descriptorPool = pool_;
-      ai.descriptorSetCount = 1;
-      ai.pSetLayouts = &setLayout_;
-      vkCheck(vkAllocateDescriptorSets(device_, &ai, &set_), "vkAllocateDescriptorSets");
+      modules[1] = createShaderModule(device_, "generate_frag");
     } catch (...) {
-      release();
+      vkDestroyShaderModule(device_, modules[0], nullptr);
       throw;
     }
+    VkPipelineShaderStageCreateInfo stages[2] = {
+        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = modules[0];
+    stages[0].pName = "main";
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = modules[1];
+    stages[1].pName = "main";
+    VkPipelineVertexInputStateCreateInfo vi{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo ia{
+        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    vp.viewportCount = 1;
+    vp.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo rs{
+        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    rs.polygonMode = VK_POLYGON_MODE_FILL;
+    rs.cullMode = VK_CULL_MODE_NONE;
+    rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    rs.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo ms{
+        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo ds{
+        VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    VkPipelineColorBlendStateCreateInfo cb{
+        VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    const VkDynamicState dyn[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dy.dynamicStateCount = 2;
+    dy.pDynamicStates = dyn;
+    VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    ri.colorAttachmentCount = 0;
+    VkGraphicsPipelineCreateInfo gi{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    gi.pNext = &ri;
+    gi.stageCount = 2;
+    gi.pStages = stages;
+    gi.pVertexInputState = &vi;
+    gi.pInputAssemblyState = &ia;
+    gi.pViewportState = &vp;
+    gi.pRasterizationState = &rs;
+    gi.pMultisampleState = &ms;
+    gi.pDepthStencilState = &ds;
+    gi.pColorBlendState = &cb;
+    gi.pDynamicState = &dy;
+    gi.layout = set_.layout();
+    const VkResult r =
+        vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gi, nullptr, &pipeline_);
+    for (VkShaderModule m : modules) vkDestroyShaderModule(device_, m, nullptr);
+    if (r != VK_SUCCESS)
+      throw GpuError(fmt::format("generate: vkCreateGraphicsPipelines failed: {}", resultName(r)));
+    ctx.setName(VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), "generate");
   }
-  ~GeneratePipeline() { release(); }
+  ~GeneratePipeline() {
+    if (pipeline_ != VK_NULL_HANDLE) vkDestroyPipeline(device_, pipeline_, nullptr);
+  }
   GeneratePipeline(const GeneratePipeline&) = delete;
   GeneratePipeline& operator=(const GeneratePipeline&) = delete;
 
-  void bind(const std::vector<Buffer*>& buffers) {
-    std::vector<VkDescriptorBufferInfo> infos(bindings_);
-    std::vector<VkWriteDescriptorSet> writes(bindings_);
-    for (uint32_t i = 0; i < bindings_; ++i) {
-      if (!buffers[i]->bindable())
-        throw GpuError(fmt::format("generate: buffer '{}' is past one binding's range",
-                                   buffers[i]->label()));
-      infos[i] = {buffers[i]->handle(), 0, VK_WHOLE_SIZE};
-      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      writes[i].dstSet = set_;
-      writes[i].dstBinding = i;
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      writes[i].pBufferInfo = &infos[i];
-    }
-    vkUpdateDescriptorSets(device_, bindings_, writes.data(), 0, nullptr);
-  }
+  void bind(const std::vector<Buffer*>& buffers) { set_.bind(buffers); }
 
   // Inside a dynamic-rendering instance of width x height with no attachments.
   void draw(VkCommandBuffer cmd, const GeneratePush& push, uint32_t vertices) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0,
-                            nullptr);
-    vkCmdPushConstants(cmd, layout_, kStages, 0, sizeof push, &push);
+    set_.record(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, &push, sizeof push);
     const VkViewport viewport{0, 0, float(push.width), float(push.height), 0, 1};
     const VkRect2D scissor{{0, 0}, {push.width, push.height}};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -205,22 +157,9 @@ class GeneratePipeline {
  private:
   static constexpr VkShaderStageFlags kStages =
       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  void release() noexcept {
-    if (pool_ != VK_NULL_HANDLE) vkDestroyDescriptorPool(device_, pool_, nullptr);
-    if (pipeline_ != VK_NULL_HANDLE) vkDestroyPipeline(device_, pipeline_, nullptr);
-    if (layout_ != VK_NULL_HANDLE) vkDestroyPipelineLayout(device_, layout_, nullptr);
-    if (setLayout_ != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(device_, setLayout_, nullptr);
-    pool_ = VK_NULL_HANDLE, pipeline_ = VK_NULL_HANDLE, layout_ = VK_NULL_HANDLE,
-    setLayout_ = VK_NULL_HANDLE;
-  }
-
   VkDevice device_;
-  uint32_t bindings_;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  StorageBufferSet set_;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 
 }  // namespace
@@ -237,11 +176,12 @@ struct ListsPasses::Impl {
   GeneratePipeline generate;
   ComputePipeline sortCount, sortFragments, sortIntervals, prefixFragments, prefixIntervals;
   // The buffers of the last run, remade when a size changes.
-  std::unique_ptr<Buffer> triInts, triDoubles, camera, heads, counters, status, pool, next,
-      order, count, fragBegin, blocks, scratch;
+  std::unique_ptr<Buffer> triInts, triDoubles, camera, heads, counters, status, pool, next, order,
+      count, fragBegin, blocks, scratch;
 };
 
-ListsPasses::ListsPasses(Context& context) : ctx_(context), impl_(std::make_unique<Impl>(context)) {}
+ListsPasses::ListsPasses(Context& context)
+    : ctx_(context), impl_(std::make_unique<Impl>(context)) {}
 
 ListsPasses::~ListsPasses() = default;
 
@@ -287,41 +227,52 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
     const PixelWindow first = grid.tile(grid.index(grid.tileRow(r0), grid.tileCol(c0)));
     const PixelWindow last = grid.tile(grid.index(grid.tileRow(r1), grid.tileCol(c1)));
     uint32_t flagsBase = sh.surface;
-    forEachRasterTriangle(
-        model, proj, sh, first.row0, last.row1, first.col0, last.col1,
-        [&](const RasterTriangle& t) {
-          if (t.c0 > t.c1 || t.r0 > t.r1) return;
-          uint32_t flags = flagsBase;
-          if (sh.flat)
-            flags |= Fragment::kFlat;
-          else if (t.back)
-            flags |= Fragment::kBack;
-          uint32_t bits = 0;
-          for (int k = 0; k < 3; ++k)
-            if (t.topLeft[k]) bits |= 1u << k;
-          if (t.back) bits |= 8u;
-          if (t.sign > 0) bits |= 16u;
-          const uint32_t row[kTriangleInts] = {
-              static_cast<uint32_t>(t.c0), static_cast<uint32_t>(t.c1), static_cast<uint32_t>(t.r0),
-              static_cast<uint32_t>(t.r1), t.id[0], t.id[1], t.id[2], bits, flags, 0, 0, 0};
-          ints.insert(ints.end(), row, row + kTriangleInts);
-          for (int k = 0; k < 3; ++k) {
-            const ScreenVertex& v = t.v[k];
-            const double d[8] = {v.world.x, v.world.y, v.world.z, v.uv.x, v.uv.y, v.x, v.y, v.z};
-            doubles.insert(doubles.end(), d, d + 8);
-          }
-        });
+    forEachRasterTriangle(model, proj, sh, first.row0, last.row1, first.col0, last.col1,
+                          [&](const RasterTriangle& t) {
+                            if (t.c0 > t.c1 || t.r0 > t.r1) return;
+                            uint32_t flags = flagsBase;
+                            if (sh.flat)
+                              flags |= Fragment::kFlat;
+                            else if (t.back)
+                              flags |= Fragment::kBack;
+                            uint32_t bits = 0;
+                            for (int k = 0; k < 3; ++k)
+                              if (t.topLeft[k]) bits |= 1u << k;
+                            if (t.back) bits |= 8u;
+                            if (t.sign > 0) bits |= 16u;
+                            const uint32_t row[kTriangleInts] = {static_cast<uint32_t>(t.c0),
+                                                                 static_cast<uint32_t>(t.c1),
+                                                                 static_cast<uint32_t>(t.r0),
+                                                                 static_cast<uint32_t>(t.r1),
+                                                                 t.id[0],
+                                                                 t.id[1],
+                                                                 t.id[2],
+                                                                 bits,
+                                                                 flags,
+                                                                 0,
+                                                                 0,
+                                                                 0};
+                            ints.insert(ints.end(), row, row + kTriangleInts);
+                            for (int k = 0; k < 3; ++k) {
+                              const ScreenVertex& v = t.v[k];
+                              const double d[8] = {v.world.x, v.world.y, v.world.z, v.uv.x,
+                                                   v.uv.y,    v.x,       v.y,       v.z};
+                              doubles.insert(doubles.end(), d, d + 8);
+                            }
+                          });
   }
   const uint64_t triangles = ints.size() / kTriangleInts;
   report_.triangles = triangles;
-  if (triangles * 6 > 0xffffffffull) throw GpuError("generate: too many hull triangles for one draw");
+  if (triangles * 6 > 0xffffffffull)
+    throw GpuError("generate: too many hull triangles for one draw");
   ensure(ctx_, I.triInts, ints.size() * 4, "lists triangle ints");
   ensure(ctx_, I.triDoubles, doubles.size() * 8, "lists triangle doubles");
   if (!ints.empty()) std::memcpy(I.triInts->data(), ints.data(), ints.size() * 4);
   if (!doubles.empty()) std::memcpy(I.triDoubles->data(), doubles.data(), doubles.size() * 8);
-  const double camData[16] = {cam.eye.x,     cam.eye.y,   cam.eye.z, cam.f.x, cam.f.y, cam.f.z,
-                              cam.r.x,       cam.r.y,     cam.r.z,   cam.u.x, cam.u.y, cam.u.z,
-                              cam.tanHalf,   cam.aspect,  double(cam.width), double(cam.height)};
+  const double camData[16] = {cam.eye.x,   cam.eye.y,  cam.eye.z,         cam.f.x,
+                              cam.f.y,     cam.f.z,    cam.r.x,           cam.r.y,
+                              cam.r.z,     cam.u.x,    cam.u.y,           cam.u.z,
+                              cam.tanHalf, cam.aspect, double(cam.width), double(cam.height)};
   ensure(ctx_, I.camera, sizeof camData, "lists camera");
   std::memcpy(I.camera->data(), camData, sizeof camData);
   ensure(ctx_, I.heads, pixels * 8, "lists heads", BufferAccess::Binding, true);
@@ -335,9 +286,11 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
   ensure(ctx_, I.fragBegin, pixels * 4, "lists fragment begin", BufferAccess::Binding, true);
   if (!intervalCount_ || intervalCount_->size() != pixels * 4) {
     intervalCount_.reset();
-    intervalCount_ = std::make_unique<Buffer>(ctx_, std::max<std::size_t>(pixels * 4, 16), "lists interval count");
+    intervalCount_ = std::make_unique<Buffer>(ctx_, std::max<std::size_t>(pixels * 4, 16),
+                                              "lists interval count");
     intervalBegin_.reset();
-    intervalBegin_ = std::make_unique<Buffer>(ctx_, std::max<std::size_t>(pixels * 4, 16), "lists interval begin");
+    intervalBegin_ = std::make_unique<Buffer>(ctx_, std::max<std::size_t>(pixels * 4, 16),
+                                              "lists interval begin");
   }
   ensure(ctx_, I.blocks, (pixels + 255) / 256 * 4, "lists prefix blocks");
   if (!intervals_) intervals_ = std::make_unique<Buffer>(ctx_, 32, "lists intervals");
@@ -349,7 +302,8 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
   uint64_t pagesPerCounter = 0;
   for (;;) {
     t0 = std::chrono::steady_clock::now();
-    const uint64_t pages = static_cast<uint64_t>(budget) / (sizeof(Fragment) * P + sizeof(uint32_t));
+    const uint64_t pages =
+        static_cast<uint64_t>(budget) / (sizeof(Fragment) * P + sizeof(uint32_t));
     // At least one page per counter (the CPU refuses less).
     pagesPerCounter = std::max<uint64_t>(1, pages / G);
     if (pagesPerCounter * G > 0xffffffffull)
@@ -363,9 +317,14 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
     report_.listBudget = poolBytes;
     I.generate.bind({I.triInts.get(), I.triDoubles.get(), I.camera.get(), I.heads.get(),
                      I.counters.get(), I.status.get()});
-    GeneratePush push{I.pool->address(), I.next->address(), I.order->address(),
+    GeneratePush push{I.pool->address(),
+                      I.next->address(),
+                      I.order->address(),
                       static_cast<uint32_t>(width_),
-                      static_cast<uint32_t>(height_), P, gx, gy,
+                      static_cast<uint32_t>(height_),
+                      P,
+                      gx,
+                      gy,
                       static_cast<uint32_t>(pagesPerCounter)};
     report_.uploadMs += msSince(t0);
     TimestampQueries times(ctx_, 2);
@@ -405,9 +364,14 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
   }
 
   // Pass 2: sort.
-  SortPush sp{I.pool->address(), I.next->address(), 0, I.order->address(),
-              static_cast<uint32_t>(pixels), P,
-              std::bit_cast<uint32_t>(static_cast<float>(setup.tNear)), 0};
+  SortPush sp{I.pool->address(),
+              I.next->address(),
+              0,
+              I.order->address(),
+              static_cast<uint32_t>(pixels),
+              P,
+              std::bit_cast<uint32_t>(static_cast<float>(setup.tNear)),
+              0};
   auto bindSort = [&] {
     for (ComputePipeline* p : {&I.sortCount, &I.sortFragments, &I.sortIntervals})
       p->bind({I.heads.get(), I.count.get(), I.fragBegin.get(), intervalCount_.get(),
@@ -423,7 +387,8 @@ const ListsPassesReport& ListsPasses::run(const Model& model, const FrameSetup& 
   const uint32_t groups = groupsFor(pixels, 64);
   bindSort();
   I.prefixFragments.bind({I.count.get(), I.fragBegin.get(), I.blocks.get(), I.status.get()});
-  I.prefixIntervals.bind({intervalCount_.get(), intervalBegin_.get(), I.blocks.get(), I.status.get()});
+  I.prefixIntervals.bind(
+      {intervalCount_.get(), intervalBegin_.get(), I.blocks.get(), I.status.get()});
   {
     TimestampQueries times(ctx_, 2);
     ctx_.submitAndWait([&](VkCommandBuffer cmd) {
@@ -505,7 +470,8 @@ std::vector<std::vector<Interval>> ListsPasses::readIntervals() const {
   for (std::size_t p = 0; p < pixels; ++p) {
     for (uint32_t i = begin[p]; i < begin[p] + count[p]; ++i) {
       const GpuInterval& g = iv[i];
-      out[p].push_back({g.surface, g.tIn, g.tOut, {g.stIn[0], g.stIn[1]}, {g.stOut[0], g.stOut[1]}});
+      out[p].push_back(
+          {g.surface, g.tIn, g.tOut, {g.stIn[0], g.stIn[1]}, {g.stOut[0], g.stOut[1]}});
     }
   }
   return out;
