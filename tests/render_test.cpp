@@ -3,6 +3,8 @@
 // isosurface, at 96x96, with lists, rootiso, adaptive sampling, double precision.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include <tbb/global_control.h>
 #include <glm/glm.hpp>
@@ -10,6 +12,7 @@
 #include "kernel/evaluate.h"
 #include "model/model.h"
 #include "render/compare.h"
+#include "render/names.h"
 #include "render/renderer.h"
 #include "scene.h"
 #include "test_util.h"
@@ -178,6 +181,35 @@ TEST(SingularScenes, RaysPastTheSingularCornersStayCheap) {
     for (float e : out.fb.plane[kEvals]) most = std::max(most, e);
     EXPECT_LE(most, 1000.0f);
     EXPECT_GT(most, 100.0f);  // the views do reach the corners
+  }
+}
+
+// The kernel's anomalies (a segment whose end the walk had to resolve by adjacency) on
+// every singular view at 128x128: none, but for these pixels, each a face crossing lost
+// to rounding at a near-tangential or near-singular hit (igacast trace names them):
+//   disc_torus default, pixel 86,97 (double and float): the ray grazes face 1 of cell 5,
+//     entering and leaving 6e-3 apart; Newton from the entry's sign change converges to
+//     the exit every time (a tangential pair);
+//   disc_torus grazing, float: pixels 84,51 and 41,65 (twice), Newton's residual near
+//     the singular corner line stalls at 1e-7, above float's tolerance there;
+//   disc_ball pole, float: pixel 41,122, which `igacast trace --precision float` walks
+//     without the anomaly (not yet understood: the note of this change says so).
+TEST(SingularScenes, AnomaliesAreTheKnownOnes) {
+  const std::map<std::string, int> known = {
+      {"disc_torus/default/double", 1}, {"disc_torus/default/float", 1},
+      {"disc_torus/grazing/float", 3}, {"disc_ball/pole/float", 1}};
+  for (const char* name : {"disc_pipe", "disc_torus", "disc_ball"}) {
+    const Scene s = loadScene(test::sourcePath(std::string("scenes/singular/") + name + ".json"));
+    Model m = preprocess(loadSceneModel(s));
+    for (const auto& v : s.views)
+      for (Precision p : {Precision::Double, Precision::Float}) {
+        const std::string what = std::string(name) + "/" + v.first + "/" + precisionName(p);
+        setup::ResolvedRender r = test::sceneRender(s, m, v.first, 128, 128);
+        r.settings.precision = p;
+        const RenderOutput out = renderFrame(m, r.camera, r.settings);
+        const auto k = known.find(what);
+        EXPECT_EQ(int(out.counters.anomalies), k == known.end() ? 0 : k->second) << what;
+      }
   }
 }
 

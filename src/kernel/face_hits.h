@@ -208,7 +208,10 @@ inline void refineBracket(const CellView<T>& cell, int f, const Ray<T>& ray, Roo
     const Vec3<T> u = a.u + w * (b.u - a.u);
     const FaceNewtonResult<T> r =
         faceNewton(cell, f, ray, cellToFace(f, u), tIn, opt, counters, trace);
-    const T pad = T(1e-3) * (b.t - a.t) + T(1e-4) * footprint(ray, a.t);
+    // The bracket's ends are as good as the inversion's tolerance: a root within the
+    // hits' resolution (dupT) of it is in it (disc_torus default at 128x128, pixel 18,92:
+    // g = +1.9e-6 at the sample, the root 6e-5 before it, 2e-4 footprints).
+    const T pad = T(1e-3) * (b.t - a.t) + T(1e-4) * footprint(ray, a.t) + dupT;
     const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
     if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
       if (inBracket) addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);

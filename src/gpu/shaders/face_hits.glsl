@@ -394,7 +394,8 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       wantNewton = true;
     } else if (state == kFhRefineAfterNewton) {
       const FaceNewtonResult r = newton;
-      const SCALAR pad = SCALAR(1e-3LF) * (b.t - a.t) + exactMul(SCALAR(1e-4LF), footprint(ray, a.t));
+      const SCALAR pad =
+          SCALAR(1e-3LF) * (b.t - a.t) + exactMul(SCALAR(1e-4LF), footprint(ray, a.t)) + dupT;
       const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
       if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
         if (inBracket) addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, surface);
