@@ -27,7 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const Mesh& base = mesh();
   return fuzz::expectOnly([&] {
     NurbsModel m = base.model;
-    addMfemGridFunction(m, base.dofs, "u", fuzz::asFile(data, size, ".gf"));
+    MfemDofMap dofs = base.dofs;  // a GridFunction on another space updates it
+    addMfemGridFunction(m, dofs, "u", fuzz::asFile(data, size, ".gf"));
     validateModel(m);
   });
 }

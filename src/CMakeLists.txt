@@ -16,6 +16,7 @@ add_library(igacast_model STATIC
   model/nurbs.cpp
   model/deboor.cpp
   model/knot_insertion.cpp
+  model/bezier_net.cpp
   model/cells.cpp
   model/faces.cpp
   model/proxies.cpp
@@ -27,6 +28,7 @@ add_library(igacast_model STATIC
   model/io/gismo.cpp
   model/io/mfem.cpp
   model/io/mfem_dofs.cpp
+  model/io/mfem_space.cpp
   model/io/eval_points.cpp
 )
 target_link_libraries(igacast_model

@@ -1,8 +1,8 @@
 // MFEM NURBS meshes: "MFEM NURBS mesh v1.0/v1.1" (patch topology + knotvectors +
 // weights + FiniteElementSpace nodes, v0.9 for one order or v1.0 for orders per knot
 // vector, or the per-patch "patches" form) and the
-// degree-1 case of "MFEM NURBS NC-patch mesh v1.0", plus GridFunctions on the same
-// space as attributes.
+// degree-1 case of "MFEM NURBS NC-patch mesh v1.0". GridFunctions as attributes:
+// mfem_space.cpp.
 //
 // The dof layout follows MFEM 4.10 (mesh/nurbs.cpp, mesh/nurbs.hpp): vertex dofs, then
 // edge interiors in file order, then face interiors (faces numbered by first use,
@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -204,12 +205,16 @@ NurbsModel readMfemModel(const std::string& content, const std::string& path, Mf
             fmt::format("expected the nodes' FiniteElementSpace (v0.9 or v1.0), found '{}'",
                         tk.peek()));
   const FespaceBlock nodes = readFespace(tk);
+  if (nodes.v10Space())
+    tk.fail(nodes.orderField.empty() ? "NURBS_weights" : nodes.orderField,
+            "the nodes must be on the mesh's own NURBS space (its knot vectors and weights)");
   if (nodes.vdim != 3) tk.fail("FiniteElementSpace", fmt::format("VDim {} is not 3", nodes.vdim));
   if (nodes.values.size() != static_cast<size_t>(m.ndof) * 3)
     tk.fail("FiniteElementSpace", fmt::format("has {} values, but {} dofs x 3 are {}",
                                               nodes.values.size(), m.ndof, 3 * m.ndof));
   MfemDofMap map;
   map.dofCount = m.ndof;
+  map.weights = weights;
   for (size_t ei = 0; ei < m.elems.size(); ++ei) {
     const int pi = static_cast<int>(ei);
     std::array<int, 3> size;
@@ -262,37 +267,12 @@ NurbsModel readMfemModel(const std::string& content, const std::string& path, Mf
   for (const auto& [face, u] : users)
     if (u.size() == 2)
       model.interfaces.push_back({{u[0].first, u[1].first}, {u[0].second, u[1].second}});
-  if (dofsOut) *dofsOut = std::move(map);
-  return model;
-}
-
-void addMfemGridFunction(NurbsModel& model, const MfemDofMap& map, const std::string& name,
-                         const std::string& path) {
-  if (map.dofOf.empty())
-    throw ModelError(path, -1, "--attribute-file",
-                     "the mesh has no global dof numbering (patches form); GridFunctions need "
-                     "the patch-topology form");
-  const std::string content = readTextFile(path);
-  Tokens tk(content, path, /*hasHeader=*/false);
-  if (!atFespace(tk)) tk.fail("FiniteElementSpace", "not an MFEM GridFunction on a NURBS space");
-  const FespaceBlock b = readFespace(tk);
-  if (b.collection.rfind("NURBS", 0) != 0)
-    tk.fail("FiniteElementCollection", fmt::format("'{}' is not a NURBS collection", b.collection));
-  if (b.values.size() != static_cast<size_t>(map.dofCount) * b.vdim)
-    tk.fail("values", fmt::format("has {} values, but the mesh has {} dofs x VDim {}",
-                                  b.values.size(), map.dofCount, b.vdim));
-  for (int c = 0; c < b.vdim; ++c) {
-    const std::string n = b.vdim == 1 ? name : fmt::format("{}_{}", name, c);
-    if (model.attributeIndex(n) >= 0)
-      throw ModelError(path, -1, "--attribute-file",
-                       fmt::format("attribute '{}' exists already", n));
-    model.attributeNames.push_back(n);
-    for (size_t pi = 0; pi < model.patches.size(); ++pi) {
-      std::vector<double> v;
-      for (int dof : map.dofOf[pi]) v.push_back(nodeValue(b, dof, c, map.dofCount));
-      model.patches[pi].attributes.push_back(std::move(v));
-    }
+  if (dofsOut) {
+    map.geometry = model.patches;
+    map.mesh = std::make_shared<const Mesh>(std::move(m));
+    *dofsOut = std::move(map);
   }
+  return model;
 }
 
 }  // namespace igacast

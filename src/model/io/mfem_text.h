@@ -38,6 +38,7 @@ class Tokens {
   const std::string& header() const { return header_; }
   bool done() const { return p_ >= t_.size(); }
   std::string peek() const { return done() ? std::string() : t_[p_]; }
+  const std::string& file() const { return file_; }
   [[noreturn]] void fail(const std::string& field, const std::string& msg, int patch = -1) const {
     // "mesh:12: field: ..." (file:line, as compilers write it).
     throw ModelError(fmt::format("{}:{}", file_, line()), patch, field, msg);
@@ -120,12 +121,25 @@ inline KnotVec flipped(const KnotVec& kv) {
   return f;
 }
 
-// Mesh::GetQuadOrientation(base, test).
+// A FiniteElementSpace block and its values. A space other than the mesh's own
+// NURBSExtension is what MFEM's FiniteElementSpace::Load makes of
+//  - v0.9 "FiniteElementCollection: NURBS<k>" with k not the mesh's one order:
+//    NURBSExtension(mesh, k), unit weights;
+//  - v1.0 "NURBS_order k" or "NURBS_orders" (one per knot vector): the same with k or
+//    per-knot-vector orders, then optionally "NURBS_weights" (one per dof of that space).
 struct FespaceBlock {
   std::string collection;
   int vdim = 1;
   int ordering = 0;
+  bool v10 = false;
+  int order = -1;               // NURBS_order, or the k of a v0.9 "NURBS<k>" (-1: none)
+  std::vector<long> orders;     // NURBS_orders
+  std::vector<double> weights;  // NURBS_weights
+  int orderLine = 0, weightsLine = 0, valuesLine = 0;
+  std::string orderField;  // "NURBS_order", "NURBS_orders" or "FiniteElementCollection"
   std::vector<double> values;
+  // A v1.0 section of another space than the mesh's (NURBS_order(s), NURBS_weights).
+  bool v10Space() const { return (v10 && !orderField.empty()) || !weights.empty(); }
 };
 
 // The two headers MFEM 4.x writes: "FiniteElementSpace" (v0.9, a fixed order:
@@ -135,11 +149,19 @@ inline bool atFespace(const Tokens& tk) {
   return tk.peek() == "FiniteElementSpace" || tk.peek() == "MFEM";
 }
 
-// Reads a space on the mesh's own NURBS extension and its values. The v1.0 sections that
-// define another space (NURBS_order(s), NURBS_weights) or periodic boundaries are refused.
+inline bool isNumber(const std::string& w) {
+  char* end = nullptr;
+  std::strtod(w.c_str(), &end);
+  return !w.empty() && end != w.c_str() && !*end;
+}
+
+// Reads a space and its values. Periodic spaces (NURBS_periodic) are refused; the v1.0
+// sections of another space are read for the caller to check (the count of orders and
+// weights depends on the mesh).
 inline FespaceBlock readFespace(Tokens& tk) {
-  const bool v10 = tk.peek() == "MFEM";
-  if (v10) {
+  FespaceBlock b;
+  b.v10 = tk.peek() == "MFEM";
+  if (b.v10) {
     tk.next("FiniteElementSpace");
     tk.expect("FiniteElementSpace");
     const std::string v = tk.next("FiniteElementSpace");
@@ -149,19 +171,28 @@ inline FespaceBlock readFespace(Tokens& tk) {
   } else {
     tk.expect("FiniteElementSpace");
   }
-  FespaceBlock b;
   while (!tk.done()) {
     const std::string k = tk.peek();
-    if (k == "FiniteElementCollection:")
-      tk.next(k), b.collection = tk.next(k);
-    else if (k == "VDim:")
+    if (k == "FiniteElementCollection:") {
+      tk.next(k);
+      b.orderLine = tk.line();
+      b.collection = tk.next(k);
+    } else if (k == "VDim:") {
       tk.next(k), b.vdim = static_cast<int>(tk.count("VDim", 16));
-    else if (k == "Ordering:")
+    } else if (k == "Ordering:") {
       tk.next(k), b.ordering = static_cast<int>(tk.count("Ordering", 1));
-    else
+    } else {
       break;
+    }
   }
-  while (v10) {
+  if (!b.v10 && b.collection.rfind("NURBS", 0) == 0 && b.collection.size() > 5) {
+    const std::string k = b.collection.substr(5);
+    char* end = nullptr;
+    const long o = std::strtol(k.c_str(), &end, 10);
+    if (end != k.c_str() && !*end && o >= 0) b.order = static_cast<int>(o);
+    b.orderField = "FiniteElementCollection";
+  }
+  while (b.v10) {
     const std::string k = tk.peek();
     if (k == "End:") {
       tk.next(k);
@@ -170,14 +201,40 @@ inline FespaceBlock readFespace(Tokens& tk) {
       tk.expect("v1.0");
       break;
     }
-    if (k == "NURBS_order" || k == "NURBS_orders" || k == "NURBS_weights")
-      tk.fail(k,
-              "a space of other orders or weights than the mesh's is not supported (only the "
-              "mesh's own NURBS space)");
+    if (k == "NURBS_order" || k == "NURBS_orders") {
+      if (!b.orderField.empty() && b.orderField != "FiniteElementCollection")
+        tk.fail(k, "order redefinition (a second NURBS_order(s) section)");
+      b.orderLine = tk.line();
+      b.orderField = k;
+      tk.next(k);
+      if (k == "NURBS_order") {
+        b.order = static_cast<int>(tk.count(k, 64));
+      } else {
+        while (!tk.done() && isNumber(tk.peek())) b.orders.push_back(tk.count(k, 64));
+        if (b.orders.empty()) tk.fail(k, "no orders");
+      }
+      continue;
+    }
+    if (k == "NURBS_weights") {
+      if (b.order < 0 && b.orders.empty())
+        tk.fail(k, "NURBS_orders have to be specified before NURBS_weights (as MFEM requires)");
+      b.weightsLine = tk.line();
+      tk.next(k);
+      while (!tk.done() && isNumber(tk.peek())) {
+        const int line = tk.line();
+        const double w = tk.real(k);
+        if (!(w > 0))
+          throw ModelError(fmt::format("{}:{}", tk.file(), line), -1, k,
+                           fmt::format("weight {} of dof {} is not positive", w, b.weights.size()));
+        b.weights.push_back(w);
+      }
+      continue;
+    }
     if (k == "NURBS_periodic") tk.fail(k, "periodic NURBS spaces are not supported");
     tk.fail("FiniteElementSpace",
             fmt::format("expected 'End: MFEM FiniteElementSpace v1.0', found '{}'", k));
   }
+  b.valuesLine = tk.line();
   while (!tk.done()) b.values.push_back(tk.real("FiniteElementSpace values"));
   return b;
 }

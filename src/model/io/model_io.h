@@ -3,6 +3,7 @@
 // GridFunction attributes. Every reader throws ModelError naming file, patch, field.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,14 +35,29 @@ std::string writeJsonModel(const NurbsModel& model);
 
 NurbsModel readGismoModel(const std::string& content, const std::string& path);
 
+namespace mfem {
+struct Mesh;  // the patch topology and knot vectors (model/io/mfem_dofs.h)
+}
 // MFEM: the reader keeps, per patch, the global dof of each control point, so that
-// GridFunctions on the same space can be attached as attributes.
+// GridFunctions on the same space can be attached as attributes, and the topology and
+// knot vectors, so that GridFunctions on other NURBS spaces of the mesh (order-elevated,
+// their own weights) can be numbered too (mfem_space.cpp).
 struct MfemDofMap {
   std::vector<std::vector<int>> dofOf;  // [patch][control index] -> dof
   int dofCount = 0;
+  std::shared_ptr<const mfem::Mesh> mesh;
+  std::vector<double> weights;       // the mesh's, per dof
+  std::vector<NurbsPatch> geometry;  // the patches as read: their weights' function
+  // Whether the model's patches are still the mesh's own (control point = dof), and per
+  // patch whether their weights are still the geometry's function (elevated).
+  bool meshSpace = true;
+  std::vector<char> geometryDenominator;
 };
 NurbsModel readMfemModel(const std::string& content, const std::string& path, MfemDofMap* dofs);
-void addMfemGridFunction(NurbsModel& model, const MfemDofMap& dofs, const std::string& name,
+// Attaches a GridFunction (one attribute per component). On another space than the
+// mesh's, the patches (geometry and attributes so far) are re-expressed exactly on a
+// common basis of both (mfem_space.cpp); the map records that.
+void addMfemGridFunction(NurbsModel& model, MfemDofMap& dofs, const std::string& name,
                          const std::string& path);
 
 }  // namespace igacast
