@@ -40,6 +40,9 @@ GFS = {
     "var-223-o3w.gf": ("tests/data/mfem/var-223-nurbs.mesh", 3, 1, "o3w"),
     # four patches sharing edges and faces, rational, a C0 knot (elevated to C1 by MFEM)
     "pipe-o3.gf": ("data/mfem/pipe-nurbs.mesh", 1, 0, "o3"),
+    # four patches of mixed degrees 2 and 3, knot vectors read against their patches'
+    # directions (flipped), unit weights: one order 4
+    "c204-o4.gf": ("tests/data/mfem/c204.mesh", 1, 0, "o4"),
     # unit weights on both sides, orders per direction from 1
     "cube-o234.gf": ("data/mfem/cube-nurbs.mesh", 2, 0, [2, 3, 4]),
 }
@@ -66,7 +69,7 @@ class Vector(mfem.VectorPyCoefficient):
 
 
 def project(gf, vdim):
-    """L2 projection (mass matrix, CG): interpolation (ProjectCoefficient) fails on
+    """L2 projection (mass matrix, Jacobi-preconditioned CG): interpolation (ProjectCoefficient) fails on
     NURBS elements of orders that differ per direction."""
     fes = gf.FESpace()
     a = mfem.BilinearForm(fes)
@@ -83,13 +86,15 @@ def project(gf, vdim):
     a.Finalize()
     b.Assemble()
     gf.Assign(0.0)
-    mfem.CG(a.SpMat(), b, gf, 0, 2000, 1e-28, 0.0)
+    A = a.SpMat()
+    mfem.PCG(A, mfem.DSmoother(A), b, gf, 0, 4000, 1e-24, 0.0)  # relative 1e-12, Jacobi
 
 
 def space_header(spec, vdim, ordering, nkv):
-    if spec in ("o3", "o3w"):
-        if spec == "o3":
-            return f"FiniteElementSpace\nFiniteElementCollection: NURBS3\nVDim: {vdim}\nOrdering: {ordering}\n", None
+    if spec in ("o3", "o4", "o3w"):
+        if spec != "o3w":
+            return (f"FiniteElementSpace\nFiniteElementCollection: NURBS{spec[1]}\nVDim: {vdim}\n"
+                    f"Ordering: {ordering}\n"), None
         return V10.format(vdim=vdim, ord=ordering) + "NURBS_order\n3\n", "weights"
     assert len(spec) == nkv
     return V10.format(vdim=vdim, ord=ordering) + "NURBS_orders\n" + " ".join(map(str, spec)) + "\n" + END, None

@@ -201,6 +201,26 @@ TEST(Cli, NonFiniteGridFunctionValueNamesTheGridFunctionFileAndLine) {
   EXPECT_EQ(r.out.find(mesh), std::string::npos) << r.out;
 }
 
+// A GridFunction on an order-elevated space with one weight too few: exit 2, one message
+// naming the .gf file, the NURBS_weights line and the counts.
+TEST(Cli, ElevatedSpaceGridFunctionWithTooFewWeightsNamesFileLineAndField) {
+  std::istringstream in(readTextFile(test::sourcePath("tests/data/mfem/var-223-o3w.gf")));
+  const std::string gf = test::tempPath("few_weights.gf");
+  {
+    std::ofstream out(gf);
+    int n = 0;
+    for (std::string line; std::getline(in, line);)
+      if (++n != 8) out << line << "\n";
+  }
+  const std::string mesh = test::sourcePath("tests/data/mfem/var-223-nurbs.mesh");
+  const CliResult r = run("info -q " + mesh + " --attribute-file u=" + gf);
+  expectError(r, {"error: " + gf + ":7: NURBS_weights: has 79 weights, but the space has 80 dofs"});
+  // The file itself is read, attribute and all.
+  const CliResult ok = run("info -q " + mesh + " --attribute-file u=" +
+                           test::sourcePath("tests/data/mfem/var-223-o3w.gf"));
+  EXPECT_EQ(ok.code, 0) << ok.out;
+}
+
 // An impossible camera names the option and its value, or the scene file and the key.
 TEST(Cli, ImpossibleCameraNamesTheOptionOrTheKey) {
   const std::string scene = test::sourcePath("scenes/ring.json"),
@@ -467,8 +487,8 @@ TEST(Bench, GroupRerunReplacesOnlyThatGroup) {
           {"name": "h", "views": {"scenes/ring.json": ["side"]},
            "configs": {"lists": "", "grid": "--accel grid"}}]})";
   }
-  const std::string args = "bench -q " + matrix + " --root " + test::sourcePath("") + " --out " +
-                           dir + "/o";
+  const std::string args =
+      "bench -q " + matrix + " --root " + test::sourcePath("") + " --out " + dir + "/o";
   ASSERT_EQ(run(args).code, 0);
   const auto before = nlohmann::json::parse(readTextFile(dir + "/o/results.json"));
   const CliResult r = run(args + " --group g --commit abc");

@@ -2,12 +2,17 @@
 // tests/data/mfem/), and the MFEM form of the quarter ring against the JSON example.
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <random>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "kernel/evaluate.h"
+#include "model/deboor.h"
 #include "model/error.h"
 #include "model/faces.h"
 #include "model/io/model_io.h"
@@ -23,6 +28,17 @@ std::string meshPath(const std::string& name) {
   if (name.rfind("c2", 0) == 0 || name.rfind("s0", 0) == 0 || name.rfind("var-", 0) == 0)
     return test::sourcePath("tests/data/mfem/" + name);
   return test::dataPath("mfem/" + name);
+}
+
+// Runs f, which must throw a ModelError whose text starts with `start` (file:line: field: ...).
+template <class F>
+void expectModelError(F f, const std::string& start) {
+  try {
+    f();
+    ADD_FAILURE() << "no error, expected " << start;
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(start, 0), 0u) << e.what() << "\nexpected: " << start;
+  }
 }
 
 // MFEM's element e is our cell e (patch-major, span i fastest): both orders are
@@ -53,10 +69,10 @@ TEST(MfemMesh, MatchesPyMfemReferencePoints) {
 // ids ascend in opposite directions, so MFEM 4.10 (and we, matching it above) place
 // the knot breaks of two neighbouring patches at mirrored positions: with the control
 // points shared, the two sides' surfaces are slightly different (up to 8e-6 of the
-// model size apart in c200, 6e-4 in c204) and their cell faces do not match. The file declares these
-// interfaces (the elements share the face), so every face on them is joined as an
-// inner transition without a twin (none stays outer, none is left partly in contact),
-// and a warning names the patches and the gap.
+// model size apart in c200, 6e-4 in c204) and their cell faces do not match. The file declares
+// these interfaces (the elements share the face), so every face on them is joined as an inner
+// transition without a twin (none stays outer, none is left partly in contact), and a warning names
+// the patches and the gap.
 TEST(MfemMesh, MirroredKnotInterfacesAreJoinedAsTheFileDeclares) {
   for (const char* name : {"c200.mesh", "c204.mesh", "s01.mesh"}) {
     SCOPED_TRACE(name);
@@ -164,18 +180,18 @@ TEST(MfemMesh, VariableOrderV10SpacesAreRead) {
   std::vector<double> values = a.patches[0].attributes[t];
   std::sort(values.begin(), values.end());
   for (size_t i = 0; i < n; ++i) EXPECT_EQ(values[i], double(i));
+  // NURBS_order 4 is another space (6 x 5 x 6 dofs): one value is too few, named there.
   const std::string other = test::tempPath("v10_order.gf");
   {
     std::ofstream f(other);
-    f << "MFEM FiniteElementSpace v1.0\nFiniteElementCollection: NURBS\nVDim: 1\nOrdering: 0\n"
+    f << "MFEM FiniteElementSpace v1.0\nFiniteElementCollection: NURBS4\nVDim: 1\nOrdering: 0\n"
          "NURBS_order\n4\nEnd: MFEM FiniteElementSpace v1.0\n\n1\n";
   }
-  try {
-    loadModel(mesh, {{"t", other}});
-    FAIL() << "no error";
-  } catch (const ModelError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(other + ":5: NURBS_order: ", 0), 0u) << e.what();
-  }
+  expectModelError(
+      [&] {
+        loadModel(mesh, {{"t", other}});
+      },
+      other + ":9: values: has 1 values, but the space has 180 dofs x VDim 1");
 }
 
 TEST(MfemMesh, GridFunctionOfTheWrongSizeIsAClearError) {
@@ -192,6 +208,208 @@ TEST(MfemMesh, GridFunctionOfTheWrongSizeIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("3 values"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("120 dofs"), std::string::npos) << e.what();
   }
+}
+
+// ---- GridFunctions on other NURBS spaces of the mesh (mfem_space.cpp) ----
+
+std::string repoPath(const std::string& rel) {
+  return rel.rfind("data/", 0) == 0 ? test::dataPath(rel.substr(5)) : test::sourcePath(rel);
+}
+
+std::string gfPath(const std::string& name) {
+  return test::sourcePath("tests/data/mfem/" + name);
+}
+
+// The file with line `line` (1-based) replaced (an empty `with`: removed).
+std::string editedGf(const std::string& name, const std::string& out, int line,
+                     const std::string& with) {
+  std::istringstream in(readTextFile(gfPath(name)));
+  const std::string path = test::tempPath(out);
+  std::ofstream f(path);
+  int n = 0;
+  for (std::string l; std::getline(in, l);) {
+    if (++n != line)
+      f << l << "\n";
+    else if (!with.empty())
+      f << with << "\n";
+  }
+  return path;
+}
+
+std::vector<std::string> attributeNamesOf(const std::string& name, int vdim) {
+  std::vector<std::string> n;
+  for (int c = 0; c < vdim; ++c) n.push_back(vdim == 1 ? name : name + "_" + std::to_string(c));
+  return n;
+}
+
+// Max relative error of our cells against PyMFEM's GridFunction::GetValue / GetVectorValue
+// at its reference points; positions checked too (1e-12 x model size).
+double maxErrorAgainstPyMfem(const Model& m, const json& gf, const std::string& name) {
+  double scale = 0.0;
+  for (const json& p : gf["points"])
+    for (const json& v : p["values"]) scale = std::max(scale, std::abs(v.get<double>()));
+  const int vdim = gf["vdim"].get<int>();
+  const std::vector<std::string> names = attributeNamesOf(name, vdim);
+  double worst = 0.0;
+  for (const json& p : gf["points"]) {
+    const uint32_t c = p["cell"].get<uint32_t>();
+    const glm::dvec3 local(p["local"][0].get<double>(), p["local"][1].get<double>(),
+                           p["local"][2].get<double>());
+    for (int k = 0; k < vdim; ++k) {
+      const int a = m.nurbs.attributeIndex(names[k]);
+      EXPECT_GE(a, 0) << names[k];
+      if (a < 0) return 1.0;
+      const CellSample<double> s = evaluateCellWithAttribute(m.cells.view(c, a), local);
+      worst = std::max(worst, std::abs(s.a - p["values"][k].get<double>()) / scale);
+      if (k != 0) continue;
+      for (int r = 0; r < 3; ++r)
+        EXPECT_NEAR(s.x[r], p["xyz"][r].get<double>(), 1e-12 * m.size) << "cell " << c;
+    }
+  }
+  return worst;
+}
+
+// Each GridFunction of scripts/make_mfem_gf_testdata.py alone on its mesh: order-elevated
+// spaces (v0.9 "NURBS3", v1.0 NURBS_orders per knot vector, NURBS_weights of its own),
+// over rational meshes of one and four patches and a unit-weight one. Tolerance 1e-12 of
+// the field's size: MFEM evaluates the space's rational basis by Cox-de Boor; we insert
+// knots, elevate and multiply Bernstein nets (convex combinations and binomial ratios,
+// well conditioned) and evaluate Bezier cells, all exact but for rounding (measured up to
+// a few 1e-15); a wrong dof, orientation or weight is off by 1e-3 or more.
+TEST(MfemGridFunction, MatchesPyMfemOnElevatedSpaces) {
+  const json ref =
+      json::parse(readTextFile(test::sourcePath("tests/data/mfem/mfem_reference_points.json")));
+  int count = 0;
+  for (auto it = ref["gridfunctions"].begin(); it != ref["gridfunctions"].end(); ++it) {
+    SCOPED_TRACE(it.key());
+    const Model m = preprocess(
+        loadModel(repoPath(it.value()["mesh"].get<std::string>()), {{"f", gfPath(it.key())}}));
+    const double err = maxErrorAgainstPyMfem(m, it.value(), "f");
+    std::printf("%-16s max relative error vs PyMFEM %.2e\n", it.key().c_str(), err);
+    EXPECT_LT(err, 1e-12);
+    ++count;
+  }
+  EXPECT_EQ(count, 6);
+}
+
+// Several GridFunctions on one mesh meet on a common space: a mesh-space one (attached
+// first, then re-expressed with the geometry), order 3, orders 3, 4, 3, then the mesh's
+// space again (its weights are the geometry's: no product).
+TEST(MfemGridFunction, SeveralSpacesMeetOnACommonSpace) {
+  const json ref =
+      json::parse(readTextFile(test::sourcePath("tests/data/mfem/mfem_reference_points.json")));
+  const std::string mesh = test::sourcePath("tests/data/mfem/var-223-nurbs.mesh");
+  const NurbsModel plain = loadModel(mesh);
+  const std::string t = test::tempPath("var223_mesh_space.gf");
+  {
+    std::ofstream f(t);
+    f << "MFEM FiniteElementSpace v1.0\nFiniteElementCollection: NURBS\nVDim: 1\nOrdering: 0\n"
+         "End: MFEM FiniteElementSpace v1.0\n\n";
+    for (int i = 0; i < 48; ++i) f << std::sin(0.7 * i) << "\n";  // 4 x 3 x 4 dofs
+  }
+  const NurbsModel a = loadModel(
+      mesh,
+      {{"t", t}, {"o3", gfPath("var-223-o3.gf")}, {"o343", gfPath("var-223-o343.gf")}, {"t2", t}});
+  // Rational geometry (degrees 2, 2, 3), unit-weight spaces: numerators times its weights.
+  EXPECT_EQ(a.patches[0].degree, (std::array<int, 3>{5, 6, 6}));
+  const Model m = preprocess(NurbsModel(a));
+  for (const char* name : {"o3", "o343"}) {
+    SCOPED_TRACE(name);
+    const std::string file = std::string("var-223-") + name + ".gf";
+    EXPECT_LT(maxErrorAgainstPyMfem(m, ref["gridfunctions"][file], name), 1e-12);
+  }
+  const NurbsModel only = loadModel(mesh, {{"t", t}});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const int ta = a.attributeIndex("t"), t2 = a.attributeIndex("t2"), to = only.attributeIndex("t");
+  for (int s = 0; s < 200; ++s) {
+    const glm::dvec3 uvw(u01(rng), u01(rng), u01(rng));
+    const PatchSample x = evaluatePatch(a.patches[0], uvw), y = evaluatePatch(only.patches[0], uvw);
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(x.x[r], y.x[r], 1e-13 * m.size);
+    EXPECT_NEAR(x.a[ta], y.a[to], 1e-13);  // |t| <= 1
+    EXPECT_NEAR(x.a[t2], y.a[to], 1e-13);
+  }
+}
+
+// The elevation leaves the geometry and the attributes read before it as they were: at
+// random points the patches evaluate the same (de Boor on both) to 1e-13 x model size.
+TEST(MfemGridFunction, ElevationLeavesPositionsUnchanged) {
+  const json ref =
+      json::parse(readTextFile(test::sourcePath("tests/data/mfem/mfem_reference_points.json")));
+  for (auto it = ref["gridfunctions"].begin(); it != ref["gridfunctions"].end(); ++it) {
+    SCOPED_TRACE(it.key());
+    const std::string mesh = repoPath(it.value()["mesh"].get<std::string>());
+    const NurbsModel a = loadModel(mesh), b = loadModel(mesh, {{"f", gfPath(it.key())}});
+    ASSERT_EQ(a.patches.size(), b.patches.size());
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const NurbsPatch& p : a.patches)
+      for (const glm::dvec4& c : p.control)
+        lo = glm::min(lo, glm::dvec3(c)), hi = glm::max(hi, glm::dvec3(c));
+    const double size = glm::length(hi - lo);
+    std::mt19937 rng(3);
+    double worst = 0.0;
+    for (size_t pi = 0; pi < a.patches.size(); ++pi) {
+      EXPECT_GT(b.patches[pi].controlCount(), a.patches[pi].controlCount());
+      for (int s = 0; s < 100; ++s) {
+        glm::dvec3 uvw;
+        for (int d = 0; d < 3; ++d) {
+          const auto r = knotRange(a.patches[pi], d);
+          uvw[d] = std::uniform_real_distribution<double>(r[0], r[1])(rng);
+        }
+        const glm::dvec3 d =
+            evaluatePatch(a.patches[pi], uvw).x - evaluatePatch(b.patches[pi], uvw).x;
+        worst = std::max(worst, glm::length(d) / size);
+      }
+    }
+    EXPECT_LT(worst, 1e-13);
+  }
+}
+
+// Bad spaces: the file, the line and the field of the first bad thing, one message each.
+TEST(MfemGridFunction, BadSpacesNameFileLineAndField) {
+  const std::string var = test::sourcePath("tests/data/mfem/var-223-nurbs.mesh");
+  // One value too few (the values start at line 6 of a v0.9 file).
+  const std::string shortGf = editedGf("var-223-o3.gf", "o3_short.gf", 85, "");
+  expectModelError(
+      [&] {
+        loadModel(var, {{"f", shortGf}});
+      },
+      shortGf + ":6: values: has 79 values, but the space has 80 dofs x VDim 1");
+  // One weight too few (NURBS_weights at line 7), a weight that is not positive (line 9).
+  const std::string fewW = editedGf("var-223-o3w.gf", "o3w_few.gf", 20, "");
+  expectModelError(
+      [&] {
+        loadModel(var, {{"f", fewW}});
+      },
+      fewW + ":7: NURBS_weights: has 79 weights, but the space has 80 dofs");
+  const std::string negW = editedGf("var-223-o3w.gf", "o3w_neg.gf", 9, "-1.5");
+  expectModelError(
+      [&] {
+        loadModel(var, {{"f", negW}});
+      },
+      negW + ":9: NURBS_weights: weight -1.5 of dof 1 is not positive");
+  // Orders for 2 of the 3 knot vectors.
+  const std::string orders = editedGf("var-223-o343.gf", "o343_two.gf", 8, "");
+  expectModelError(
+      [&] {
+        loadModel(var, {{"f", orders}});
+      },
+      orders + ":5: NURBS_orders: has 2 orders, but the mesh has 3 knot vectors");
+  // Periodic spaces stay refused.
+  const std::string periodic =
+      editedGf("var-223-o343.gf", "o343_periodic.gf", 9,
+               "NURBS_periodic\n1 0\n1 1\nEnd: MFEM FiniteElementSpace v1.0");
+  expectModelError(
+      [&] {
+        loadModel(var, {{"f", periodic}});
+      },
+      periodic + ":9: NURBS_periodic: periodic NURBS spaces are not supported");
+  // Two different rational denominators after one another: degree 8 and more, refused.
+  expectModelError(
+      [&] {
+        loadModel(var, {{"w", gfPath("var-223-o3w.gf")}, {"f", gfPath("var-223-o3.gf")}});
+      },
+      gfPath("var-223-o3.gf") + ":1: patch 0: FiniteElementSpace: the common basis");
 }
 
 }  // namespace
