@@ -292,6 +292,28 @@ TEST(MfemGridFunction, MatchesPyMfemOnElevatedSpaces) {
   EXPECT_EQ(count, 6);
 }
 
+// Constant weights of the space's own (NURBS_weights after NURBS_orders) cancel: the same
+// field as with unit weights (the proportional case, lambda = 3).
+TEST(MfemGridFunction, ConstantSpaceWeightsCancel) {
+  const json ref =
+      json::parse(readTextFile(test::sourcePath("tests/data/mfem/mfem_reference_points.json")));
+  std::istringstream in(readTextFile(gfPath("cube-o234.gf")));
+  const std::string gf = test::tempPath("cube_w3.gf");
+  {
+    std::ofstream f(gf);
+    for (std::string l; std::getline(in, l);) {
+      if (l == "End: MFEM FiniteElementSpace v1.0") {
+        f << "NURBS_weights\n";
+        for (int i = 0; i < 60; ++i) f << "3\n";
+      }
+      f << l << "\n";
+    }
+  }
+  const Model m = preprocess(loadModel(test::dataPath("mfem/cube-nurbs.mesh"), {{"f", gf}}));
+  EXPECT_EQ(m.nurbs.patches[0].degree, (std::array<int, 3>{2, 3, 4}));
+  EXPECT_LT(maxErrorAgainstPyMfem(m, ref["gridfunctions"]["cube-o234.gf"], "f"), 1e-12);
+}
+
 // Several GridFunctions on one mesh meet on a common space: a mesh-space one (attached
 // first, then re-expressed with the geometry), order 3, orders 3, 4, 3, then the mesh's
 // space again (its weights are the geometry's: no product).
@@ -404,6 +426,30 @@ TEST(MfemGridFunction, BadSpacesNameFileLineAndField) {
         loadModel(var, {{"f", periodic}});
       },
       periodic + ":9: NURBS_periodic: periodic NURBS spaces are not supported");
+  // Not an H1 NURBS collection.
+  const std::string hdiv =
+      editedGf("var-223-o3.gf", "hdiv.gf", 2, "FiniteElementCollection: NURBS_HDiv3");
+  expectModelError(
+      [&] {
+        loadModel(var, {{"f", hdiv}});
+      },
+      hdiv + ":2: FiniteElementCollection: 'NURBS_HDiv3' is not an H1 NURBS collection");
+  // The mesh's nodes on another space than the mesh's.
+  {
+    std::istringstream in(readTextFile(var));
+    const std::string mesh = test::tempPath("nodes_order.mesh");
+    std::ofstream f(mesh);
+    int n = 0, at = 0;
+    for (std::string l; std::getline(in, l);) {
+      ++n;
+      if (l == "End: MFEM FiniteElementSpace v1.0") f << "NURBS_order\n3\n", at = n;
+      f << l << "\n";
+    }
+    f.close();
+    ASSERT_GT(at, 0);
+    expectModelError([&] { loadModel(mesh); },
+                     mesh + ":" + std::to_string(at) + ": NURBS_order: the nodes must be on");
+  }
   // Two different rational denominators after one another: degree 8 and more, refused.
   expectModelError(
       [&] {

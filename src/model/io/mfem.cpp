@@ -205,9 +205,13 @@ NurbsModel readMfemModel(const std::string& content, const std::string& path, Mf
             fmt::format("expected the nodes' FiniteElementSpace (v0.9 or v1.0), found '{}'",
                         tk.peek()));
   const FespaceBlock nodes = readFespace(tk);
-  if (nodes.v10Space())
-    tk.fail(nodes.orderField.empty() ? "NURBS_weights" : nodes.orderField,
-            "the nodes must be on the mesh's own NURBS space (its knot vectors and weights)");
+  if (nodes.v10Space()) {
+    const bool order = !nodes.orderField.empty();
+    throw ModelError(fmt::format("{}:{}", path, order ? nodes.orderLine : nodes.weightsLine), -1,
+                     order ? nodes.orderField : "NURBS_weights",
+                     "the nodes must be on the mesh's own NURBS space (its knot vectors and "
+                     "weights)");
+  }
   if (nodes.vdim != 3) tk.fail("FiniteElementSpace", fmt::format("VDim {} is not 3", nodes.vdim));
   if (nodes.values.size() != static_cast<size_t>(m.ndof) * 3)
     tk.fail("FiniteElementSpace", fmt::format("has {} values, but {} dofs x 3 are {}",

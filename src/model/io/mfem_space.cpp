@@ -174,9 +174,12 @@ void addMfemGridFunction(NurbsModel& model, MfemDofMap& map, const std::string& 
   Tokens tk(content, path, /*hasHeader=*/false);
   if (!atFespace(tk)) tk.fail("FiniteElementSpace", "not an MFEM GridFunction on a NURBS space");
   const FespaceBlock b = readFespace(tk);
-  if (b.collection.rfind("NURBS", 0) != 0)
+  // H1 NURBS ("NURBS", "NURBS<k>"); NURBS_HDiv / NURBS_HCurl have other bases.
+  if (b.collection.rfind("NURBS", 0) != 0 ||
+      !std::all_of(b.collection.begin() + 5, b.collection.end(),
+                   [](char c) { return c >= '0' && c <= '9'; }))
     failAt(path, b.orderLine, "FiniteElementCollection",
-           fmt::format("'{}' is not a NURBS collection", b.collection));
+           fmt::format("'{}' is not an H1 NURBS collection (NURBS or NURBS<order>)", b.collection));
   std::vector<std::string> names;
   for (int c = 0; c < b.vdim; ++c) {
     names.push_back(b.vdim == 1 ? name : fmt::format("{}_{}", name, c));
