@@ -16,8 +16,9 @@ using igacast::setup::addViewOptions;
 
 void addInput(CLI::App* sub, igacast::cli::InputOptions& in, const char* what) {
   sub->add_option("input", in.path, what)->required()->check(CLI::ExistingFile);
-  sub->add_option("--attribute-file", in.attributeFiles,
-                  "NAME=FILE: an MFEM GridFunction on the model's space as attribute NAME");
+  sub->add_option(
+      "--attribute-file", in.attributeFiles,
+      "NAME=FILE: an MFEM GridFunction (the mesh's or an elevated space) as attribute NAME");
   sub->add_flag("--quiet,-q", in.quiet, "no progress output on stderr");
 }
 

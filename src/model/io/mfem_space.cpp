@@ -141,7 +141,8 @@ NurbsPatch combine(const NurbsPatch& cur, const NurbsPatch& geometry, const Bezi
     if (deg[d] > kMaxSupportedDegree)
       failAt(path, 1, "FiniteElementSpace",
              fmt::format("the common basis of the mesh and this space would have degree {} in "
-                         "direction {} (above {}): the space's weights and the mesh's differ",
+                         "direction {} (above {}): the space's weight function is not "
+                         "proportional to the patch's",
                          deg[d], d, kMaxSupportedDegree),
              pi);
   net = elevateNet(net, deg);

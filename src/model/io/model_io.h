@@ -16,7 +16,7 @@ enum class ModelFormat { Json, Gismo, Mfem, Unknown };
 ModelFormat detectFormat(const std::string& content);
 const char* formatName(ModelFormat f);
 
-// An attribute given in a separate file (an MFEM GridFunction on the model's space).
+// An attribute given in a separate file (an MFEM GridFunction on a NURBS space of the mesh).
 struct AttributeFile {
   std::string name;
   std::string path;
