@@ -383,6 +383,7 @@ TEST(MfemGridFunction, ElevationLeavesPositionsUnchanged) {
         worst = std::max(worst, glm::length(d) / size);
       }
     }
+    std::printf("%-16s max position change / model size %.2e\n", it.key().c_str(), worst);
     EXPECT_LT(worst, 1e-13);
   }
 }
