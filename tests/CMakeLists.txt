@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(igacast_tests
   oracle_test.cpp
   io_mfem_test.cpp
+  bezier_net_test.cpp
   test_util.cpp
   extraction_test.cpp
   faces_test.cpp
