@@ -28,10 +28,14 @@ add_library(igacast_model STATIC
   model/io/mfem.cpp
   model/io/mfem_dofs.cpp
   model/io/eval_points.cpp
+  model/io/vtk_hex.cpp
+  model/io/vtu_codec.cpp
+  model/io/vtu_read.cpp
+  model/io/vtu_write.cpp
 )
 target_link_libraries(igacast_model
   PUBLIC igacast_kernel TBB::tbb fmt::fmt
-  PRIVATE igacast_hull nlohmann_json::nlohmann_json igacast_warnings)
+  PRIVATE igacast_hull nlohmann_json::nlohmann_json ZLIB::ZLIB igacast_warnings)
 
 add_subdirectory(render)
 add_subdirectory(truth)

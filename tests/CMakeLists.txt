@@ -16,6 +16,7 @@ add_executable(igacast_tests
   kernel_test.cpp
   consistency_test.cpp
   frontends_test.cpp
+  vtu_test.cpp
 )
 target_link_libraries(igacast_tests PRIVATE igacast_model igacast_accel igacast_scenes igacast_truth igacast_render igacast_setup GTest::gtest_main
                       nlohmann_json::nlohmann_json igacast_warnings)

@@ -37,6 +37,12 @@ struct EvalOptions {
 };
 int runEval(const EvalOptions& o);
 
+struct ExportOptions {
+  InputOptions input;
+  std::string output;  // .vtu or .json
+};
+int runExport(const ExportOptions& o);
+
 struct RenderOptions {
   InputOptions input;
   ViewOptions view;

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   igacast::cli::InfoOptions info;
   CLI::App* cInfo =
       app.add_subcommand("info", "patches, cells, faces, attributes, preprocessing time");
-  addInput(cInfo, info.input, "SCENE or MODEL file (JSON, G+Smo XML, MFEM mesh)");
+  addInput(cInfo, info.input, "SCENE or MODEL file (JSON, G+Smo XML, MFEM mesh, VTK .vtu)");
   cInfo->add_flag("--json", info.json, "print the report as JSON");
 
   igacast::cli::EvalOptions eval;
@@ -41,6 +41,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   cEval->add_option("-o,--output", eval.output, "output JSON file")->required();
+
+  igacast::cli::ExportOptions exportOpt;
+  CLI::App* cExport = app.add_subcommand(
+      "export", "the model as VTK Bezier hexahedra (.vtu) or as nurbs-volume-model JSON (.json)");
+  addInput(cExport, exportOpt.input, "SCENE or MODEL file");
+  cExport->add_option("-o,--output", exportOpt.output, "model.vtu or model.json")->required();
 
   igacast::cli::RenderOptions render;
   CLI::App* cRender = app.add_subcommand("render", "ray cast the isosurface(s) and boundary");
@@ -124,6 +130,7 @@ int main(int argc, char** argv) {
   try {
     if (cInfo->parsed()) return igacast::cli::runInfo(info);
     if (cEval->parsed()) return igacast::cli::runEval(eval);
+    if (cExport->parsed()) return igacast::cli::runExport(exportOpt);
     if (cRender->parsed()) return igacast::cli::runRender(render);
     if (cTruth->parsed()) return igacast::cli::runTruth(truth);
     if (cDiff->parsed()) return igacast::cli::runDiff(diff);

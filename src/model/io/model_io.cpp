@@ -26,6 +26,9 @@ ModelFormat detectFormat(const std::string& c) {
     return ModelFormat::Unknown;
   }
   if (c.compare(i, 10, "MFEM NURBS") == 0) return ModelFormat::Mfem;
+  // A .vtu names its root element near the top (appended data may follow in raw bytes).
+  if (i < c.size() && c[i] == '<' && c.substr(0, 4096).find("<VTKFile") != std::string::npos)
+    return ModelFormat::Vtu;
   if (i < c.size() && c[i] == '<' && c.find("<Geometry") != std::string::npos)
     return ModelFormat::Gismo;
   return ModelFormat::Unknown;
@@ -39,6 +42,8 @@ const char* formatName(ModelFormat f) {
       return "G+Smo XML";
     case ModelFormat::Mfem:
       return "MFEM NURBS mesh";
+    case ModelFormat::Vtu:
+      return "VTK .vtu";
     case ModelFormat::Unknown:
       break;
   }
@@ -60,10 +65,13 @@ NurbsModel loadModel(const std::string& path, const std::vector<AttributeFile>& 
     case ModelFormat::Mfem:
       m = readMfemModel(content, path, &dofs);
       break;
+    case ModelFormat::Vtu:
+      m = readVtuModel(content, path);
+      break;
     case ModelFormat::Unknown:
       throw ModelError(path, -1, "format",
                        "not a recognised model file (expected nurbs-volume-model JSON, G+Smo "
-                       "XML or an MFEM NURBS mesh)");
+                       "XML, an MFEM NURBS mesh or a VTK .vtu of Bezier or Lagrange hexahedra)");
   }
   for (const AttributeFile& a : extra) {
     if (f != ModelFormat::Mfem)

@@ -1,6 +1,6 @@
 // Model files, recognised by content: the project's JSON (nurbs-volume-model v1),
-// G+Smo XML (TensorBSpline3, TensorNurbs3, MultiPatch) and MFEM NURBS meshes with
-// GridFunction attributes. Every reader throws ModelError naming file, patch, field.
+// G+Smo XML (TensorBSpline3, TensorNurbs3, MultiPatch), MFEM NURBS meshes with
+// GridFunction attributes and VTK .vtu files of Bezier or Lagrange hexahedra. Every reader throws ModelError naming file, patch, field.
 #pragma once
 
 #include <string>
@@ -10,7 +10,7 @@
 
 namespace igacast {
 
-enum class ModelFormat { Json, Gismo, Mfem, Unknown };
+enum class ModelFormat { Json, Gismo, Mfem, Vtu, Unknown };
 
 ModelFormat detectFormat(const std::string& content);
 const char* formatName(ModelFormat f);
@@ -41,6 +41,10 @@ struct MfemDofMap {
   int dofCount = 0;
 };
 NurbsModel readMfemModel(const std::string& content, const std::string& path, MfemDofMap* dofs);
+// VTK XML UnstructuredGrid of Bezier (79) and Lagrange (72) hexahedra (vtu_read.cpp):
+// one patch of one Bezier element per cell; the writer is in model/io/vtu.h.
+NurbsModel readVtuModel(const std::string& content, const std::string& path);
+
 void addMfemGridFunction(NurbsModel& model, const MfemDofMap& dofs, const std::string& name,
                          const std::string& path);
 

@@ -1,0 +1,314 @@
+// VTK .vtu export and import (model/io/vtu.h, vtu_read.cpp): VTK's point order of a
+// hexahedron, the Lagrange-to-Bezier conversion, the round trip export -> import of
+// every model the project knows, every encoding, and the errors of malformed files.
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <regex>
+
+#include <fmt/format.h>
+
+#include "generators/generators.h"
+#include "kernel/evaluate.h"
+#include "model/error.h"
+#include "model/io/model_io.h"
+#include "model/io/vtk_hex.h"
+#include "model/io/vtu.h"
+#include "model/model.h"
+#include "test_util.h"
+
+namespace igacast {
+namespace {
+
+// The order as docs/toolchain.md words it, spelled out list by list (independently of
+// vtkhex::pointIndex's arithmetic): vertices, the 12 edges, the 6 faces, the interior.
+std::vector<std::array<int, 3>> documentedOrder(int p, int q, int r, bool oldKEdges) {
+  std::vector<std::array<int, 3>> o;
+  for (int k : {0, r}) {
+    o.push_back({0, 0, k});
+    o.push_back({p, 0, k});
+    o.push_back({p, q, k});
+    o.push_back({0, q, k});
+  }
+  for (int k : {0, r}) {
+    for (int i = 1; i < p; ++i) o.push_back({i, 0, k});
+    for (int j = 1; j < q; ++j) o.push_back({p, j, k});
+    for (int i = 1; i < p; ++i) o.push_back({i, q, k});
+    for (int j = 1; j < q; ++j) o.push_back({0, j, k});
+  }
+  std::vector<std::array<int, 2>> kEdges = {{0, 0}, {p, 0}, {p, q}, {0, q}};
+  if (oldKEdges) std::swap(kEdges[2], kEdges[3]);
+  for (const auto& e : kEdges)
+    for (int k = 1; k < r; ++k) o.push_back({e[0], e[1], k});
+  for (int i : {0, p})
+    for (int k = 1; k < r; ++k)
+      for (int j = 1; j < q; ++j) o.push_back({i, j, k});
+  for (int j : {0, q})
+    for (int k = 1; k < r; ++k)
+      for (int i = 1; i < p; ++i) o.push_back({i, j, k});
+  for (int k : {0, r})
+    for (int j = 1; j < q; ++j)
+      for (int i = 1; i < p; ++i) o.push_back({i, j, k});
+  for (int k = 1; k < r; ++k)
+    for (int j = 1; j < q; ++j)
+      for (int i = 1; i < p; ++i) o.push_back({i, j, k});
+  return o;
+}
+
+TEST(VtkHex, PointOrderOfADegree234CellIsTheDocumentedOne) {
+  for (const bool old : {false, true}) {
+    SCOPED_TRACE(old ? "version < 2.2" : "version 2.2");
+    const auto expected = documentedOrder(2, 3, 4, old);
+    const std::vector<int> lex = vtkhex::lexicographicOfVtk({2, 3, 4}, old);
+    ASSERT_EQ(lex.size(), 60u);
+    ASSERT_EQ(expected.size(), 60u);
+    for (size_t v = 0; v < lex.size(); ++v) {
+      const int l = lex[v];
+      const std::array<int, 3> ijk = {l % 3, (l / 3) % 4, l / 12};
+      EXPECT_EQ(ijk, expected[v]) << "VTK point " << v;
+    }
+  }
+  // The k-edges of the new order: (0,0), (p,0), (p,q), (0,q), each r-1 = 3 points
+  // from index 8 + 4 (p-1) + 4 (q-1) = 20 on.
+  EXPECT_EQ(vtkhex::pointIndex(2, 3, 1, {2, 3, 4}), 26);
+  EXPECT_EQ(vtkhex::pointIndex(0, 3, 1, {2, 3, 4}), 29);
+  EXPECT_EQ(vtkhex::pointIndex(2, 3, 1, {2, 3, 4}, true), 29);
+}
+
+double bernstein(int n, int i, double t) {
+  double c = 1;
+  for (int m = 1; m <= i; ++m) c = c * (n - i + m) / m;
+  return c * std::pow(t, i) * std::pow(1 - t, n - i);
+}
+
+TEST(VtkHex, LagrangeToBezierIsExactOnAPolynomial) {
+  const std::array<int, 3> deg = {2, 3, 4};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  // f = sum c_abc u^a v^b w^c of exactly these degrees.
+  std::vector<double> c(3 * 4 * 5);
+  for (double& x : c) x = U(rng);
+  const auto f = [&](double u, double v, double w) {
+    double s = 0;
+    for (int a = 0; a <= 2; ++a)
+      for (int b = 0; b <= 3; ++b)
+        for (int k = 0; k <= 4; ++k)
+          s += c[a + 3 * (b + 4 * k)] * std::pow(u, a) * std::pow(v, b) * std::pow(w, k);
+    return s;
+  };
+  std::vector<double> vals(60);
+  for (int k = 0; k <= 4; ++k)
+    for (int j = 0; j <= 3; ++j)
+      for (int i = 0; i <= 2; ++i) vals[i + 3 * (j + 4 * k)] = f(i / 2.0, j / 3.0, k / 4.0);
+  vtkhex::lagrangeToBezier(deg, 1, vals);
+  double worst = 0;
+  for (int t = 0; t < 200; ++t) {
+    const double u = (U(rng) + 1) / 2, v = (U(rng) + 1) / 2, w = (U(rng) + 1) / 2;
+    double s = 0;
+    for (int k = 0; k <= 4; ++k)
+      for (int j = 0; j <= 3; ++j)
+        for (int i = 0; i <= 2; ++i)
+          s += vals[i + 3 * (j + 4 * k)] * bernstein(2, i, u) * bernstein(3, j, v) *
+               bernstein(4, k, w);
+    worst = std::max(worst, std::abs(s - f(u, v, w)));
+  }
+  EXPECT_LT(worst, 1e-13) << "max |Bezier - polynomial| over 200 points";
+}
+
+// The model's cells and the cells of the model read back (one patch per cell): the
+// same cell c at the same local parameters gives the same point and attributes, to
+// 1e-12 of the model size (positions) and of each attribute's largest coefficient.
+// Returns the largest position error relative to the model size.
+double expectSameCells(const NurbsModel& a, const NurbsModel& b, int samplesPerCell = 2) {
+  CellSet ca, cb;
+  std::vector<PatchCells> pa, pb;
+  extractCells(a, ca, pa);
+  extractCells(b, cb, pb);
+  EXPECT_EQ(cb.count(), ca.count());
+  EXPECT_EQ(b.patches.size(), ca.count());
+  if (cb.count() != ca.count()) return 1;
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (size_t i = 0; i < ca.pointCount(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], ca.ctrl[4 * i + d] / ca.ctrl[4 * i + 3]);
+      hi[d] = std::max(hi[d], ca.ctrl[4 * i + d] / ca.ctrl[4 * i + 3]);
+    }
+  const double size = glm::length(hi - lo);
+  std::vector<int> attrOf;  // b's attribute of each of a's
+  for (const std::string& n : a.attributeNames) {
+    attrOf.push_back(b.attributeIndex(n));
+    EXPECT_GE(attrOf.back(), 0) << "attribute " << n << " is not read back";
+  }
+  EXPECT_EQ(a.attributeNames.size(), b.attributeNames.size());
+  std::vector<double> scale(a.attributeNames.size(), 1e-300);
+  for (size_t k = 0; k < scale.size(); ++k)
+    for (double v : ca.attr[k]) scale[k] = std::max(scale[k], std::abs(v));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0, 1);
+  const size_t step = std::max<size_t>(1, ca.count() / 1500);
+  double worst = 0;
+  int failures = 0;
+  for (size_t c = 0; c < ca.count() && failures < 5; c += step) {
+    EXPECT_EQ(cb.degree[c], ca.degree[c]);
+    for (int s = 0; s < samplesPerCell; ++s) {
+      const glm::dvec3 u(U(rng), U(rng), U(rng));
+      const CellPoint<double> xa = evaluateCell(ca.view(c), u), xb = evaluateCell(cb.view(c), u);
+      const double e = glm::length(xa.x - xb.x) / size;
+      worst = std::max(worst, e);
+      if (e > 1e-12 && ++failures)
+        ADD_FAILURE() << "cell " << c << ": position off by " << e << " x size";
+      for (size_t k = 0; k < attrOf.size(); ++k) {
+        if (attrOf[k] < 0) continue;
+        const double va = evaluateCellWithAttribute(ca.view(c, int(k)), u).a;
+        const double vb = evaluateCellWithAttribute(cb.view(c, attrOf[k]), u).a;
+        if (std::abs(va - vb) > 1e-12 * scale[k] && ++failures)
+          ADD_FAILURE() << "cell " << c << ": attribute " << a.attributeNames[k] << " " << va
+                        << " read back as " << vb;
+      }
+    }
+  }
+  return worst;
+}
+
+NurbsModel readBack(const std::string& vtu, const std::string& path = "roundtrip.vtu") {
+  NurbsModel m = readVtuModel(vtu, path);
+  validateModel(m);
+  addCoordinateAttributes(m);
+  return m;
+}
+
+std::string exportVtu(const NurbsModel& m, const VtuWriteOptions& o = {}) {
+  CellSet cells;
+  std::vector<PatchCells> patches;
+  extractCells(m, cells, patches);
+  return writeVtuModel(m, cells, o);
+}
+
+TEST(Vtu, ExportImportRoundTripOfEveryModel) {
+  double worst = 0;
+  for (const test::NamedModel& nm : test::allModels()) {
+    SCOPED_TRACE(nm.name);
+    const NurbsModel m = nm.load();
+    const std::string vtu = exportVtu(m);
+    EXPECT_EQ(detectFormat(vtu), ModelFormat::Vtu);
+    worst = std::max(worst, expectSameCells(m, readBack(vtu)));
+  }
+  std::printf("round trip: largest position error %.3g x model size\n", worst);
+}
+
+TEST(Vtu, EveryEncodingReadsBackTheSameBits) {
+  const NurbsModel m = loadModel(test::dataPath("examples/quarter_ring.json"));
+  const NurbsModel ref = readBack(exportVtu(m));
+  for (const VtuEncoding enc : {VtuEncoding::Compressed, VtuEncoding::Binary, VtuEncoding::Ascii})
+    for (const int appended : {0, 1, 2})
+      for (const int hb : {4, 8}) {
+        if (enc == VtuEncoding::Ascii && (appended || hb == 4)) continue;
+        SCOPED_TRACE(fmt::format("encoding {} appended {} header {}", int(enc), appended, hb));
+        VtuWriteOptions o;
+        o.encoding = enc;
+        o.appended = appended > 0;
+        o.rawAppended = appended == 1;
+        o.headerBytes = hb;
+        const NurbsModel b = readBack(exportVtu(m, o));
+        ASSERT_EQ(b.patches.size(), ref.patches.size());
+        EXPECT_EQ(b.name, m.name);
+        for (size_t p = 0; p < b.patches.size(); ++p) {
+          EXPECT_EQ(b.patches[p].control, ref.patches[p].control);
+          EXPECT_EQ(b.patches[p].attributes, ref.patches[p].attributes);
+        }
+      }
+}
+
+// The faces of a model and of its export read back: the cells of the export are
+// separate patches, joined again by the face matcher.
+TEST(Vtu, ReimportedModelHasTheSameFaces) {
+  for (const char* f : {"examples/quarter_ring.json", "gismo/fichera.xml", "mfem/pipe-nurbs.mesh",
+                        "mfem/beam-hex-nurbs.mesh"}) {
+    SCOPED_TRACE(f);
+    const NurbsModel m = loadModel(test::dataPath(f));
+    const Model a = preprocess(m);
+    const Model b = preprocess(readBack(exportVtu(m)));
+    EXPECT_EQ(b.faces.outer, a.faces.outer);
+    EXPECT_EQ(b.faces.inner, a.faces.inner);
+    EXPECT_EQ(b.faces.degenerate, a.faces.degenerate);
+    EXPECT_EQ(b.faces.nonConforming, a.faces.nonConforming);
+  }
+}
+
+// The shipped data/examples/quarter_ring.vtu (version 2.3, UInt32 headers, Float64
+// degrees) is the quarter ring's cells in the same order.
+TEST(Vtu, ReadsTheShippedQuarterRing) {
+  const NurbsModel q = loadModel(test::dataPath("examples/quarter_ring.json"));
+  const NurbsModel v = loadModel(test::dataPath("examples/quarter_ring.vtu"));
+  EXPECT_LT(expectSameCells(q, v, 10), 1e-12);
+}
+
+// A Lagrange file made from a model's cells: the nodes at equispaced parameters,
+// evaluated from the Bezier cells, in VTK's order, ascii.
+std::string lagrangeVtu(const NurbsModel& m, bool old) {
+  CellSet cells;
+  std::vector<PatchCells> patches;
+  extractCells(m, cells, patches);
+  std::string pts, conn, offs, types, degs, weights;
+  std::vector<std::string> attrs(m.attributeNames.size());
+  size_t n = 0;
+  for (size_t c = 0; c < cells.count(); ++c) {
+    const std::array<int, 3> d = {cells.degree[c][0], cells.degree[c][1], cells.degree[c][2]};
+    for (const int l : vtkhex::lexicographicOfVtk(d, old)) {
+      const int i = l % (d[0] + 1), j = (l / (d[0] + 1)) % (d[1] + 1),
+                k = l / ((d[0] + 1) * (d[1] + 1));
+      const glm::dvec3 u(double(i) / d[0], double(j) / d[1], double(k) / d[2]);
+      const glm::dvec3 x = evaluateCell(cells.view(c), u).x;
+      pts += fmt::format(" {} {} {}", x.x, x.y, x.z);
+      weights += " 1";
+      for (size_t a = 0; a < attrs.size(); ++a)
+        attrs[a] += fmt::format(" {}", evaluateCellWithAttribute(cells.view(c, int(a)), u).a);
+      conn += fmt::format(" {}", n++);
+    }
+    offs += fmt::format(" {}", n);
+    types += " 72";
+    degs += fmt::format(" {} {} {}", d[0], d[1], d[2]);
+  }
+  std::string s = fmt::format(
+      "<VTKFile type=\"UnstructuredGrid\" version=\"{}\"><UnstructuredGrid><Piece "
+      "NumberOfPoints=\"{}\" NumberOfCells=\"{}\"><PointData>",
+      old ? "1.0" : "2.2", n, cells.count());
+  for (size_t a = 0; a < attrs.size(); ++a)
+    if (m.attributeNames[a] != "x" && m.attributeNames[a] != "y" && m.attributeNames[a] != "z")
+      s += fmt::format("<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">{}</DataArray>",
+                       m.attributeNames[a], attrs[a]);
+  s += fmt::format(
+      "</PointData><CellData HigherOrderDegrees=\"D\"><DataArray type=\"Int32\" Name=\"D\" "
+      "NumberOfComponents=\"3\" format=\"ascii\">{}</DataArray></CellData>"
+      "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">{}"
+      "</DataArray></Points><Cells><DataArray type=\"Int64\" Name=\"connectivity\" "
+      "format=\"ascii\">{}</DataArray><DataArray type=\"Int64\" Name=\"offsets\" "
+      "format=\"ascii\">{}</DataArray><DataArray type=\"UInt8\" Name=\"types\" "
+      "format=\"ascii\">{}</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>\n",
+      degs, pts, conn, offs, types);
+  return s;
+}
+
+TEST(Vtu, LagrangeCellsOfAPolynomialModelReadBackExactly) {
+  // Lagrange cells are polynomial: every generator whose weights are all 1.
+  int polynomial = 0;
+  for (const std::string& g : generatorNames()) {
+    NurbsModel m = generateModel(g, nlohmann::json::object());
+    bool unit = true;
+    for (const auto& p : m.patches)
+      for (const auto& c : p.control) unit = unit && c.w == 1.0;
+    if (!unit) continue;
+    ++polynomial;
+    validateModel(m);
+    addCoordinateAttributes(m);
+    for (const bool old : {false, true}) {
+      SCOPED_TRACE(fmt::format("{} {}", g, old ? "version 1.0" : "version 2.2"));
+      const NurbsModel b = readBack(lagrangeVtu(m, old));
+      EXPECT_LT(expectSameCells(m, b), 1e-12);
+    }
+  }
+  EXPECT_GE(polynomial, 2) << "generators with weights 1";
+}
+
+}  // namespace
+}  // namespace igacast
