@@ -310,5 +310,195 @@ TEST(Vtu, LagrangeCellsOfAPolynomialModelReadBackExactly) {
   EXPECT_GE(polynomial, 2) << "generators with weights 1";
 }
 
+// ---- Malformed files: one ModelError naming the file and the element or array.
+
+std::string replaceOnce(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << "test set-up: '" << from << "' not in the file";
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+// The text of the DataArray named `name` (inline formats).
+std::pair<size_t, size_t> arrayText(const std::string& s, const std::string& name) {
+  const size_t a = s.find(">", s.find("Name=\"" + name + "\"")) + 1;
+  return {a, s.find("</DataArray>", a) - a};
+}
+
+// The file with the first value of the inline DataArray `name` replaced by `value`.
+std::string withFirstValue(const std::string& s, const std::string& name,
+                           const std::string& value) {
+  const auto [at, len] = arrayText(s, name);
+  const size_t b = s.find_first_not_of(" \n", at);
+  const size_t e = s.find_first_of(" \n", b);
+  return s.substr(0, b) + value + s.substr(e);
+}
+
+void expectError(const std::string& content, const std::string& fragment) {
+  const std::string path = "bad.vtu";
+  try {
+    NurbsModel m = readVtuModel(content, path);
+    validateModel(m);
+    ADD_FAILURE() << "no error; expected one with '" << fragment << "'";
+  } catch (const ModelError& e) {
+    const std::string w = e.what();
+    EXPECT_EQ(w.rfind(path + ": ", 0), 0u) << w;
+    EXPECT_NE(w.find(fragment), std::string::npos)
+        << "message: " << w << "\nexpected: " << fragment;
+  }
+}
+
+struct Files {
+  NurbsModel model = loadModel(test::dataPath("gismo/fichera.xml"));  // 7 cells of degree 1
+  std::string compressed = exportVtu(model);
+  std::string ascii = exportVtu(model, {VtuEncoding::Ascii, false, true, 8});
+  std::string raw = exportVtu(model, {VtuEncoding::Binary, true, true, 4});
+  std::string b64 = exportVtu(model, {VtuEncoding::Compressed, true, false, 8});
+};
+
+TEST(Vtu, MalformedFilesNameTheFileAndTheArray) {
+  const Files f;
+  // Truncated base64, a character that is not base64, a corrupt zlib stream.
+  {
+    auto [at, len] = arrayText(f.compressed, "Points");
+    std::string s = f.compressed;
+    s.erase(at + len / 2, len / 2 - 10);
+    expectError(s, "Piece 0: Points: ");
+    s = f.compressed;
+    s[at + len / 2] = '*';
+    expectError(s, "Piece 0: Points: binary data: '*' at character");
+    s = f.compressed;
+    s[at + len - 20] = s[at + len - 20] == 'A' ? 'B' : 'A';
+    expectError(s, "Piece 0: Points: zlib block 0 of 1 does not inflate");
+  }
+  // Sizes that do not agree with the data.
+  expectError(replaceOnce(f.compressed, "NumberOfPoints=\"56\"", "NumberOfPoints=\"57\""),
+              "Piece 0: Points: the compression header (1 blocks of 32768 bytes, last 1344) does "
+              "not hold the 1368 bytes expected");
+  expectError(replaceOnce(f.raw, "NumberOfCells=\"7\"", "NumberOfCells=\"8\""),
+              "Piece 0: Cells types: the header gives 7 bytes, 8 expected");
+  expectError(replaceOnce(f.ascii, "NumberOfPoints=\"56\"", "NumberOfPoints=\"55\""),
+              "Piece 0: Points: 168 values where 55 x 3 are expected");
+  expectError(replaceOnce(f.ascii, "NumberOfPoints=\"56\"", "NumberOfPoints=\"-3\""),
+              "Piece 0: NumberOfPoints '-3' is not a count");
+  // Offsets into the appended data.
+  expectError(replaceOnce(f.raw, "offset=\"0\"", "offset=\"999999\""), "offset 999999 is past the");
+  expectError(replaceOnce(f.b64, "offset=\"0\"", "offset=\"7\""), "FieldData model_name: ");
+  {
+    std::string s = f.raw;  // the last array (types: 4 + 7 bytes) loses 5 bytes
+    s.erase(s.find("</AppendedData>") - 3 - 5, 5);
+    expectError(s, "Piece 0: Cells types: the appended data ends after 9 of 11 bytes");
+  }
+  // Cells: type, offsets, connectivity, degrees.
+  {
+    auto [at, len] = arrayText(f.ascii, "types");
+    std::string s = f.ascii;
+    s.replace(at, len, " 12 79 79 79 79 79 79");
+    expectError(s,
+                "Piece 0: cell 0: cell type 12 is not a Bezier (79) or Lagrange (72) hexahedron");
+  }
+  expectError(withFirstValue(f.ascii, "connectivity", "56"),
+              "Piece 0: cell 0: point 0 is 56, not in [0, 56)");
+  {
+    auto [at, len] = arrayText(f.ascii, "offsets");
+    std::string s = f.ascii;
+    s.replace(at, len, " 8 16 12 32 40 48 56");
+    expectError(s, "Piece 0: cell 2: offset 12 is not in [16, 56]");
+  }
+  expectError(withFirstValue(f.ascii, "HigherOrderDegrees", "2"),
+              "Piece 0: cell 0: 8 points, but degrees 2x1x1 need 12");
+  expectError(withFirstValue(f.ascii, "HigherOrderDegrees", "0"),
+              "Piece 0: cell 0: HigherOrderDegrees[0] = 0 is not a degree in 1..7");
+  // Values and markers.
+  expectError(withFirstValue(f.ascii, "Points", "nan"), "Piece 0: Points: value 0 is not finite");
+  expectError(withFirstValue(f.ascii, "Points", "foo"), "Piece 0: Points: 'foo' is not a number");
+  expectError(replaceOnce(f.ascii, "RationalWeights=\"RationalWeights\"", "RationalWeights=\"W\""),
+              "RationalWeights names 'W', which is not there");
+  expectError(replaceOnce(f.compressed, "header_type=\"UInt64\"", "header_type=\"UInt16\""),
+              "VTKFile: header_type 'UInt16' is neither UInt32 nor UInt64");
+  expectError(replaceOnce(f.compressed, "vtkZLibDataCompressor", "vtkLZ4DataCompressor"),
+              "compressor 'vtkLZ4DataCompressor' is not supported");
+  expectError(replaceOnce(f.ascii, "type=\"UnstructuredGrid\"", "type=\"PolyData\""),
+              "VTKFile: type 'PolyData' is not UnstructuredGrid");
+  expectError(
+      replaceOnce(f.ascii, "type=\"Float64\" Name=\"Points\"", "type=\"Float128\" Name=\"Points\""),
+      "Piece 0: Points: type 'Float128' is not a numeric VTK type");
+  expectError(f.ascii.substr(0, f.ascii.size() / 2), "XML: line");
+}
+
+// Any truncation or corrupted byte of a file gives a ModelError or a valid model, never
+// a crash or another exception (a small fuzz, as a test).
+TEST(Vtu, TruncatedAndCorruptedFilesNeverCrash) {
+  const Files f;
+  std::mt19937 rng(11);
+  for (const std::string* s : {&f.compressed, &f.ascii, &f.raw, &f.b64}) {
+    for (int t = 0; t < 150; ++t) {
+      std::string c = *s;
+      if (t % 3 == 0)
+        c.resize(rng() % c.size());
+      else
+        for (int k = 0; k < 1 + t % 4; ++k) c[rng() % c.size()] = static_cast<char>(rng());
+      try {
+        NurbsModel m = readVtuModel(c, "fuzz.vtu");
+        validateModel(m);
+      } catch (const ModelError&) {
+      }
+    }
+  }
+}
+
+// ---- The command line.
+
+struct CliResult {
+  int code;
+  std::string out;
+};
+
+CliResult run(const std::string& args) {
+  const std::string outFile = test::tempPath("vtu_cli_out.txt");
+  const std::string cmd = std::string(IGACAST_BINARY) + " " + args + " > " + outFile + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(outFile);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s};
+}
+
+std::string facesLine(const std::string& info) {
+  std::smatch m;
+  std::regex_search(info, m, std::regex("faces +outer[^\n]*"));
+  return m.str();
+}
+
+TEST(Vtu, ExportCommand) {
+  const std::string vtu = test::tempPath("export_ring.vtu"),
+                    json = test::tempPath("export_ring.json");
+  const CliResult e = run("export scenes/ring.json -q -o " + vtu);
+  ASSERT_EQ(e.code, 0) << e.out;
+  EXPECT_EQ(detectFormat(readTextFile(vtu)), ModelFormat::Vtu);
+  const CliResult a = run("info -q scenes/ring.json"), b = run("info -q " + vtu);
+  ASSERT_EQ(a.code, 0) << a.out;
+  ASSERT_EQ(b.code, 0) << b.out;
+  EXPECT_FALSE(facesLine(a.out).empty()) << a.out;
+  EXPECT_EQ(facesLine(b.out), facesLine(a.out));
+  ASSERT_EQ(run("export scenes/ring.json -q -o " + json).code, 0);
+  const NurbsModel j = loadModel(json);
+  EXPECT_EQ(detectFormat(readTextFile(json)), ModelFormat::Json);
+  EXPECT_EQ(j.patches.size(), 1u);
+
+  const CliResult bad = run("export scenes/ring.json -o model.obj");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.out,
+            "error: command line: -o: 'model.obj' ends in neither .vtu (VTK Bezier hexahedra) nor "
+            ".json (nurbs-volume-model)\n");
+
+  const std::string broken = test::tempPath("broken.vtu");
+  std::ofstream(broken) << replaceOnce(readTextFile(vtu), "NumberOfCells=\"24\"",
+                                       "NumberOfCells=\"25\"");
+  const CliResult r = run("info -q " + broken);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_EQ(r.out.rfind("error: " + broken + ": Piece 0: Cells types: ", 0), 0u) << r.out;
+}
+
 }  // namespace
 }  // namespace igacast

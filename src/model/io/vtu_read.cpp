@@ -274,7 +274,11 @@ class VtuReader {
         if (compressed_) {
           const std::optional<uint64_t> s =
               uncompressedSize(n, word(h, headerBytes_), word(h, 2 * headerBytes_));
-          n = s ? *s : ~uint64_t(0);
+          if (!s)
+            fail(where, fmt::format("the compression header ({} blocks of {} bytes, last {}) is "
+                                    "inconsistent",
+                                    n, word(h, headerBytes_), word(h, 2 * headerBytes_)));
+          n = *s;
         }
         if (n > (uint64_t(1) << 40) || n % (t->bytes * components) != 0)
           fail(where, fmt::format("{} bytes is not a whole number of {} values", n, type));
