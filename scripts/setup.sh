@@ -3,6 +3,8 @@
 # missing. Idempotent: with everything installed it returns in about a second.
 # clang-14 with libclang-rt-14-dev (libFuzzer and clang's sanitizer runtimes) builds the
 # fuzz preset; llvm brings llvm-symbolizer, which turns sanitizer stacks into lines.
+# python3-vtk9 (VTK 9.1 for /usr/bin/python3) is VTK's side of the .vtu tests (ctest -L vtk,
+# scripts/vtk_check.py).
 set -euo pipefail
 
 packages=(
@@ -10,7 +12,7 @@ packages=(
   libgtest-dev cmake ninja-build pkg-config glslc glslang-tools spirv-tools
   mesa-vulkan-drivers libvulkan-dev vulkan-tools vulkan-validationlayers libcli11-dev
   nlohmann-json3-dev libeigen3-dev libfmt-dev clang-format clang-tidy g++ zlib1g-dev
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-vtk9
   clang-14 libclang-rt-14-dev llvm
 )
 

@@ -52,5 +52,17 @@ target_compile_definitions(igacast_gpu_tests PRIVATE
 add_dependencies(igacast_gpu_tests igacast)
 gtest_discover_tests(igacast_gpu_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
                      PROPERTIES LABELS gpu)
+# igacast's .vtu against VTK for Python (ctest -L vtk; scripts/vtk_check.py): its own
+# executable, so that the label stays off the rest; the tests skip without VTK unless
+# IGACAST_REQUIRE_VTK is set.
+add_executable(igacast_vtk_tests vtk_test.cpp test_util.cpp)
+target_link_libraries(igacast_vtk_tests PRIVATE igacast_model igacast_scenes igacast_setup
+                      GTest::gtest_main nlohmann_json::nlohmann_json igacast_warnings)
+target_compile_definitions(igacast_vtk_tests PRIVATE
+  IGACAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IGACAST_BINARY="$<TARGET_FILE:igacast>")
+add_dependencies(igacast_vtk_tests igacast)
+gtest_discover_tests(igacast_vtk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
+                     PROPERTIES LABELS vtk)
 # The repository needs nothing beside it (scripts/check_self_contained.sh).
 add_test(NAME Repository.NamesNothingBesideIt COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_self_contained.sh)

@@ -40,12 +40,13 @@ struct Array {
   std::string type, name;
   int components = 1;
   std::vector<uint8_t> bytes;
+  bool tuples = false;        // write NumberOfTuples (FieldData arrays need it)
   std::vector<double> ascii;  // the same values, for the ascii encoding
 };
 
 template <typename T>
 Array makeArray(const char* type, std::string name, int components, const std::vector<T>& v) {
-  Array a{type, std::move(name), components, {}, {}};
+  Array a{type, std::move(name), components, {}, false, {}};
   a.bytes.resize(v.size() * sizeof(T));
   if (!v.empty()) std::memcpy(a.bytes.data(), v.data(), a.bytes.size());  // little-endian host
   a.ascii.assign(v.begin(), v.end());
@@ -59,6 +60,7 @@ class Writer {
   void array(std::string& out, const Array& a, const char* indent) {
     out += fmt::format("{}<DataArray type=\"{}\" Name=\"{}\"", indent, a.type, xmlEscape(a.name));
     if (a.components != 1) out += fmt::format(" NumberOfComponents=\"{}\"", a.components);
+    if (a.tuples) out += fmt::format(" NumberOfTuples=\"{}\"", a.ascii.size() / a.components);
     if (o_.encoding == VtuEncoding::Ascii) {
       out += " format=\"ascii\">\n";
       out += indent;
@@ -146,7 +148,7 @@ std::string writeVtuModel(const NurbsModel& model, const CellSet& cells, const V
   if (!model.name.empty()) {
     s += "    <FieldData>\n";
     const std::vector<uint8_t> name(model.name.begin(), model.name.end());
-    Array n{"UInt8", "model_name", 1, name, std::vector<double>(name.begin(), name.end())};
+    Array n{"UInt8", "model_name", 1, name, true, std::vector<double>(name.begin(), name.end())};
     w.array(s, n, "      ");
     s += "    </FieldData>\n";
   }
