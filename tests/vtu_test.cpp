@@ -179,6 +179,21 @@ TEST(Vtu, ReadsTheShippedQuarterRing) {
   EXPECT_LT(expectSameCells(q, v, 10), 1e-12);
 }
 
+// Files VTK 9.1 wrote of igacast's exports (scripts/make_vtu_testdata.sh): appended raw
+// and inline compressed Bezier hexahedra of the ball (rational, degree 4), Lagrange
+// hexahedra of the G-shaped volume (VTK's values at the nodes), read as the source model.
+TEST(Vtu, ReadsFilesVtkWrote) {
+  for (const auto& [file, source] :
+       {std::pair<const char*, const char*>{"ball_vtk_appended_raw.vtu", "mfem/ball-nurbs.mesh"},
+        {"ball_vtk_binary.vtu", "mfem/ball-nurbs.mesh"},
+        {"gshaped_vtk_lagrange.vtu", "gismo/GshapedVolume.xml"}}) {
+    SCOPED_TRACE(file);
+    const std::string path = test::sourcePath(std::string("tests/data/vtu/") + file);
+    EXPECT_EQ(detectFormat(readTextFile(path)), ModelFormat::Vtu);
+    EXPECT_LT(expectSameCells(loadModel(test::dataPath(source)), loadModel(path)), 1e-12);
+  }
+}
+
 // A Lagrange file made from a model's cells: the nodes at equispaced parameters,
 // evaluated from the Bezier cells, in VTK's order, ascii.
 std::string lagrangeVtu(const NurbsModel& m, bool old) {
