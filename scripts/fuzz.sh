@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target of the fuzz preset (README "Fuzzing"):
 #   scripts/fuzz.sh TARGET [SECONDS] [libFuzzer options...]
-# TARGET: model_json gismo_xml mfem_mesh gridfunction eval_points scene_json exr.
+# TARGET: model_json gismo_xml mfem_mesh gridfunction eval_points vtu scene_json exr.
 # Seeds: fuzz/corpus/TARGET (small seeds), fuzz/regression/TARGET (the reproducers of
 # past findings: every run replays them first) and the repository's data of that format.
 # New inputs go to build/fuzz/corpus/TARGET, crashes to build/fuzz/artifacts/TARGET/.
@@ -20,6 +20,7 @@ case "$target" in
   mfem_mesh) data=(data/mfem tests/data/mfem) max_len=32768 ;;
   gridfunction) data=() ;;
   eval_points) data=() max_len=4096 dict=(-dict=fuzz/json.dict) ;;
+  vtu) data=(tests/data/vtu) ;;
   scene_json) data=(scenes scenes/data) max_len=4096 dict=(-dict=fuzz/json.dict) ;;
   exr) data=() max_len=8192 ;;
   *) echo "fuzz: unknown target '$target'" >&2; exit 2 ;;

@@ -5,7 +5,7 @@ Python (Debian's python3-vtk9, VTK 9.1, for /usr/bin/python3; scripts/setup.sh).
   vtk_check.py probe                  print VTK's version (exit 1 without VTK)
   vtk_check.py order P Q R            VTK's point index of every (i, j, k), i fastest (JSON)
   vtk_check.py eval N SEED IN OUT ... N cells of each IN (every cell if fewer) at 2 random
-                                      parametric points: EvaluateLocation's point and every
+                                      parametric points (from SEED for each IN): EvaluateLocation's point and every
                                       PointData array interpolated with its weights (JSON)
   vtk_check.py rewrite IN OUTSTEM     IN as VTK writes it: OUTSTEM_{appended_raw,
                                       appended_base64,binary,ascii,uint64_plain}.vtu, and
@@ -54,8 +54,8 @@ def evaluate(cell, pc, attrs):
 
 
 def cmd_eval(n, seed, pairs):
-    rng = random.Random(seed)
     for src, dst in pairs:
+        rng = random.Random(seed)  # the same cells and points for files of the same cells
         g = read(src)
         attrs = arrays(g)
         ids = g.GetCellData().GetArray("cell")

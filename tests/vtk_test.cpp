@@ -183,6 +183,45 @@ TEST(VtkCrossCheck, VtkEvaluatesEveryExportLikeIgacastEval) {
       samples, all.size(), worstX, worstA);
 }
 
+// VTK reads every encoding igacast writes (compressed, plain binary and ascii; inline
+// and appended raw and base64; UInt32 and UInt64 headers) as the same cells: its
+// evaluations at the same points agree with those of the default export.
+TEST(VtkCrossCheck, VtkReadsEveryEncodingIgacastWrites) {
+  REQUIRE_VTK();
+  const NurbsModel m = loadModel(test::dataPath("examples/quarter_ring.json"));
+  CellSet cells;
+  std::vector<PatchCells> patches;
+  extractCells(m, cells, patches);
+  std::string args = "eval 10 9";
+  std::vector<std::string> outs;
+  for (const VtuEncoding enc : {VtuEncoding::Compressed, VtuEncoding::Binary, VtuEncoding::Ascii})
+    for (const int appended : {0, 1, 2})
+      for (const int hb : {8, 4}) {
+        if (enc == VtuEncoding::Ascii && (appended || hb == 4)) continue;
+        const std::string f = test::tempPath(fmt::format("enc_{}_{}_{}.vtu", int(enc), appended, hb));
+        std::ofstream(f, std::ios::binary)
+            << writeVtuModel(m, cells, {enc, appended > 0, appended == 1, hb});
+        args += " " + f + " " + f + ".json";
+        outs.push_back(f + ".json");
+      }
+  std::string log;
+  ASSERT_EQ(script(args, &log), 0) << log;
+  const nlohmann::json ref = readJson(outs[0]);
+  ASSERT_EQ(ref.size(), 20u);
+  for (size_t k = 1; k < outs.size(); ++k) {
+    SCOPED_TRACE(outs[k]);
+    const nlohmann::json v = readJson(outs[k]);
+    ASSERT_EQ(v.size(), ref.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+      EXPECT_EQ(v[i]["cell"], ref[i]["cell"]);
+      for (int d = 0; d < 3; ++d)
+        EXPECT_NEAR(v[i]["xyz"][d].get<double>(), ref[i]["xyz"][d].get<double>(), 1e-15);
+      for (const auto& [name, value] : ref[i]["attributes"].items())
+        EXPECT_NEAR(v[i]["attributes"][name].get<double>(), value.get<double>(), 1e-15) << name;
+    }
+  }
+}
+
 // The files VTK writes of every export (appended raw and base64, inline binary, ascii,
 // UInt64 headers uncompressed; Lagrange hexahedra through VTK's values at the nodes
 // where the cells are polynomial) read back as the original model.

@@ -14,6 +14,7 @@
 #include "model/io/model_io.h"
 #include "model/io/vtk_hex.h"
 #include "model/io/vtu.h"
+#include "model/io/vtu_codec.h"
 #include "model/model.h"
 #include "test_util.h"
 #include "vtu_test_util.h"
@@ -177,6 +178,62 @@ TEST(Vtu, ReadsTheShippedQuarterRing) {
   const NurbsModel q = loadModel(test::dataPath("examples/quarter_ring.json"));
   const NurbsModel v = loadModel(test::dataPath("examples/quarter_ring.vtu"));
   EXPECT_LT(expectSameCells(q, v, 10), 1e-12);
+}
+
+// Several pieces (their point ids each their own) and a big-endian file.
+TEST(Vtu, ReadsSeveralPiecesAndBigEndian) {
+  const NurbsModel m = loadModel(test::dataPath("gismo/fichera.xml"));
+  const std::string a = exportVtu(m, {VtuEncoding::Ascii, false, true, 8});
+  const size_t b = a.find("    <Piece"), e = a.find("</Piece>") + 9;
+  const std::string two = a.substr(0, e) + a.substr(b, e - b) + a.substr(e);
+  const NurbsModel t = readBack(two);
+  ASSERT_EQ(t.patches.size(), 14u);
+  for (size_t p = 0; p < 7; ++p) {
+    EXPECT_EQ(t.patches[p].control, t.patches[p + 7].control);
+  }
+
+  // One linear cell, the unit cube, in big-endian uncompressed binary with UInt32
+  // headers; its attribute s (Float32) is 1..8 at the corners.
+  const auto be = [](const std::vector<uint8_t>& little, int bytes) {
+    std::vector<uint8_t> o(little.size());
+    for (size_t i = 0; i < little.size(); i += bytes)
+      for (int k = 0; k < bytes; ++k) o[i + k] = little[i + bytes - 1 - k];
+    return o;
+  };
+  const auto array = [&](const void* p, size_t n, int bytes) {
+    std::vector<uint8_t> d(static_cast<const uint8_t*>(p), static_cast<const uint8_t*>(p) + n);
+    d = be(d, bytes);
+    const uint32_t len = static_cast<uint32_t>(n);
+    std::vector<uint8_t> h = {uint8_t(len >> 24), uint8_t(len >> 16), uint8_t(len >> 8), uint8_t(len)};
+    h.insert(h.end(), d.begin(), d.end());
+    return vtu::base64Encode(h.data(), h.size());
+  };
+  const double x[24] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+  const float s[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  const int64_t conn[8] = {0, 1, 2, 3, 4, 5, 6, 7}, off[1] = {8};
+  const uint8_t type[1] = {79};
+  const std::string f = fmt::format(
+      "<VTKFile type=\"UnstructuredGrid\" version=\"2.2\" byte_order=\"BigEndian\" "
+      "header_type=\"UInt32\"><UnstructuredGrid><Piece NumberOfPoints=\"8\" NumberOfCells=\"1\">"
+      "<PointData><DataArray type=\"Float32\" Name=\"s\" format=\"binary\">{}</DataArray>"
+      "</PointData><Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+      "format=\"binary\">{}</DataArray></Points><Cells><DataArray type=\"Int64\" "
+      "Name=\"connectivity\" format=\"binary\">{}</DataArray><DataArray type=\"Int64\" "
+      "Name=\"offsets\" format=\"binary\">{}</DataArray><DataArray type=\"UInt8\" "
+      "Name=\"types\" format=\"binary\">{}</DataArray></Cells></Piece></UnstructuredGrid>"
+      "</VTKFile>",
+      array(s, sizeof s, 4), array(x, sizeof x, 8), array(conn, sizeof conn, 8),
+      array(off, sizeof off, 8), array(type, 1, 1));
+  const NurbsModel c = readBack(f);
+  ASSERT_EQ(c.patches.size(), 1u);
+  const NurbsPatch& p = c.patches[0];
+  EXPECT_EQ(p.degree, (std::array<int, 3>{1, 1, 1}));
+  // VTK's corners (0,0,0) (1,0,0) (1,1,0) (0,1,0) ... in lexicographic order.
+  const int vtkOf[8] = {0, 1, 3, 2, 4, 5, 7, 6};
+  for (int q = 0; q < 8; ++q) {
+    EXPECT_EQ(p.control[q], glm::dvec4(x[3 * vtkOf[q]], x[3 * vtkOf[q] + 1], x[3 * vtkOf[q] + 2], 1.0)) << q;
+    EXPECT_EQ(p.attributes[c.attributeIndex("s")][q], s[vtkOf[q]]) << q;
+  }
 }
 
 // Files VTK 9.1 wrote of igacast's exports (scripts/make_vtu_testdata.sh): appended raw
