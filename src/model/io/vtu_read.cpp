@@ -108,7 +108,12 @@ class VtuReader {
       for (const xml::Element* a : fd->childrenNamed("DataArray"))
         if (optAttr(*a, "Name", "") == "model_name" && optAttr(*a, "type", "") == "UInt8") {
           const std::vector<double> v = values(*a, "FieldData model_name", std::nullopt, 1);
-          m.name.assign(v.begin(), v.end());
+          m.name.clear();
+          for (const double b : v) {
+            if (!(b >= 0 && b <= 255 && b == std::floor(b)))
+              fail("FieldData model_name", fmt::format("{} is not a byte", b));
+            m.name += static_cast<char>(static_cast<unsigned char>(b));
+          }
         }
     const auto pieces = grid->childrenNamed("Piece");
     if (pieces.empty()) fail("UnstructuredGrid", "no <Piece>");
