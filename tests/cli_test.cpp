@@ -64,11 +64,11 @@ TEST(Cli, InfoRunsOnEverySceneAndDataFile) {
         e.path().string().find("turbine_full") == std::string::npos)
       inputs.push_back(e.path().string());
   for (const char* f :
-       {"examples/quarter_ring.json", "examples/quarter_ring_mfem.mesh", "gismo/GshapedVolume.xml",
-        "gismo/cube.xml", "gismo/cylinder.xml", "gismo/fichera.xml",
-        "gismo/linear_elasticity_example.xml", "gismo/twisted_fichera.xml", "mfem/ball-nurbs.mesh",
-        "mfem/beam-hex-nurbs.mesh", "mfem/cube-nurbs.mesh", "mfem/nc-nurbs3d.mesh",
-        "mfem/pipe-nurbs.mesh"})
+       {"examples/quarter_ring.json", "examples/quarter_ring_mfem.mesh",
+        "examples/quarter_ring.vtu", "gismo/GshapedVolume.xml", "gismo/cube.xml",
+        "gismo/cylinder.xml", "gismo/fichera.xml", "gismo/linear_elasticity_example.xml",
+        "gismo/twisted_fichera.xml", "mfem/ball-nurbs.mesh", "mfem/beam-hex-nurbs.mesh",
+        "mfem/cube-nurbs.mesh", "mfem/nc-nurbs3d.mesh", "mfem/pipe-nurbs.mesh"})
     inputs.push_back(test::dataPath(f));
   ASSERT_GE(inputs.size(), 20u);
   for (const std::string& in : inputs) {
@@ -467,8 +467,8 @@ TEST(Bench, GroupRerunReplacesOnlyThatGroup) {
           {"name": "h", "views": {"scenes/ring.json": ["side"]},
            "configs": {"lists": "", "grid": "--accel grid"}}]})";
   }
-  const std::string args = "bench -q " + matrix + " --root " + test::sourcePath("") + " --out " +
-                           dir + "/o";
+  const std::string args =
+      "bench -q " + matrix + " --root " + test::sourcePath("") + " --out " + dir + "/o";
   ASSERT_EQ(run(args).code, 0);
   const auto before = nlohmann::json::parse(readTextFile(dir + "/o/results.json"));
   const CliResult r = run(args + " --group g --commit abc");

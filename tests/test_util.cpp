@@ -50,6 +50,7 @@ std::vector<NamedModel> allModels() {
   }
   const char* files[] = {"examples/quarter_ring.json",
                          "examples/quarter_ring_mfem.mesh",
+                         "examples/quarter_ring.vtu",
                          "gismo/GshapedVolume.xml",
                          "gismo/cube.xml",
                          "gismo/cylinder.xml",
