@@ -16,6 +16,8 @@
 #include "model/io/vtu.h"
 #include "model/io/vtu_codec.h"
 #include "model/model.h"
+#include "render/camera.h"
+#include "render/image_io.h"
 #include "test_util.h"
 #include "vtu_test_util.h"
 
@@ -25,6 +27,27 @@ namespace {
 using test::expectSameCells;
 using test::exportVtu;
 using test::readBack;
+
+// The igacast executable's exit code and output (stdout and stderr).
+struct CliResult {
+  int code;
+  std::string out;
+};
+
+CliResult run(const std::string& args) {
+  const std::string outFile = test::tempPath("vtu_cli_out.txt");
+  const std::string cmd = std::string(IGACAST_BINARY) + " " + args + " > " + outFile + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(outFile);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s};
+}
+
+std::string facesLine(const std::string& info) {
+  std::smatch m;
+  std::regex_search(info, m, std::regex("faces +outer[^\n]*"));
+  return m.str();
+}
 
 // The order as docs/toolchain.md words it, spelled out list by list (independently of
 // vtkhex::pointIndex's arithmetic): vertices, the 12 edges, the 6 faces, the interior.
@@ -204,7 +227,8 @@ TEST(Vtu, ReadsSeveralPiecesAndBigEndian) {
     std::vector<uint8_t> d(static_cast<const uint8_t*>(p), static_cast<const uint8_t*>(p) + n);
     d = be(d, bytes);
     const uint32_t len = static_cast<uint32_t>(n);
-    std::vector<uint8_t> h = {uint8_t(len >> 24), uint8_t(len >> 16), uint8_t(len >> 8), uint8_t(len)};
+    std::vector<uint8_t> h = {uint8_t(len >> 24), uint8_t(len >> 16), uint8_t(len >> 8),
+                              uint8_t(len)};
     h.insert(h.end(), d.begin(), d.end());
     return vtu::base64Encode(h.data(), h.size());
   };
@@ -231,9 +255,56 @@ TEST(Vtu, ReadsSeveralPiecesAndBigEndian) {
   // VTK's corners (0,0,0) (1,0,0) (1,1,0) (0,1,0) ... in lexicographic order.
   const int vtkOf[8] = {0, 1, 3, 2, 4, 5, 7, 6};
   for (int q = 0; q < 8; ++q) {
-    EXPECT_EQ(p.control[q], glm::dvec4(x[3 * vtkOf[q]], x[3 * vtkOf[q] + 1], x[3 * vtkOf[q] + 2], 1.0)) << q;
+    EXPECT_EQ(p.control[q],
+              glm::dvec4(x[3 * vtkOf[q]], x[3 * vtkOf[q] + 1], x[3 * vtkOf[q] + 2], 1.0))
+        << q;
     EXPECT_EQ(p.attributes[c.attributeIndex("s")][q], s[vtkOf[q]]) << q;
   }
+}
+
+// The EXR's cell channel names the export's cell: the pixel's first hit, the exported
+// cell `cell` (patch `cell` read back) at the pixel's (u, v, w), is the point at depth Z
+// on the pixel's ray (to float32 precision of u, v, w and Z: 1e-5 of the model size).
+TEST(Vtu, TheCellChannelNamesTheExportedCell) {
+  const std::string exr = test::tempPath("cells.exr"), vtu = test::tempPath("cells.vtu");
+  ASSERT_EQ(run("render -q scenes/ring.json --size 48x48 -o " + exr).code, 0);
+  ASSERT_EQ(run("export -q scenes/ring.json -o " + vtu).code, 0);
+  const ExrImage img = readExr(exr);
+  ASSERT_TRUE(img.camera);
+  const CameraFrame<double> k = cameraFrame(*img.camera);
+  const NurbsModel m = loadModel(vtu);
+  CellSet cells;
+  std::vector<PatchCells> patches;
+  extractCells(m, cells, patches);
+  const auto& cell = *img.channel("cell");
+  const auto &kind = *img.channel("kind"), &Z = *img.channel("Z");
+  const auto &U = *img.channel("u"), &V = *img.channel("v"), &W = *img.channel("w");
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const auto& p : m.patches)
+    for (const auto& q : p.control) {
+      lo = glm::min(lo, glm::dvec3(q));
+      hi = glm::max(hi, glm::dvec3(q));
+    }
+  const double size = glm::length(hi - lo);
+  int hits = 0;
+  double worst = 0;
+  for (int row = 0; row < img.height; ++row)
+    for (int col = 0; col < img.width; ++col) {
+      const size_t i = static_cast<size_t>(row) * img.width + col;
+      if (kind[i] == 0) continue;
+      ++hits;
+      ASSERT_GE(cell[i], 0);
+      ASSERT_LT(cell[i], cells.count());
+      // The imported model has one patch, and one cell, per exported cell.
+      const glm::dvec3 x =
+          evaluateCell(cells.view(static_cast<size_t>(cell[i])), glm::dvec3(U[i], V[i], W[i])).x;
+      const glm::dvec3 onRay = k.eye + double(Z[i]) * rayDirection(k, row, col);
+      worst = std::max(worst, glm::length(x - onRay) / size);
+    }
+  std::printf("cell channel: %d hits, the exported cells %.3g x model size from them\n", hits,
+              worst);
+  EXPECT_GT(hits, 200);
+  EXPECT_LT(worst, 1e-5) << "the exported cell at the pixel's (u, v, w) is off the ray's hit";
 }
 
 // Files VTK 9.1 wrote of igacast's exports (scripts/make_vtu_testdata.sh): appended raw
@@ -456,26 +527,6 @@ TEST(Vtu, TruncatedAndCorruptedFilesNeverCrash) {
 }
 
 // ---- The command line.
-
-struct CliResult {
-  int code;
-  std::string out;
-};
-
-CliResult run(const std::string& args) {
-  const std::string outFile = test::tempPath("vtu_cli_out.txt");
-  const std::string cmd = std::string(IGACAST_BINARY) + " " + args + " > " + outFile + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(outFile);
-  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s};
-}
-
-std::string facesLine(const std::string& info) {
-  std::smatch m;
-  std::regex_search(info, m, std::regex("faces +outer[^\n]*"));
-  return m.str();
-}
 
 TEST(Vtu, ExportCommand) {
   const std::string vtu = test::tempPath("export_ring.vtu"),
