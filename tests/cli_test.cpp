@@ -64,11 +64,11 @@ TEST(Cli, InfoRunsOnEverySceneAndDataFile) {
         e.path().string().find("turbine_full") == std::string::npos)
       inputs.push_back(e.path().string());
   for (const char* f :
-       {"examples/quarter_ring.json", "examples/quarter_ring_mfem.mesh", "gismo/GshapedVolume.xml",
-        "gismo/cube.xml", "gismo/cylinder.xml", "gismo/fichera.xml",
-        "gismo/linear_elasticity_example.xml", "gismo/twisted_fichera.xml", "mfem/ball-nurbs.mesh",
-        "mfem/beam-hex-nurbs.mesh", "mfem/cube-nurbs.mesh", "mfem/nc-nurbs3d.mesh",
-        "mfem/pipe-nurbs.mesh"})
+       {"examples/quarter_ring.json", "examples/quarter_ring_mfem.mesh",
+        "examples/quarter_ring.vtu", "gismo/GshapedVolume.xml", "gismo/cube.xml",
+        "gismo/cylinder.xml", "gismo/fichera.xml", "gismo/linear_elasticity_example.xml",
+        "gismo/twisted_fichera.xml", "mfem/ball-nurbs.mesh", "mfem/beam-hex-nurbs.mesh",
+        "mfem/cube-nurbs.mesh", "mfem/nc-nurbs3d.mesh", "mfem/pipe-nurbs.mesh"})
     inputs.push_back(test::dataPath(f));
   ASSERT_GE(inputs.size(), 20u);
   for (const std::string& in : inputs) {
