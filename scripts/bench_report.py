@@ -7,8 +7,9 @@
 Figures (the paper's numbering): Fig. 15 frame time per view and front end, Table 2
 passes per view, Fig. 16 point evaluations adaptive vs equidistant (totals and heat
 maps), Fig. 12 tmax_scale against error and time, Fig. 13 rootiso vs heuristic
-(mismatch images), Fig. 8 list memory overhead, speed against error with the Pareto
-front, thread scaling, the GPU twin's passes against the CPU's and its allocation grid
+(mismatch images), Fig. 8 list memory overhead, speed against error (the `pareto` group:
+per view every configuration, the Pareto front, and the fastest configuration per target
+error; a `peer` group of outside renderers, if present, on the same axes), thread scaling, the GPU twin's passes against the CPU's and its allocation grid
 (Fig. 8/9 on Vulkan), point evaluation against the FMA peak. Every figure carries
 the machine, the date and the commit. Groups missing from the results are skipped.
 """
@@ -426,60 +427,162 @@ class Report:
                    [[p, a, "{:.1f}".format(100 * o), "{:.1f}".format(e / 2**20),
                      "{:.1f}".format(g)] for p, v in pts.items() for a, o, g, e in v])
 
+    # The speed-against-error study: the `pareto` group, every configuration one point
+    # per view. PEER_GROUP is the hook for outside renderers (a later `peer` group, labels
+    # `vtk-...`): any results of that group on the same views are drawn on the same axes
+    # with their own marker and named in the tables, but take no part in the front.
+    PARETO_GROUP = "pareto"
+    PEER_GROUP = "peer"
+    PARETO_DEFAULT = "default"
+    TARGET_ERRORS = (1.0, 0.1, 0.01, 0.001)
+    ERROR_FLOOR = 1e-14  # where an exact (0) error is drawn on the log axis
+
+    @staticmethod
+    def err_max(r):
+        """Largest depth error of Z and Ziso, in pixel footprints (double where present)."""
+        e = r["error"]
+        if "depth_max_px_f64" in e:
+            return max(e["depth_max_px_f64"], e["iso_max_px_f64"])
+        return max(e["depth_max_px"], e["iso_max_px"])
+
+    @staticmethod
+    def pareto_front(pts):
+        """Indices of the points (time, error) no other point beats: sorted by time, each
+        strictly more exact than every faster one (ties in time: the more exact first)."""
+        order = sorted(range(len(pts)), key=lambda i: (pts[i][0], pts[i][1]))
+        front, best = [], float("inf")
+        for i in order:
+            if pts[i][1] < best:
+                front.append(i)
+                best = pts[i][1]
+        return front
+
     def speed_vs_error(self):
-        rs = [r for r in self.results if r.get("error")]
+        rs = [r for r in self.group(self.PARETO_GROUP) if r.get("error")]
         if not rs:
             return
-        self.h("Speed against error (every configuration; Pareto front marked)")
+        peer = [r for r in self.group(self.PEER_GROUP) if r.get("error")]
         views = []
         for r in rs:
             if self.view_key(r) not in views:
                 views.append(self.view_key(r))
-        views = [v for v in views if sum(self.view_key(r) == v for r in rs) >= 4]
-        if not views:
-            return
-        cols = min(3, len(views))
-        rows_n = (len(views) + cols - 1) // cols
-        fig, axes = plt.subplots(rows_n, cols, figsize=(5.2 * cols, 4.2 * rows_n),
-                                 squeeze=False)
-        for ax in axes.flat[len(views):]:
-            ax.axis("off")
-        rows = []
-        for ax, v in zip(axes.flat, views):
+        r0 = rs[0]
+        self.h("Speed against error: the Pareto front per view")
+        self.p("The `{}` group: every configuration (a label and the `igacast render` options "
+               "it adds; `{}` adds none) on each view, timed at {} ({} warm-up, {} "
+               "repetitions, median frame time) and compared with the brute-force truth at "
+               "{} (the truth rendered once per view and cached). Error: the larger p99 of "
+               "the Z and Ziso depth errors in pixel footprints of the error image, from the "
+               "double depths. Tolerances given in footprints (`--eps-px`, `--bisect-px`, "
+               "`--step-px`) are footprints of the image being rendered, so the error image "
+               "sees each configuration at its own tolerance. A configuration is *eligible* when "
+               "it has no more wrong-kind pixels than `{}` on that view; the front (the step "
+               "line: the smallest error reachable within a frame time) is drawn over the "
+               "eligible ones. Marker area grows with the wrong-kind pixels; a cross marks a "
+               "configuration with wrong-kind pixels away from silhouettes; hollow markers "
+               "are not eligible.".format(
+                   self.PARETO_GROUP, self.PARETO_DEFAULT, r0["size"], r0["warmup"],
+                   r0["repeat"], r0.get("error_size", "?"), self.PARETO_DEFAULT))
+        if peer:
+            self.p("Diamonds: the `{}` group (outside renderers) on the same views, not part "
+                   "of the front.".format(self.PEER_GROUP))
+        best_rows, all_rows = [], []
+        for v in views:
             pts = [r for r in rs if self.view_key(r) == v]
+            others = [r for r in peer if self.view_key(r) == v]
             x = np.array([r["timings_ms"]["total"] for r in pts])
-            y = np.array([self.err(r) for r in pts]) + 1e-12
+            y = np.array([self.err(r) for r in pts])
             k = np.array([r["error"]["kind_mismatch"] for r in pts])
-            # Pareto: no other configuration is at least as fast and at least as exact
-            # (depth p99 and wrong-kind pixels), better in one.
-            front = []
-            for i in range(len(pts)):
-                dom = any((x[j] <= x[i] and y[j] <= y[i] and k[j] <= k[i]) and
-                          (x[j] < x[i] or y[j] < y[i] or k[j] < k[i]) for j in range(len(pts)))
-                front.append(not dom)
-            front = np.array(front)
-            ax.scatter(x, y, c=["C3" if kk > 0 else "C0" for kk in k], s=24, zorder=3)
-            ax.scatter(x[front], y[front], facecolors="none", edgecolors="red", s=110,
-                       zorder=4, label="Pareto front")
+            ki = np.array([r["error"].get("kind_mismatch_interior", 0) for r in pts])
+            d = next((r for r in pts if r["label"] == self.PARETO_DEFAULT), None)
+            kmax = d["error"]["kind_mismatch"] if d else int(k.min())
+            ok = k <= kmax
+            idx = [i for i in range(len(pts)) if ok[i]]
+            front = [idx[j] for j in self.pareto_front([(x[i], y[i]) for i in idx])]
+            yp = np.maximum(y, self.ERROR_FLOOR)
+            fig, ax = plt.subplots(figsize=(8.5, 6))
+            size = 18 + 60 * np.sqrt(k / max(1, k.max()))
+            ax.scatter(x[ok], yp[ok], s=size[ok], c="C0", zorder=3, label="eligible")
+            ax.scatter(x[~ok], yp[~ok], s=size[~ok], facecolors="none", edgecolors="C3",
+                       zorder=3, label="more wrong-kind px than {}".format(self.PARETO_DEFAULT))
+            if (ki > 0).any():
+                ax.scatter(x[ki > 0], yp[ki > 0], marker="x", s=40, c="k", linewidths=0.8,
+                           zorder=4, label="wrong kind away from silhouettes")
+            if front:
+                fx = [x[i] for i in front] + [x.max() * 1.5]
+                fy = [yp[i] for i in front] + [yp[front[-1]]]
+                ax.step(fx, fy, where="post", color="C2", lw=1.4, zorder=2, label="Pareto front")
+                ax.scatter([x[i] for i in front], [yp[i] for i in front], s=110,
+                           facecolors="none", edgecolors="C2", lw=1.4, zorder=4)
             for i, r in enumerate(pts):
-                text = "{}:{}".format(r["group"][:4], r["label"])
-                if k[i]:
-                    text += " ({} wrong)".format(int(k[i]))
-                ax.annotate(text, (x[i], y[i]), fontsize=5.5, xytext=(3, 2),
-                            textcoords="offset points", rotation=20)
-                rows.append([v, r["group"], r["label"], "{:.0f}".format(x[i]),
-                             "{:.3g}".format(y[i] - 1e-12), int(k[i]), "yes" if front[i] else ""])
+                ax.annotate(r["label"], (x[i], yp[i]), fontsize=5.5, xytext=(3, 2),
+                            textcoords="offset points", rotation=15,
+                            color="k" if i in front else "0.35")
+            if others:
+                ox = np.array([r["timings_ms"]["total"] for r in others])
+                oy = np.maximum(np.array([self.err(r) for r in others]), self.ERROR_FLOOR)
+                ax.scatter(ox, oy, marker="D", s=40, c="C1", zorder=4,
+                           label="{} (outside renderers)".format(self.PEER_GROUP))
+                for r, a, b in zip(others, ox, oy):
+                    ax.annotate(r["label"], (a, b), fontsize=6, xytext=(3, -8),
+                                textcoords="offset points", color="C1")
+            for t in self.TARGET_ERRORS:
+                ax.axhline(t, color="0.8", lw=0.6, ls=":", zorder=1)
+            allx = np.concatenate([x] + ([ox] if others else []))
+            ally = np.concatenate([yp] + ([oy] if others else []))
             ax.set_xscale("log")
             ax.set_yscale("log")
-            ax.set_ylim(y.min() / 10, y.max() * 10)
-            ax.set_xlim(x.min() / 1.15, x.max() * 1.6)
-            ax.set_xlabel("frame time [ms]")
-            ax.set_ylabel("p99 depth error [px]")
-            ax.set_title(v + "  (red: some wrong-kind pixels)", fontsize=8)
-            ax.legend(fontsize=6, loc="lower right")
-        self.save(fig, "speed_vs_error.png", "speed against error")
-        self.table(["view", "group", "configuration", "total ms", "p99 depth err (px)",
-                    "wrong-kind px", "Pareto"], rows)
+            ax.set_xlim(allx.min() / 1.2, allx.max() * 1.5)
+            ax.set_ylim(ally.min() / 10, max(ally.max(), 1.0) * 10)
+            ax.set_xlabel("frame time [ms] (median, {})".format(r0["size"]))
+            ax.set_ylabel("p99 depth error [pixel footprints] (at {})".format(
+                r0.get("error_size", "?")))
+            ax.set_title("Speed against error: {}".format(v), fontsize=9)
+            ax.legend(fontsize=6.5, loc="upper right")
+            name = "speed_vs_error_{}.png".format(
+                "".join(c if c.isalnum() or c in ".-" else "_" for c in v))
+            self.p("\n**{}**\n".format(v))
+            self.save(fig, name, "speed against error, {}".format(v))
+            dt = d["timings_ms"]["total"] if d else None
+            for t in self.TARGET_ERRORS:
+                meet = [i for i in idx if y[i] <= t]
+                peer_meet = [r for r in others if self.err(r) <= t]
+                row = [v, "{:g}".format(t)]
+                if meet:
+                    i = min(meet, key=lambda i: (x[i], y[i]))
+                    row += ["`{}`".format(pts[i]["label"]), "{:.0f}".format(x[i]),
+                            "{:.2f}".format(dt / x[i]) if dt else "",
+                            "{:.3g}".format(y[i]), "{:.3g}".format(self.err_max(pts[i])), int(k[i])]
+                else:
+                    row += ["(none)", "", "", "", "", ""]
+                if peer:
+                    p = min(peer_meet, key=lambda r: r["timings_ms"]["total"]) if peer_meet else None
+                    row.append("`{}` {:.0f} ms".format(p["label"], p["timings_ms"]["total"])
+                               if p else "")
+                best_rows.append(row)
+            for i in sorted(range(len(pts)), key=lambda i: x[i]):
+                r = pts[i]
+                all_rows.append([v, "`{}`".format(r["label"]), "{:.0f}".format(x[i]),
+                                 "{:.3g}".format(y[i]), "{:.3g}".format(self.err_max(r)),
+                                 int(k[i]), int(ki[i]),
+                                 "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
+                                 "yes" if i in front else ("" if ok[i] else "not eligible")])
+            for r in others:
+                all_rows.append([v, "`{}` ({})".format(r["label"], self.PEER_GROUP),
+                                 "{:.0f}".format(r["timings_ms"]["total"]),
+                                 "{:.3g}".format(self.err(r)), "{:.3g}".format(self.err_max(r)),
+                                 r["error"]["kind_mismatch"],
+                                 r["error"].get("kind_mismatch_interior", 0),
+                                 "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6), ""])
+        self.p("The fastest eligible configuration per view and target error (p99 at most the "
+               "target, no more wrong-kind pixels than `{}`); `x default`: the default's frame "
+               "time over this one's:".format(self.PARETO_DEFAULT))
+        self.table(["view", "target p99 (px)", "fastest", "total ms", "x default", "p99 (px)",
+                    "max (px)", "wrong-kind px"] + (["fastest {}".format(self.PEER_GROUP)] if peer else []),
+                   best_rows)
+        self.p("Every configuration, by frame time:")
+        self.table(["view", "configuration", "total ms", "p99 (px)", "max (px)", "wrong-kind px",
+                    "away from silhouettes", "evaluations (M)", "front"], all_rows)
 
     def threads(self):
         rs = self.group("threads")
