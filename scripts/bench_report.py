@@ -55,8 +55,18 @@ class Report:
     def group(self, name):
         return [r for r in self.results if r["group"] == name]
 
-    def save(self, fig, name, title):
-        fig.text(0.01, 0.005, self.footer, fontsize=6, color="0.4", ha="left", va="bottom")
+    def group_footer(self, group):
+        """The footer for a group's plots: the date and commit of the last `--group` rerun
+        that measured it, else the document's."""
+        m = self.doc["machine"]
+        for rr in reversed(self.doc.get("reruns", [])):
+            if group in rr["groups"]:
+                return "{} ({} cores) | {} | commit {} (--group {})".format(
+                    m["cpu"], m["cores"], rr["date"], rr["commit"], group)
+        return self.footer
+
+    def save(self, fig, name, title, footer=None):
+        fig.text(0.01, 0.005, footer or self.footer, fontsize=6, color="0.4", ha="left", va="bottom")
         fig.tight_layout(rect=(0, 0.03, 1, 1))
         fig.savefig(os.path.join(self.plots, name), dpi=110)
         plt.close(fig)
@@ -436,6 +446,10 @@ class Report:
     PARETO_DEFAULT = "default"
     TARGET_ERRORS = (1.0, 0.1, 0.01, 0.001)
     ERROR_FLOOR = 1e-14  # where an exact (0) error is drawn on the log axis
+    # Errors below this many footprints count as equal for the front and the targets:
+    # double configurations differ there only by rounding (1e-8 to 1e-13), which would put
+    # arbitrary points on the front; the smallest target is 1e3 times larger.
+    ERROR_RESOLUTION = 1e-6
 
     @staticmethod
     def err_max(r):
@@ -478,11 +492,13 @@ class Report:
                "sees each configuration at its own tolerance. A configuration is *eligible* when "
                "it has no more wrong-kind pixels than `{}` on that view; the front (the step "
                "line: the smallest error reachable within a frame time) is drawn over the "
-               "eligible ones. Marker area grows with the wrong-kind pixels; a cross marks a "
+               "eligible ones, with errors below {:g} px counted as equal (double "
+               "configurations differ there only by rounding). Marker area grows with the wrong-kind pixels; a cross marks a "
                "configuration with wrong-kind pixels away from silhouettes; hollow markers "
                "are not eligible.".format(
                    self.PARETO_GROUP, self.PARETO_DEFAULT, r0["size"], r0["warmup"],
-                   r0["repeat"], r0.get("error_size", "?"), self.PARETO_DEFAULT))
+                   r0["repeat"], r0.get("error_size", "?"), self.PARETO_DEFAULT,
+                   self.ERROR_RESOLUTION))
         if peer:
             self.p("Diamonds: the `{}` group (outside renderers) on the same views, not part "
                    "of the front.".format(self.PEER_GROUP))
@@ -498,7 +514,8 @@ class Report:
             kmax = d["error"]["kind_mismatch"] if d else int(k.min())
             ok = k <= kmax
             idx = [i for i in range(len(pts)) if ok[i]]
-            front = [idx[j] for j in self.pareto_front([(x[i], y[i]) for i in idx])]
+            yr = np.maximum(y, self.ERROR_RESOLUTION)
+            front = [idx[j] for j in self.pareto_front([(x[i], yr[i]) for i in idx])]
             yp = np.maximum(y, self.ERROR_FLOOR)
             fig, ax = plt.subplots(figsize=(8.5, 6))
             size = 18 + 60 * np.sqrt(k / max(1, k.max()))
@@ -542,10 +559,25 @@ class Report:
             name = "speed_vs_error_{}.png".format(
                 "".join(c if c.isalnum() or c in ".-" else "_" for c in v))
             self.p("\n**{}**\n".format(v))
-            self.save(fig, name, "speed against error, {}".format(v))
+            self.save(fig, name, "speed against error, {}".format(v),
+                      self.group_footer(self.PARETO_GROUP))
             dt = d["timings_ms"]["total"] if d else None
+            if d:
+                # Timing noise: the configurations doing the default's work (the same
+                # precision and point evaluations) should take the same time.
+                same = [x[i] for i, r in enumerate(pts)
+                        if r["stats"].get("precision") == d["stats"].get("precision") and
+                        self.counter(r, "point_evaluations") == self.counter(d, "point_evaluations")]
+                if len(same) > 1:
+                    self.p("Timing noise: {} configurations do exactly the default's work (same "
+                           "precision and point evaluations) and took {:.0f} to {:.0f} ms "
+                           "(default {:.0f} ms, median {:.0f} ms): differences within about "
+                           "{:.0f}% are not significant here.".format(
+                               len(same), min(same), max(same), dt, float(np.median(same)),
+                               100 * (max(same) - min(same)) / float(np.median(same))))
+                    dt = float(np.median(same))
             for t in self.TARGET_ERRORS:
-                meet = [i for i in idx if y[i] <= t]
+                meet = [i for i in idx if yr[i] <= t]
                 peer_meet = [r for r in others if self.err(r) <= t]
                 row = [v, "{:g}".format(t)]
                 if meet:
@@ -576,7 +608,8 @@ class Report:
                                  "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6), ""])
         self.p("The fastest eligible configuration per view and target error (p99 at most the "
                "target, no more wrong-kind pixels than `{}`); `x default`: the default's frame "
-               "time over this one's:".format(self.PARETO_DEFAULT))
+               "time (the median over the configurations doing its work, where there are "
+               "several) over this one's:".format(self.PARETO_DEFAULT))
         self.table(["view", "target p99 (px)", "fastest", "total ms", "x default", "p99 (px)",
                     "max (px)", "wrong-kind px"] + (["fastest {}".format(self.PEER_GROUP)] if peer else []),
                    best_rows)
