@@ -192,8 +192,9 @@ TEST(SingularScenes, RaysPastTheSingularCornersStayCheap) {
 //     the exit every time (a tangential pair);
 //   disc_torus grazing, float: pixels 84,51 and 41,65 (twice), Newton's residual near
 //     the singular corner line stalls at 1e-7, above float's tolerance there;
-//   disc_ball pole, float: pixel 41,122, which `igacast trace --precision float` walks
-//     without the anomaly (not yet understood: the note of this change says so).
+//   disc_ball pole, float: pixel 41,122, the ray enters cell 45 at its pole, where two
+//     of its faces meet, and finds both entries 5e-6 apart: entered twice, the later
+//     entry kept (the trace names each anomaly's kind, kernel/trace.h).
 TEST(SingularScenes, AnomaliesAreTheKnownOnes) {
   const std::map<std::string, int> known = {
       {"disc_torus/default/double", 1}, {"disc_torus/default/float", 1},

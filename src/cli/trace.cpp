@@ -9,6 +9,9 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "kernel/face_hits.h"
+#include "kernel/trace.h"
+#include "kernel/walk.h"
 #include "model/error.h"
 #include "render/camera.h"
 #include "render/names.h"
@@ -54,8 +57,38 @@ std::string formatTraceRecord(const TraceRecord& r) {
     case TraceEvent::BoundaryHit:
       return fmt::format("boundary-hit t {:.12g}  cell {} face {}  alpha {:.3f}", a, i, j, b);
     case TraceEvent::Anomaly:
-      return fmt::format(
-          "anomaly      cell {}  t {:.12g} (segment from {:.12g}) resolved by adjacency", i, a, b);
+      switch (j) {
+        case kAnomalyMissedEntry:
+        case kAnomalyLeftUnnoticed:
+          return fmt::format(
+              "anomaly      cell {}  t {:.12g} (segment from {:.12g}) resolved by adjacency", i,
+              a, b);
+        case kAnomalyEnteredTwice:
+          return fmt::format(
+              "anomaly      cell {}  t {:.12g} entered again (first entry {:.12g}): the later kept",
+              i, a, b);
+        case kAnomalyOpenCellsFull:
+          return fmt::format("anomaly      cell {}  t {:.12g} entered with {} cells open: dropped",
+                             i, a, kMaxOpenCells);
+        case kAnomalyPendingHitsFull:
+          return fmt::format(
+              "anomaly      surface {}  t {:.12g} with {} hits pending: the nearest finalized", i,
+              a, kMaxPendingHits);
+        case kAnomalyFaceHitsFull:
+          return fmt::format("anomaly      surface {}  t {:.12g} past {} hits on the face: dropped",
+                             i, a, kMaxFaceHits);
+        case kAnomalyRootSampleCap:
+          return fmt::format(
+              "anomaly      surface {}  t {:.12g} root isolation at its sample cap (interval to "
+              "{:.12g}): ends",
+              i, a, b);
+        case kAnomalyIsoSampleCap:
+          return fmt::format(
+              "anomaly      cell {}  t {:.12g} isosurface search at its sample cap (segment to "
+              "{:.12g}): ends",
+              i, a, b);
+      }
+      return fmt::format("anomaly      kind {}  t {:.12g}", j, a);
     case TraceEvent::Terminate:
       return fmt::format("terminate    opacity {:.4f}", a);
   }

@@ -141,6 +141,9 @@ inline void addFaceHit(FaceHits<T>& hits, const FaceNewtonResult<T>& r, T tIn, T
       return;  // the same root reached twice
   if (hits.count == kMaxFaceHits) {
     ++counters.anomalies;
+    if constexpr (Trace::enabled)
+      trace(TraceEvent::Anomaly, r.hit.t, r.residual, surface, kAnomalyFaceHitsFull,
+            Vec3<T>(r.hit.st, T(0)));
     return;
   }
   hits.hit[hits.count++] = r.hit;
@@ -306,6 +309,8 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   while (at < tOut) {
     if (++samples > opt.maxSamples) {
       ++counters.anomalies;
+      if constexpr (Trace::enabled)
+        trace(TraceEvent::Anomaly, at, tOut, surface, kAnomalyRootSampleCap, prev.u);
       break;
     }
     // Next sample: just past the linearly extrapolated face crossing (offset of one

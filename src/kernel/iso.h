@@ -230,6 +230,8 @@ inline bool isoSearchNext(IsoSearch<T>& s, const Ray<T>& ray, const KernelOption
   while (s.active && s.prev.t < s.tb) {
     if (++s.samples > opt.maxSamples) {
       ++counters.anomalies;
+      if constexpr (Trace::enabled)
+        trace(TraceEvent::Anomaly, s.prev.t, s.tb, s.cellId, kAnomalyIsoSampleCap, s.prev.u);
       s.active = false;
       break;
     }

@@ -17,9 +17,20 @@ enum class TraceEvent : int {
   Bisection,    // one bisection step: a = t0, b = t1
   IsoHit,       // an isosurface hit: a = t, i = isovalue index, v = params
   BoundaryHit,  // a boundary hit composited: a = t, i = cell
-  Anomaly,      // an inconsistency resolved by adjacency (6.4): i = cell, a = t
+  Anomaly,      // an inconsistency (RayCounters::anomalies): j = its kind (below), a = t
   Terminate,    // early ray termination: a = accumulated opacity
 };
+
+// The kinds of TraceEvent::Anomaly (j), one per place that counts an anomaly; b, i and v
+// as each says.
+inline constexpr int kAnomalyMissedEntry = 0;      // left without an entry: i cell, b start
+inline constexpr int kAnomalyLeftUnnoticed = 1;    // still open at another entry: i cell, b entry
+inline constexpr int kAnomalyEnteredTwice = 2;     // i cell, b the first entry (the later kept)
+inline constexpr int kAnomalyOpenCellsFull = 3;    // i cell, entry dropped
+inline constexpr int kAnomalyPendingHitsFull = 4;  // i surface: the nearest hit finalized
+inline constexpr int kAnomalyFaceHitsFull = 5;     // i surface, b residual: hit dropped
+inline constexpr int kAnomalyRootSampleCap = 6;    // i surface, b tOut: root isolation ends
+inline constexpr int kAnomalyIsoSampleCap = 7;     // i cell, b segment end: iso search ends
 
 struct NoTrace {
   static constexpr bool enabled = false;

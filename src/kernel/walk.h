@@ -224,7 +224,8 @@ inline void processHit(RayState<T>& st, const KernelScene<T>& sc, const KernelOp
                      b1);
       const T start = std::max(st.lastEventT, b0);
       if constexpr (Trace::enabled)
-        trace(TraceEvent::Anomaly, h.t, start, static_cast<int>(cells[k]), 0, uvw[k]);
+        trace(TraceEvent::Anomaly, h.t, start, static_cast<int>(cells[k]), kAnomalyMissedEntry,
+              uvw[k]);
       if (start < h.t) searchSegment(st, sc, opt, trace, cells[k], start, h.t, uvw[k]);
     }
   }
@@ -244,18 +245,25 @@ inline void processHit(RayState<T>& st, const KernelScene<T>& sc, const KernelOp
       removeOpen(st, j);
       if (j < open) --open;
       if constexpr (Trace::enabled)
-        trace(TraceEvent::Anomaly, h.t, oc.t, static_cast<int>(oc.cell), 1, oc.u);
+        trace(TraceEvent::Anomaly, h.t, oc.t, static_cast<int>(oc.cell), kAnomalyLeftUnnoticed,
+              oc.u);
       searchSegment(st, sc, opt, trace, oc.cell, oc.t, h.t, oc.u);
     }
     if (st.done) break;
     if (open >= 0) {
       ++st.counters.anomalies;  // entered twice: keep the later entry
+      if constexpr (Trace::enabled)
+        trace(TraceEvent::Anomaly, h.t, st.open[open].t, static_cast<int>(cells[k]),
+              kAnomalyEnteredTwice, uvw[k]);
       st.open[open].t = h.t;
       st.open[open].u = uvw[k];
     } else if (st.openCount < kMaxOpenCells) {
       st.open[st.openCount++] = {cells[k], h.t, uvw[k]};
     } else {
       ++st.counters.anomalies;
+      if constexpr (Trace::enabled)
+        trace(TraceEvent::Anomaly, h.t, h.t, static_cast<int>(cells[k]), kAnomalyOpenCellsFull,
+              uvw[k]);
     }
   }
   st.lastEventT = h.t;
@@ -312,6 +320,9 @@ inline void walkAdd(RayState<T>& st, const KernelScene<T>& sc, const KernelOptio
   for (int k = 0; k < hits.count; ++k) {
     if (st.pendingCount == kMaxPendingHits) {
       ++st.counters.anomalies;  // too many overlapping hulls: finalize the nearest hit
+      if constexpr (Trace::enabled)
+        trace(TraceEvent::Anomaly, hits.hit[k].t, hits.hit[k].t, static_cast<int>(iv.surface),
+              kAnomalyPendingHitsFull, Vec3<T>(hits.hit[k].st, T(0)));
       detail::processNearest(st, sc, opt, trace);
       if (st.done) return;
     }

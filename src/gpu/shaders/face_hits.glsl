@@ -168,6 +168,8 @@ void addFaceHit(inout FaceHits hits, FaceNewtonResult r, SCALAR tIn, SCALAR tOut
       return;  // the same root reached twice
   if (hits.count == kMaxFaceHits) {
     ++counters.anomalies;
+    IGACAST_TRACE_EVENT(TraceEvent_Anomaly, r.hit.t, r.residual, surface, kAnomalyFaceHitsFull,
+                        SCALAR3(r.hit.st, SCALAR(0)));
     return;
   }
   hits.hit[hits.count++] = r.hit;
@@ -318,6 +320,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       }
       if (++samples > opt.maxSamples) {
         ++counters.anomalies;
+        IGACAST_TRACE_EVENT(TraceEvent_Anomaly, at, tOut, surface, kAnomalyRootSampleCap, prev.u);
         state = kFhDone;
         continue;
       }

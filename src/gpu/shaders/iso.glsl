@@ -260,6 +260,8 @@ bool isoSearchNext(inout IsoSearch s, Ray ray, KernelOptions opt, inout RayCount
         if (!(s.active_ && s.prev.t < s.tb)) return false;
         if (++s.samples > opt.maxSamples) {
           ++counters.anomalies;
+          IGACAST_TRACE_EVENT(TraceEvent_Anomaly, s.prev.t, s.tb, s.cellId, kAnomalyIsoSampleCap,
+                              s.prev.u);
           s.active_ = false;
           return false;
         }

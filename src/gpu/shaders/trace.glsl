@@ -35,7 +35,11 @@ const int TraceEvent_Segment = 7;      // a = tIn, b = tOut, i = cell
 const int TraceEvent_Bisection = 8;    // a = t0, b = t1
 const int TraceEvent_IsoHit = 9;       // a = t, i = isovalue index, v = params
 const int TraceEvent_BoundaryHit = 10; // a = t, i = cell
-const int TraceEvent_Anomaly = 11;     // i = cell, a = t
+const int TraceEvent_Anomaly = 11;     // j = its kind (kernel/trace.h), a = t
+// kernel/trace.h's anomaly kinds (j of TraceEvent_Anomaly).
+const int kAnomalyMissedEntry = 0, kAnomalyLeftUnnoticed = 1, kAnomalyEnteredTwice = 2,
+          kAnomalyOpenCellsFull = 3, kAnomalyPendingHitsFull = 4, kAnomalyFaceHitsFull = 5,
+          kAnomalyRootSampleCap = 6, kAnomalyIsoSampleCap = 7;
 const int TraceEvent_Terminate = 12;   // a = accumulated opacity
 
 #ifdef IGACAST_TRACE

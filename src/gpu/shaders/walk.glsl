@@ -256,7 +256,8 @@ void processHit(KernelOptions opt, PendingHit h) {
         rayBoxInterval(st.ray.o, st.ray.d, sceneCellLoOf(cells[q]), sceneCellHiOf(cells[q]), b0,
                        b1);
         const SCALAR start = st.lastEventT < b0 ? b0 : st.lastEventT;  // std::max
-        IGACAST_TRACE_EVENT(TraceEvent_Anomaly, h.t, start, int(cells[q]), 0, uvw[q]);
+        IGACAST_TRACE_EVENT(TraceEvent_Anomaly, h.t, start, int(cells[q]), kAnomalyMissedEntry,
+                            uvw[q]);
         if (start < h.t) {
           segCell = cells[q], segA = start, segB = h.t, segU = uvw[q];
           search = true;
@@ -290,7 +291,7 @@ void processHit(KernelOptions opt, PendingHit h) {
       const OpenCell oc = st.open[j];
       removeOpen(j);
       if (j < open) --open;
-      IGACAST_TRACE_EVENT(TraceEvent_Anomaly, h.t, oc.t, int(oc.cell), 1, oc.u);
+      IGACAST_TRACE_EVENT(TraceEvent_Anomaly, h.t, oc.t, int(oc.cell), kAnomalyLeftUnnoticed, oc.u);
       segCell = oc.cell, segA = oc.t, segB = h.t, segU = oc.u;
       search = true;
     } else {
@@ -298,12 +299,16 @@ void processHit(KernelOptions opt, PendingHit h) {
       if (st.done) break;
       if (open >= 0) {
         ++st.counters.anomalies;  // entered twice: keep the later entry
+        IGACAST_TRACE_EVENT(TraceEvent_Anomaly, h.t, st.open[open].t, int(cells[k]),
+                            kAnomalyEnteredTwice, uvw[k]);
         st.open[open].t = h.t;
         st.open[open].u = uvw[k];
       } else if (st.openCount < kMaxOpenCells) {
         st.open[st.openCount++] = OpenCell(cells[k], h.t, uvw[k]);
       } else {
         ++st.counters.anomalies;
+        IGACAST_TRACE_EVENT(TraceEvent_Anomaly, h.t, h.t, int(cells[k]), kAnomalyOpenCellsFull,
+                            uvw[k]);
       }
       ++k;
       m = -1;
@@ -413,6 +418,8 @@ void walkIntervals(KernelOptions opt, uint b, uint e) {
         continue;
       }
       ++st.counters.anomalies;  // too many overlapping hulls: finalize the nearest hit
+      IGACAST_TRACE_EVENT(TraceEvent_Anomaly, hits.hit[k].t, hits.hit[k].t, int(surface),
+                          kAnomalyPendingHitsFull, SCALAR3(hits.hit[k].st, SCALAR(0)));
     }
     processNearest(opt);
     if (stage == kStageAdd && st.done) stage = kStageFlush;  // walkAdd returns
