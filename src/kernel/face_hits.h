@@ -301,9 +301,9 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   detail::RootSample<T> prev =
       detail::rootSample(cell, f, ray, tIn, faceToCell(f, stIn), opt, counters, trace, surface);
   int samples = 1;
-  bool anyOk = prev.ok;  // some sample so far inverted in the cell
-  // prev is the last sample that inverted (while none has, the last sample); at and
-  // lastOk are the last sample's depth and whether it inverted.
+  // prev is the last sample that inverted (while none has, the last sample: prev.ok
+  // tells whether any has); at and lastOk are the last sample's depth and whether it
+  // inverted.
   T at = prev.t;
   bool lastOk = prev.ok;
   while (at < tOut) {
@@ -366,11 +366,10 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
       const detail::RootSample<T>& good = cur.ok ? cur : prev;
       const FaceNewtonResult<T> r =
           detail::faceNewton(cell, f, ray, cellToFace(f, good.u), tIn, opt, counters, trace);
-      const T lo = cur.ok ? (anyOk ? at : tIn) : prev.t;
+      const T lo = cur.ok ? (prev.ok ? at : tIn) : prev.t;
       if (r.hit.t >= lo - dupT && r.hit.t <= cur.t + dupT)
         detail::addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
     }
-    anyOk = anyOk || cur.ok;
     if (cur.ok || !prev.ok) prev = cur;  // a failed one keeps the last good sample
     at = cur.t;
     lastOk = cur.ok;

@@ -287,9 +287,9 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
   // The sampling loop's state, and refineBracket's (bracket a, b; its continuation).
   RootSample prev, cur, mid, a, b;
   int samples = 0, refine = 0, afterRefine = kFhTransition;
-  bool anyOk = false;  // some sample so far inverted in the cell
-  // prev is the last sample that inverted (while none has, the last sample); at and
-  // lastOk are the last sample's depth and whether it inverted.
+  // prev is the last sample that inverted (while none has, the last sample: prev.ok
+  // tells whether any has); at and lastOk are the last sample's depth and whether it
+  // inverted.
   SCALAR at = SCALAR(0);
   bool lastOk = false;
   SCALAR w = SCALAR(0);
@@ -383,7 +383,6 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       wantNewton = true;
       state = kFhEntryNewton;
     } else if (state == kFhAdvance) {
-      anyOk = anyOk || cur.ok;
       if (cur.ok || !prev.ok) prev = cur;  // a failed one keeps the last good sample
       at = cur.t;
       lastOk = cur.ok;
@@ -444,7 +443,6 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
     } else if (state == kFhFirstSample) {
       prev = sampled;
       samples = 1;
-      anyOk = prev.ok;
       at = prev.t;
       lastOk = prev.ok;
       state = kFhNextSample;
@@ -459,7 +457,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
     } else if (state == kFhEntryNewton) {
       // Between the good sample and the failed one beside it, or before the first good
       // sample, to the hits' resolution.
-      const SCALAR lo = cur.ok ? (anyOk ? at : tIn) : prev.t;
+      const SCALAR lo = cur.ok ? (prev.ok ? at : tIn) : prev.t;
       if (newton.hit.t >= lo - dupT && newton.hit.t <= cur.t + dupT)
         addFaceHit(hits, newton, tIn, tOut, slackT, dupT, opt, counters, surface);
       state = kFhAdvance;
