@@ -435,6 +435,21 @@ TEST(MfemGridFunction, BadSpacesNameFileLineAndField) {
         loadModel(var, {{"f", hdiv}});
       },
       hdiv + ":2: FiniteElementCollection: 'NURBS_HDiv3' is not an H1 NURBS collection");
+  // An order above the highest supported degree, and one no allocation may be sized by
+  // (the fuzzer's find: "NURBS1775961102" elevated the knot vectors by 1.8e9).
+  const std::string o9 = editedGf("var-223-o3.gf", "o9.gf", 2, "FiniteElementCollection: NURBS9");
+  expectModelError(
+      [&] {
+        loadModel(var, {{"f", o9}});
+      },
+      o9 + ":2: FiniteElementCollection: order 9 is above 7, the highest degree supported");
+  const std::string huge =
+      editedGf("var-223-o3.gf", "ohuge.gf", 2, "FiniteElementCollection: NURBS1775961102");
+  expectModelError(
+      [&] {
+        loadModel(var, {{"f", huge}});
+      },
+      huge + ":2: FiniteElementCollection: order 1775961102 of 'NURBS1775961102' is out of range");
   // The mesh's nodes on another space than the mesh's.
   {
     std::istringstream in(readTextFile(var));

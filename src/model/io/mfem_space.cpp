@@ -75,6 +75,11 @@ std::vector<KnotVec> spaceKnotVectors(const Mesh& m, const FespaceBlock& b,
   if (target.empty()) return {};
   std::vector<KnotVec> kvs;
   for (size_t i = 0; i < nkv; ++i) {
+    // Refused before the elevation, which the order sizes.
+    if (std::max(target[i], m.kvs[i].degree) > kMaxSupportedDegree)
+      failAt(path, b.orderLine, b.orderField,
+             fmt::format("order {} is above {}, the highest degree supported",
+                         std::max(target[i], m.kvs[i].degree), kMaxSupportedDegree));
     const int t = target[i] - m.kvs[i].degree;
     kvs.push_back(t > 0 ? mfemDegreeElevate(m.kvs[i], t) : m.kvs[i]);
   }
@@ -190,11 +195,6 @@ void addMfemGridFunction(NurbsModel& model, MfemDofMap& map, const std::string& 
   }
   const Mesh& mesh = *map.mesh;
   const std::vector<KnotVec> kvs = spaceKnotVectors(mesh, b, path);
-  for (const KnotVec& kv : kvs)
-    if (kv.degree > kMaxSupportedDegree)
-      failAt(path, b.orderLine, b.orderField,
-             fmt::format("order {} is above {}, the highest degree supported", kv.degree,
-                         kMaxSupportedDegree));
   if (kvs.empty() && !b.weights.empty())
     failAt(path, b.weightsLine, "NURBS_weights", "weights of the mesh's own space");
   if (kvs.empty() && map.meshSpace) {  // the mesh's space: control point = dof

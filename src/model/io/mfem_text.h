@@ -127,6 +127,11 @@ inline KnotVec flipped(const KnotVec& kv) {
 //    NURBSExtension(mesh, k), unit weights;
 //  - v1.0 "NURBS_order k" or "NURBS_orders" (one per knot vector): the same with k or
 //    per-knot-vector orders, then optionally "NURBS_weights" (one per dof of that space).
+// The highest order a space's header may name: a bound for reading (an order above
+// kMaxSupportedDegree is refused later, with that message), so that no order from a broken
+// file sizes an allocation.
+inline constexpr long kMaxFespaceOrder = 64;
+
 struct FespaceBlock {
   std::string collection;
   int vdim = 1;
@@ -189,8 +194,11 @@ inline FespaceBlock readFespace(Tokens& tk) {
     const std::string k = b.collection.substr(5);
     char* end = nullptr;
     const long o = std::strtol(k.c_str(), &end, 10);
-    if (end != k.c_str() && !*end && o >= 0) b.order = static_cast<int>(o);
     b.orderField = "FiniteElementCollection";
+    if (end != k.c_str() && !*end && (o < 0 || o > kMaxFespaceOrder))
+      throw ModelError(fmt::format("{}:{}", tk.file(), b.orderLine), -1, b.orderField,
+                       fmt::format("order {} of '{}' is out of range", k, b.collection));
+    if (end != k.c_str() && !*end) b.order = static_cast<int>(o);
   }
   while (b.v10) {
     const std::string k = tk.peek();
@@ -208,9 +216,9 @@ inline FespaceBlock readFespace(Tokens& tk) {
       b.orderField = k;
       tk.next(k);
       if (k == "NURBS_order") {
-        b.order = static_cast<int>(tk.count(k, 64));
+        b.order = static_cast<int>(tk.count(k, kMaxFespaceOrder));
       } else {
-        while (!tk.done() && isNumber(tk.peek())) b.orders.push_back(tk.count(k, 64));
+        while (!tk.done() && isNumber(tk.peek())) b.orders.push_back(tk.count(k, kMaxFespaceOrder));
         if (b.orders.empty()) tk.fail(k, "no orders");
       }
       continue;
