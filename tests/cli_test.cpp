@@ -13,6 +13,7 @@
 
 #include "accel/accel.h"
 #include "model/io/model_io.h"
+#include "render/exr_header.h"
 #include "render/image_io.h"
 #include "scene.h"
 #include "test_util.h"
@@ -344,6 +345,29 @@ TEST(Cli, TruthDiffAndTrace) {
   ASSERT_EQ(tb.code, 0) << tb.out;
   for (const char* step : {"root-sample", "boundary-hit", "result: kind 1"})
     EXPECT_NE(tb.out.find(step), std::string::npos) << step;
+}
+
+// A header attribute that declares more bytes than the file holds is refused before
+// OpenEXR allocates them (Debian's OpenEXR 3.1.5 zero-fills what a string declares: this
+// 1 kB file made `diff` take 1.9 GB). The message names the file and the attribute; exit 2.
+TEST(Cli, DiffRefusesAnExrHeaderThatDeclaresMoreThanTheFile) {
+  const std::string bad = test::sourcePath("fuzz/regression/exr/string_attribute_1.9GB.exr");
+  const std::string t = test::tempPath("cli_hdr_truth.exr");
+  ASSERT_EQ(run("truth -q " + test::sourcePath("scenes/ring.json") + " --size 8x8 -o " + t).code,
+            0);
+  expectError(run("diff " + bad + " " + t),
+              {bad + ": cannot read EXR: header attribute '", "declares 1",
+               "bytes, but the file "
+               "has"});
+  // A file igacast wrote walks clean, and its cut-short copy is named as such.
+  std::ifstream in(t, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto* d = reinterpret_cast<const uint8_t*>(bytes.data());
+  const ExrHeaderWalk whole = walkExrHeader(d, bytes.size(), bytes.size());
+  EXPECT_EQ(whole.problem, "");
+  EXPECT_EQ(whole.pixels, 64.0);
+  EXPECT_EQ(whole.channels, kChannelCount);
+  EXPECT_NE(walkExrHeader(d, 60, 60).problem, "");
 }
 
 TEST(Cli, UnknownFrontEndListsTheValidOnes) {

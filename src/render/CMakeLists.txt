@@ -5,6 +5,7 @@ add_library(igacast_render STATIC
   camera.cpp
   progress.cpp
   framebuffer.cpp
+  exr_header.cpp
   image_io.cpp
   renderer.cpp
   stats.cpp

@@ -1,5 +1,7 @@
 #include "render/image_io.h"
 
+#include "render/exr_header.h"
+
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfDoubleAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -62,8 +65,30 @@ void writeExr(const std::string& path, const Framebuffer& fb, const Camera& came
   }
 }
 
+namespace {
+
+// The bytes of a file's start that readExr walks (walkExrHeader): more than any header
+// igacast writes or meets (a 256 x 256 preview is 256 kB).
+inline constexpr size_t kExrHeaderBytes = size_t(16) << 20;
+
+// The header's declared sizes against the file, before OpenEXR allocates them.
+void checkExrHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return;  // OpenEXR names the missing file
+  const auto size = static_cast<uint64_t>(in.tellg());
+  std::vector<uint8_t> head(static_cast<size_t>(std::min<uint64_t>(size, kExrHeaderBytes)));
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  const ExrHeaderWalk walk = walkExrHeader(head.data(), head.size(), size);
+  if (!walk.problem.empty())
+    throw std::runtime_error(fmt::format("{}: cannot read EXR: {}", path, walk.problem));
+}
+
+}  // namespace
+
 ExrImage readExr(const std::string& path) {
   Imf::setGlobalThreadCount(0);
+  checkExrHeader(path);
   ExrImage img;
   try {
     Imf::InputFile file(path.c_str());

@@ -1,0 +1,28 @@
+// The header of an OpenEXR file, walked before OpenEXR reads it (readExr): Debian's
+// OpenEXR 3.1.5 allocates, and zero-fills, what a header attribute declares before
+// reading it: a string's or an unknown type's size (up to 2 GB), a preview's width x
+// height pixels, each string of a string vector. So a 1 kB file made `diff` take 1.9 GB
+// (found by the exr fuzz target, fuzz/regression/exr/string_attribute_1.9GB.exr). The
+// walk follows the layout of Imf::Header::readFrom (OpenEXR's file layout document) and
+// refuses a header whose attributes declare more bytes than the file holds after them.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace igacast {
+
+struct ExrHeaderWalk {
+  std::string problem;   // empty: every declared size fits in the file
+  double pixels = 0;     // the (last) data window's pixels (double: two 32-bit extents)
+  int64_t channels = 0;  // the channel lists' entries
+};
+
+// data: the file's first `available` bytes; fileSize: its whole size (>= available). A
+// header that runs past `available` while the file goes on is a problem too (the caller
+// reads enough for any header it accepts). Files that are not EXR (no magic number) give
+// no problem: OpenEXR names what is wrong with them.
+ExrHeaderWalk walkExrHeader(const uint8_t* data, size_t available, uint64_t fileSize);
+
+}  // namespace igacast
