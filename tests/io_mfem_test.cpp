@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "kernel/evaluate.h"
@@ -386,6 +387,22 @@ TEST(MfemGridFunction, ElevationLeavesPositionsUnchanged) {
     std::printf("%-16s max position change / model size %.2e\n", it.key().c_str(), worst);
     EXPECT_LT(worst, 1e-13);
   }
+}
+
+// Knot vectors whose patch interior has more dofs than 32-bit dof numbers hold (1,300^3,
+// from a 20 kB file) are refused, naming the knotvectors line, instead of overflowing.
+TEST(MfemMesh, KnotVectorsPastThe32BitDofNumbersAreRefused) {
+  std::string kv = "2 1302 0 0 0";
+  for (int i = 1; i < 1300; ++i) kv += fmt::format(" {}", i / 1300.0);
+  kv += " 1 1 1";
+  std::istringstream in(readTextFile(test::sourcePath("data/examples/quarter_ring_mfem.mesh")));
+  const std::string path = test::tempPath("long_knots.mesh");
+  std::ofstream f(path);
+  int n = 0;
+  for (std::string l; std::getline(in, l);) f << (++n >= 47 && n <= 49 ? kv : l) << "\n";
+  f.close();
+  expectModelError([&] { loadModel(path); },
+                   path + ":46: knotvectors: the knot vectors give more than 2147483647 dofs");
 }
 
 // Bad spaces: the file, the line and the field of the first bad thing, one message each.

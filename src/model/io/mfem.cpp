@@ -143,6 +143,7 @@ NurbsModel readMfemModel(const std::string& content, const std::string& path, Mf
   }
   if (section != "knotvectors")
     tk.fail("knotvectors", fmt::format("expected 'knotvectors' or 'patches', found '{}'", section));
+  m.kvLine = tk.line();
   const long nkv = tk.count("knotvectors");
   for (long i = 0; i < nkv; ++i)
     m.kvs.push_back(readKnotVector(tk, fmt::format("knotvectors[{}]", i)));
@@ -194,9 +195,13 @@ NurbsModel readMfemModel(const std::string& content, const std::string& path, Mf
     for (const auto& [ab, vtx] : g.at) g.pos[vtx] = ab;
   numberDofs(m, tk);
   const std::string wsec = tk.next("weights");
-  std::vector<double> weights(m.ndof, 1.0);
+  std::vector<double> weights;  // unit weights: filled once the nodes' count is checked
   if (wsec == "weights") {
-    for (int i = 0; i < m.ndof; ++i) weights[i] = tk.real("weights");
+    if (tk.left() < static_cast<size_t>(m.ndof))
+      tk.fail("weights",
+              fmt::format("has {} tokens left, but the mesh has {} dofs", tk.left(), m.ndof));
+    weights.reserve(static_cast<size_t>(m.ndof));
+    for (int i = 0; i < m.ndof; ++i) weights.push_back(tk.real("weights"));
   } else if (wsec != "unitweights" && wsec != "autoweights") {
     tk.fail("weights", fmt::format("expected 'weights', found '{}'", wsec));
   }
@@ -215,7 +220,8 @@ NurbsModel readMfemModel(const std::string& content, const std::string& path, Mf
   if (nodes.vdim != 3) tk.fail("FiniteElementSpace", fmt::format("VDim {} is not 3", nodes.vdim));
   if (nodes.values.size() != static_cast<size_t>(m.ndof) * 3)
     tk.fail("FiniteElementSpace", fmt::format("has {} values, but {} dofs x 3 are {}",
-                                              nodes.values.size(), m.ndof, 3 * m.ndof));
+                                              nodes.values.size(), m.ndof, size_t(3) * m.ndof));
+  if (weights.empty()) weights.assign(static_cast<size_t>(m.ndof), 1.0);
   MfemDofMap map;
   map.dofCount = m.ndof;
   map.weights = weights;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace igacast::mfem {
 
@@ -68,25 +70,36 @@ void numberDofs(Mesh& m, const Tokens& tk) {
     if (it == faceOf.end()) tk.fail("vertex_to_knotspan", "parent face is no element face");
     m.masterFaces.insert(it->second);
   }
-  int off = m.nv;
+  // Counted in 64 bits: knot vectors of a few thousand knots each would overflow an int
+  // in a patch interior (n0 n1 n2); dof numbers are ints, so more than INT_MAX is refused.
+  int64_t off = m.nv;
+  const auto add = [&](int64_t n) {
+    off += n;
+    if (off > std::numeric_limits<int>::max())
+      throw ModelError(fmt::format("{}:{}", tk.file(), m.kvLine), -1, m.kvField,
+                       fmt::format("the knot vectors give more than {} dofs (dof numbers are "
+                                   "32-bit)",
+                                   std::numeric_limits<int>::max()));
+  };
   for (size_t e = 0; e < m.edges.size(); ++e) {
-    m.eoff.push_back(off);
-    if (!m.masterEdges.count(static_cast<int>(e))) off += m.ncpOfEdge(static_cast<int>(e)) - 2;
+    m.eoff.push_back(static_cast<int>(off));
+    if (!m.masterEdges.count(static_cast<int>(e))) add(m.ncpOfEdge(static_cast<int>(e)) - 2);
   }
   for (size_t f = 0; f < m.faces.size(); ++f) {
-    m.foff.push_back(off);
+    m.foff.push_back(static_cast<int>(off));
     if (m.masterFaces.count(static_cast<int>(f))) continue;
     const auto& g = m.faces[f];
-    off += (m.ncpOfEdge(m.edge(g[0], g[1], tk)) - 2) * (m.ncpOfEdge(m.edge(g[1], g[2], tk)) - 2);
+    add(int64_t(m.ncpOfEdge(m.edge(g[0], g[1], tk)) - 2) *
+        (m.ncpOfEdge(m.edge(g[1], g[2], tk)) - 2));
   }
   for (const auto& v : m.elems) {
-    m.poff.push_back(off);
-    const int n0 = m.ncpOfEdge(m.edge(v[0], v[1], tk));
-    const int n1 = m.ncpOfEdge(m.edge(v[0], v[3], tk));
-    const int n2 = m.ncpOfEdge(m.edge(v[0], v[4], tk));
-    off += (n0 - 2) * (n1 - 2) * (n2 - 2);
+    m.poff.push_back(static_cast<int>(off));
+    const int64_t n0 = m.ncpOfEdge(m.edge(v[0], v[1], tk));
+    const int64_t n1 = m.ncpOfEdge(m.edge(v[0], v[3], tk));
+    const int64_t n2 = m.ncpOfEdge(m.edge(v[0], v[4], tk));
+    add((n0 - 2) * (n1 - 2) * (n2 - 2));
   }
-  m.ndof = off;
+  m.ndof = static_cast<int>(off);
 }
 
 std::vector<int> patchDofs(const Mesh& m, int ei, std::array<int, 3>& size, const Tokens& tk) {

@@ -29,6 +29,9 @@ struct Mesh {
   std::map<std::pair<int, int>, int> edgeOf;
   int nv = 0;
   std::vector<KnotVec> kvs;
+  // Where the knot vectors are named (the mesh's knotvectors count; a space's order).
+  int kvLine = 0;
+  std::string kvField = "knotvectors";
   // Faces numbered by first use, in the vertex order of that element.
   std::vector<std::array<int, 4>> faces;
   std::vector<std::array<int, 6>> elemFaces;

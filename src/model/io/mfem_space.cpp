@@ -220,17 +220,19 @@ void addMfemGridFunction(NurbsModel& model, MfemDofMap& map, const std::string& 
   std::vector<double> weights = map.weights;
   if (!kvs.empty()) {
     s.kvs = kvs;
+    s.kvLine = b.orderLine, s.kvField = b.orderField;
     s.faces.clear(), s.elemFaces.clear(), s.eoff.clear(), s.foff.clear(), s.poff.clear();
     numberDofs(s, tk);
-    weights = b.weights.empty() ? std::vector<double>(s.ndof, 1.0) : b.weights;
   }
-  if (weights.size() != static_cast<size_t>(s.ndof))
-    failAt(path, b.weightsLine, "NURBS_weights",
-           fmt::format("has {} weights, but the space has {} dofs", weights.size(), s.ndof));
+  // The values (read from the file, so bounded by it) before anything sized by the dofs.
   if (b.values.size() != static_cast<size_t>(s.ndof) * b.vdim)
     failAt(path, b.valuesLine, "values",
            fmt::format("has {} values, but the space has {} dofs x VDim {}", b.values.size(),
                        s.ndof, b.vdim));
+  if (!kvs.empty()) weights = b.weights.empty() ? std::vector<double>(s.ndof, 1.0) : b.weights;
+  if (weights.size() != static_cast<size_t>(s.ndof))
+    failAt(path, b.weightsLine, "NURBS_weights",
+           fmt::format("has {} weights, but the space has {} dofs", weights.size(), s.ndof));
   if (map.geometryDenominator.empty()) map.geometryDenominator.assign(model.patches.size(), 1);
   for (size_t ei = 0; ei < s.elems.size(); ++ei) {
     const int pi = static_cast<int>(ei);

@@ -37,6 +37,7 @@ class Tokens {
   }
   const std::string& header() const { return header_; }
   bool done() const { return p_ >= t_.size(); }
+  size_t left() const { return t_.size() - p_; }  // tokens not read yet
   std::string peek() const { return done() ? std::string() : t_[p_]; }
   const std::string& file() const { return file_; }
   [[noreturn]] void fail(const std::string& field, const std::string& msg, int patch = -1) const {
