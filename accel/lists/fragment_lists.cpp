@@ -8,7 +8,6 @@ namespace igacast {
 FragmentLists::FragmentLists(int width, int height, int pageSize, int gridX, int gridY,
                              size_t budgetBytes, int row0, int col0)
     : width_(width),
-      height_(height),
       pageSize_(pageSize),
       gx_(gridX),
       gy_(gridY),

@@ -57,7 +57,7 @@ class FragmentLists {
   static constexpr size_t kBytesPerPixel = 2 * sizeof(uint32_t);
 
  private:
-  int width_, height_, pageSize_, gx_, gy_, row0_, col0_;
+  int width_, pageSize_, gx_, gy_, row0_, col0_;
   size_t pagesPerCounter_;
   std::vector<uint32_t> head_, headCount_;  // per pixel: newest page, fragments in it
   // The budget, allocated but not initialised: pages are touched only when used.

@@ -13,7 +13,6 @@
 #include "gpu/compute.h"
 #include "gpu/context.h"
 #include "gpu/error.h"
-#include "gpu/shader_registry.h"
 
 namespace igacast::gpu {
 
