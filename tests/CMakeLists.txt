@@ -65,5 +65,7 @@ target_compile_definitions(igacast_vtk_tests PRIVATE
 add_dependencies(igacast_vtk_tests igacast)
 gtest_discover_tests(igacast_vtk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
                      PROPERTIES LABELS vtk)
+# The longest tests start first under ctest -j (tests/test_costs.cmake).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)
 # The repository needs nothing beside it (scripts/check_self_contained.sh).
 add_test(NAME Repository.NamesNothingBesideIt COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_self_contained.sh)

@@ -184,11 +184,7 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
       findFaceHits(cv, caseInt[3 * i + 1], rays[i], in[14], in[15], Vec2<T>(in[16], in[17]),
                    Vec2<T>(in[18], in[19]), opt, counters, cpu, caseInt[3 * i + 2], hits);
     }
-    const std::vector<TraceEventRecord> gpuEvents =
-        gpuTrace<T>(ctx, traceShader, bind, static_cast<uint32_t>(i), agree.dispatchMs);
-    const std::string what = es.name + " case " + std::to_string(i);
-    agree.compareInt(kFhTrace, sameTrace(gpuEvents, cpu.events, what) ? 1 : 0, 1,
-                     [&] { return what + " (trace)"; });
+    compareGpuTrace<T>(ctx, traceShader, bind, i, cpu.events, es.name, kFhTrace, agree);
   }
   agree.cases += n - stillLimited;
 }

@@ -184,11 +184,7 @@ void runIso(Context& ctx, ComputePipeline& shader, ComputePipeline& traceShader,
       int takenIso[kIsoTake];
       search(i, m, cpu, counters, taken, takenIso);
     }
-    const std::vector<TraceEventRecord> gpuEvents =
-        gpuTrace<T>(ctx, traceShader, bind, static_cast<uint32_t>(i), agree.dispatchMs);
-    const std::string what = es.name + " case " + std::to_string(i);
-    agree.compareInt(kIsoTrace, sameTrace(gpuEvents, cpu.events, what) ? 1 : 0, 1,
-                     [&] { return what + " (trace)"; });
+    compareGpuTrace<T>(ctx, traceShader, bind, i, cpu.events, es.name, kIsoTrace, agree);
   }
   agree.cases += n - stillLimited;
 }

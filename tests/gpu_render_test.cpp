@@ -134,22 +134,24 @@ FlatIntervals flatCpuIntervals(Model& m, const Camera& camera, const RenderSetti
 
 class GpuRender : public Gpu {
  protected:
-  // Per view: pass 3 alone on the CPU lists front end's intervals (which tells the
-  // cast's differences from the first two passes'), then all three passes. One test
-  // per precision, so that the cast pipeline is compiled once (about a minute on
-  // lavapipe: docs/gpu.md). Every pixel bit-identical, both ways (the stats'
-  // loop_limited_pixels, pixels that ran past lavapipe's loop limiter even alone, must
-  // be none in these views, see sceneViews).
+  // Per view: all three passes against the CPU render, every pixel bit-identical (the
+  // stats' loop_limited_pixels, pixels that ran past lavapipe's loop limiter even alone,
+  // must be none in these views, see sceneViews). Where a view's pixels differ, pass 3 is
+  // run alone on the CPU lists front end's intervals too, which tells the cast's
+  // differences from the first two passes' (it is not run where all agree: it would
+  // double the test's lavapipe time, about 6 minutes a precision, to find the same). One
+  // test per precision, so that the cast pipeline is compiled once (about a minute on
+  // lavapipe: docs/gpu.md).
   void renderAndCompare(Precision precision) {
     Context ctx(options());
-    std::size_t pixels = 0, identical[2] = {0, 0};
+    std::size_t pixels = 0, identical = 0, castAlone = 0;
     for (const ViewCase& vc : sceneViews()) {
       const Scene scene = loadScene(test::sourcePath("scenes/" + vc.scene + ".json"));
       Model m = preprocess(loadSceneModel(scene));
       setup::ResolvedRender view = test::sceneRender(scene, m, vc.view, vc.size, vc.size);
       view.settings.precision = precision;
       const std::string what = vc.scene + "/" + vc.view;
-      compareViews(ctx, m, view, what, pixels, identical);
+      compareViews(ctx, m, view, what, pixels, identical, castAlone);
     }
     // A view whose equidistant steps of a tenth of a footprint through the tricubic
     // cell (no boundary: 72 evaluations per pixel on average, some pixels thousands)
@@ -163,59 +165,73 @@ class GpuRender : public Gpu {
     view.settings.kernel.sampling = SamplingMethod::Equidistant;
     view.settings.kernel.stepPx = 0.1;
     view.settings.kernel.boundary = BoundaryMode::Off;
-    const RenderOutput* gpu =
-        compareViews(ctx, m, view, "tricubic/default equidistant 0.1 px", pixels, identical, true);
+    const RenderOutput* gpu = compareViews(ctx, m, view, "tricubic/default equidistant 0.1 px",
+                                           pixels, identical, castAlone, true);
     EXPECT_GT(gpu->report.counters.count("loop_limit_recasts"), 0u)
         << "the view meant to run into lavapipe's loop limiter did not";
     std::printf(
-        "all views %s: %zu of %zu pixels bit-identical to the CPU's (cast of the CPU's "
-        "intervals), %zu (three passes)\n",
-        precisionName(precision), identical[0], pixels, identical[1]);
+        "all views %s: %zu of %zu pixels bit-identical to the CPU's (three passes); %zu views "
+        "cast alone on the CPU's intervals\n",
+        precisionName(precision), identical, pixels, castAlone);
     ::testing::Test::RecordProperty("pixels", std::to_string(pixels));
-    ::testing::Test::RecordProperty("bit_identical_cast", std::to_string(identical[0]));
-    ::testing::Test::RecordProperty("bit_identical", std::to_string(identical[1]));
+    ::testing::Test::RecordProperty("bit_identical", std::to_string(identical));
   }
 
-  // Pass 3 alone on the CPU lists front end's intervals, then all three passes, against
-  // the CPU render; returns the three passes' output (kept in last_). limitedAllowed:
-  // the pixels that ran past lavapipe's loop limiter even alone may differ.
+  // One output against the CPU render: printed, and asserted bit-identical (limitedAllowed:
+  // the pixels that ran past lavapipe's loop limiter even alone may differ). Returns
+  // whether every pixel is the CPU's.
+  static bool compareOutput(const RenderOutput& out, const RenderOutput& cpu,
+                            const std::string& name, const char* what, Precision precision,
+                            bool limitedAllowed, std::size_t& identical) {
+    const ImageAgreement a = compareFrames(out.fb, cpu.fb);
+    const auto& counters = out.report.counters;
+    const double recast =
+        counters.count("loop_limit_recasts") ? counters.at("loop_limit_recasts") : 0;
+    const double limited =
+        counters.count("loop_limited_pixels") ? counters.at("loop_limited_pixels") : 0;
+    std::printf(
+        "%s %s, %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel dZ %.3g dZiso "
+        "%.3g; %.0f pixels cast again alone (loop limiter), %.0f limited alone; generate "
+        "%.1f sort %.1f cast %.1f ms (cast wall %.1f ms)\n",
+        name.c_str(), precisionName(precision), what, a.identical, a.pixels, a.kindEqual, a.maxRelZ,
+        a.maxRelZiso, recast, limited, out.report.generateMs, out.report.sortMs, out.report.castMs,
+        out.hostTimingsMs.at("cast_wall"));
+    if (!a.firstDifference.empty())
+      std::printf("  first difference: %s\n", a.firstDifference.c_str());
+    std::fflush(stdout);
+    if (limitedAllowed) {
+      if (limited > 0) {
+        EXPECT_LT(limited, recast) << name << " " << what;
+      }
+      EXPECT_GE(double(a.identical), double(a.pixels) - limited) << name << " " << what;
+    } else {
+      EXPECT_EQ(limited, 0.0) << name << " " << what;
+      EXPECT_EQ(a.identical, a.pixels) << name << " " << what << ": " << a.firstDifference;
+    }
+    identical += a.identical;
+    return a.identical == a.pixels;
+  }
+
+  // All three passes against the CPU render; where they differ (and on the loop
+  // limiter's view), pass 3 alone on the CPU lists front end's intervals as well. Returns the three
+  // passes' output (kept in last_).
   const RenderOutput* compareViews(Context& ctx, Model& m, const setup::ResolvedRender& view,
                                    const std::string& name, std::size_t& pixels,
-                                   std::size_t (&identical)[2], bool limitedAllowed = false) {
+                                   std::size_t& identical, std::size_t& castAlone,
+                                   bool limitedAllowed = false) {
     const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
-    const FlatIntervals f = flatCpuIntervals(m, view.camera, view.settings);
-    const RenderOutput cast =
-        castIntervalsVulkan(ctx, m, view.camera, view.settings, f.begin, f.count, f.intervals);
     last_ = renderFrameVulkan(ctx, m, view.camera, view.settings);
-    const char* what[2] = {"cast of the CPU's intervals", "three passes"};
-    const RenderOutput* outs[2] = {&cast, &last_};
-    for (int k = 0; k < 2; ++k) {
-      const ImageAgreement a = compareFrames(outs[k]->fb, cpu.fb);
-      const auto& counters = outs[k]->report.counters;
-      const double recast =
-          counters.count("loop_limit_recasts") ? counters.at("loop_limit_recasts") : 0;
-      const double limited =
-          counters.count("loop_limited_pixels") ? counters.at("loop_limited_pixels") : 0;
-      std::printf(
-          "%s %s, %s: %zu of %zu pixels bit-identical, kind equal %zu, max rel dZ %.3g dZiso "
-          "%.3g; %.0f pixels cast again alone (loop limiter), %.0f limited alone; generate "
-          "%.1f sort %.1f cast %.1f ms (cast wall %.1f ms)\n",
-          name.c_str(), precisionName(view.settings.precision), what[k], a.identical, a.pixels,
-          a.kindEqual, a.maxRelZ, a.maxRelZiso, recast, limited, outs[k]->report.generateMs,
-          outs[k]->report.sortMs, outs[k]->report.castMs, outs[k]->hostTimingsMs.at("cast_wall"));
-      if (!a.firstDifference.empty())
-        std::printf("  first difference: %s\n", a.firstDifference.c_str());
-      std::fflush(stdout);
-      if (limitedAllowed) {
-        if (limited > 0) {
-          EXPECT_LT(limited, recast) << name << " " << what[k];
-        }
-        EXPECT_GE(double(a.identical), double(a.pixels) - limited) << name << " " << what[k];
-      } else {
-        EXPECT_EQ(limited, 0.0) << name << " " << what[k];
-        EXPECT_EQ(a.identical, a.pixels) << name << " " << what[k] << ": " << a.firstDifference;
-      }
-      identical[k] += a.identical;
+    const Precision p = view.settings.precision;
+    // The loop limiter's view (limitedAllowed) is cast alone always, so that the path
+    // stays exercised where every other view agrees.
+    if (!compareOutput(last_, cpu, name, "three passes", p, limitedAllowed, identical) ||
+        limitedAllowed) {
+      const FlatIntervals f = flatCpuIntervals(m, view.camera, view.settings);
+      const RenderOutput cast =
+          castIntervalsVulkan(ctx, m, view.camera, view.settings, f.begin, f.count, f.intervals);
+      std::size_t unused = 0;
+      compareOutput(cast, cpu, name, "cast of the CPU's intervals", p, limitedAllowed, unused);
+      ++castAlone;
     }
     pixels += static_cast<std::size_t>(cpu.fb.width) * cpu.fb.height;
     return &last_;

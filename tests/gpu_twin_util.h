@@ -33,7 +33,6 @@
 #include "render/camera.h"
 #include "render/kernel_data.h"
 
-
 namespace igacast::gpu::twin {
 
 struct CountPush {
@@ -132,6 +131,20 @@ inline bool sameTrace(const std::vector<TraceEventRecord>& gpu,
   return true;
 }
 
+// The trace variant of case `index` on the GPU against the C++'s events of the same
+// case: one comparison of `group` in `agree` (equal, or the first step where the twin
+// departs is printed).
+template <class T>
+void compareGpuTrace(Context& ctx, ComputePipeline& traceShader, const std::vector<Buffer*>& bind,
+                     std::size_t index, const std::vector<TraceEventRecord>& cpuEvents,
+                     const std::string& caseName, std::size_t group, Agreement& agree) {
+  const std::vector<TraceEventRecord> gpuEvents =
+      gpuTrace<T>(ctx, traceShader, bind, static_cast<uint32_t>(index), agree.dispatchMs);
+  const std::string what = caseName + " case " + std::to_string(index);
+  agree.compareInt(group, sameTrace(gpuEvents, cpuEvents, what) ? 1 : 0, 1,
+                   [&] { return what + " (trace)"; });
+}
+
 template <class T>
 T largest(const Vec3<T>& v) {
   return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
@@ -182,6 +195,5 @@ Ray<T> rayThrough(const EvalScene& es, const glm::dvec3& p, std::mt19937_64& rng
   }
   return makeRay<T>(Vec3<T>(eye), Vec3<T>(glm::normalize(p - eye)), T(pixelPerT(k)), T(tNear));
 }
-
 
 }  // namespace igacast::gpu::twin
