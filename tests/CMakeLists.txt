@@ -18,8 +18,9 @@ add_executable(igacast_tests
   consistency_test.cpp
   frontends_test.cpp
   vtu_test.cpp
+  peer_test.cpp
 )
-target_link_libraries(igacast_tests PRIVATE igacast_model igacast_accel igacast_scenes igacast_truth igacast_render igacast_setup GTest::gtest_main
+target_link_libraries(igacast_tests PRIVATE igacast_model igacast_accel igacast_scenes igacast_truth igacast_render igacast_setup igacast_bench_runner GTest::gtest_main
                       nlohmann_json::nlohmann_json igacast_warnings)
 target_compile_definitions(igacast_tests PRIVATE
   IGACAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -100,4 +100,18 @@ Matrix readMatrix(const std::string& path, const std::string& root, int cores) {
   return out;
 }
 
+JobSettings parseJob(const Job& j, const std::string& size, const std::string& matrixFile) {
+  JobSettings s;
+  CLI::App app;
+  setup::addViewOptions(&app, s.view);
+  setup::addKernelOptions(&app, s.kernel);
+  try {
+    app.parse(fmt::format("{} --view {} --size {}", j.args, j.view, size), false);
+  } catch (const CLI::ParseError& e) {
+    throw ModelError(matrixFile, -1, fmt::format("configs.{}", j.label),
+                     fmt::format("'{}': {}", j.args, e.what()));
+  }
+  return s;
+}
+
 }  // namespace igacast::bench

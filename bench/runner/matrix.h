@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "setup/options.h"
+
 namespace igacast::bench {
 
 struct Job {
@@ -42,5 +44,14 @@ Matrix readMatrix(const std::string& path, const std::string& root, int cores);
 
 // Thread counts of a scaling group: 1, 2, 4, ... < cores, and cores.
 std::vector<int> threadCounts(int cores);
+
+// The options of one job at one size (its size or its error size), parsed by the same
+// parser as `igacast render`; a bad option throws ModelError naming the matrix file
+// and the configuration.
+struct JobSettings {
+  setup::ViewOptions view;
+  setup::KernelCliOptions kernel;
+};
+JobSettings parseJob(const Job& j, const std::string& size, const std::string& matrixFile);
 
 }  // namespace igacast::bench

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/peer.h"
 #include "runner/runner.h"
 #include "setup/input.h"
 #include "setup/settings.h"
@@ -84,6 +85,8 @@ struct DevicesOptions {
 int runDevices(const DevicesOptions& o);
 
 using bench::BenchOptions;
+using bench::PeerOptions;
 using bench::runBench;
+using bench::runBenchPeer;
 
 }  // namespace igacast::cli

@@ -117,6 +117,21 @@ int main(int argc, char** argv) {
                      "group's in OUT/results.json, the others are kept");
   cBench->add_flag("--quiet,-q", bench.quiet, "no progress output on stderr");
 
+  igacast::cli::PeerOptions peer;
+  CLI::App* cPeer = app.add_subcommand(
+      "bench-peer",
+      "the benchmark's peer: the triangles of VTK's pipelines (scripts/bench_peer.py) cast "
+      "at the view's pixel centres, timed, compared with the cached truth, merged into "
+      "OUT/results.json as the group peer");
+  cPeer->add_option("manifest", peer.manifest, "manifest JSON written by scripts/bench_peer.py")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cPeer->add_option("--out", peer.out, "output folder: results.json, results.csv")->required();
+  cPeer->add_option("--cache", peer.cache, "truth render cache (default OUT/truth-cache)");
+  cPeer->add_option("--root", peer.root, "folder the manifest's scene path is relative to");
+  cPeer->add_option("--commit", peer.commit, "commit recorded in results.json");
+  cPeer->add_flag("--quiet,-q", peer.quiet, "no progress output on stderr");
+
   igacast::cli::DevicesOptions devices;
   CLI::App* cDevices = app.add_subcommand(
       "devices", "Vulkan devices and the features and limits the GPU twin needs");
@@ -137,6 +152,7 @@ int main(int argc, char** argv) {
     if (cDiff->parsed()) return igacast::cli::runDiff(diff);
     if (cTrace->parsed()) return igacast::cli::runTrace(trace);
     if (cBench->parsed()) return igacast::cli::runBench(bench);
+    if (cPeer->parsed()) return igacast::cli::runBenchPeer(peer);
     if (cDevices->parsed()) return igacast::cli::runDevices(devices);
   } catch (const igacast::ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
