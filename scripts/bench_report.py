@@ -23,6 +23,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_report_peer  # noqa: E402
+
 # Front ends are whatever the results name (each job's `front_end`, its configurations'
 # labels): the registry lives in C++ (accel/registry.h), so nothing here lists them.
 # Ratios are against the paper's method; known front ends keep their colours across
@@ -616,6 +619,7 @@ class Report:
         self.p("Every configuration, by frame time:")
         self.table(["view", "configuration", "total ms", "p99 (px)", "max (px)", "wrong-kind px",
                     "away from silhouettes", "evaluations (M)", "front"], all_rows)
+        bench_report_peer.section(self, rs, peer, views)
 
     def threads(self):
         rs = self.group("threads")

@@ -5,6 +5,7 @@
 // the tests skip, unless IGACAST_REQUIRE_VTK is set (scripts/test.sh sets it).
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -198,7 +199,8 @@ TEST(VtkCrossCheck, VtkReadsEveryEncodingIgacastWrites) {
     for (const int appended : {0, 1, 2})
       for (const int hb : {8, 4}) {
         if (enc == VtuEncoding::Ascii && (appended || hb == 4)) continue;
-        const std::string f = test::tempPath(fmt::format("enc_{}_{}_{}.vtu", int(enc), appended, hb));
+        const std::string f =
+            test::tempPath(fmt::format("enc_{}_{}_{}.vtu", int(enc), appended, hb));
         std::ofstream(f, std::ios::binary)
             << writeVtuModel(m, cells, {enc, appended > 0, appended == 1, hb});
         args += " " + f + " " + f + ".json";
@@ -259,6 +261,58 @@ TEST(VtkCrossCheck, VtkWrittenFilesImportAsTheModel) {
       "VTK-written files: %d read back (%d Lagrange); largest position error %.3g "
       "(Bezier), %.3g (Lagrange) x model size\n",
       files, lagrange, worst, worstLagrange);
+}
+
+// The benchmark's peer end to end (scripts/bench_peer.py, then igacast bench-peer) on
+// a small frame of the pipe (a transparent boundary: both parts shown): VTK's pipelines
+// give peer results with errors, Tessellate's finer boundary is nearer the truth than
+// the Bezier cells' Surface at level 1, and a level predicted past the limit is skipped
+// with its reason.
+TEST(VtkPeer, TheBenchPeerScriptMeasuresVtksPipelinesAgainstTheTruth) {
+  REQUIRE_VTK();
+  namespace fs = std::filesystem;
+  const fs::path dir = test::tempPath("vtk_peer");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const nlohmann::json matrix = {
+      {"size", "32x32"},
+      {"error_size", "16x16"},
+      {"repeat", 1},
+      {"max_tetrahedra", 1e4},
+      {"max_triangles", 1e6},
+      {"max_stage_s", 30},
+      {"views", {{"scenes/data/pipe.json", {"default"}}}},
+      {"configs",
+       {{{"label", "vtk-contour"}, {"boundary", {{"surface", 1}}}, {"iso", {{"tess", 0}}}},
+        {{"label", "vtk-tess1-contour"}, {"boundary", {{"tess", 1}}}, {"iso", {{"tess", 1}}}},
+        {{"label", "vtk-tess2-contour"}, {"boundary", {{"tess", 2}}}, {"iso", {{"tess", 2}}}}}}};
+  std::ofstream((dir / "peer.json").string()) << matrix.dump();
+  const std::string log = (dir / "log.txt").string();
+  const std::string cmd = fmt::format(
+      "cd {} && {} scripts/bench_peer.py --matrix {} --out {} --cache {} --igacast {} > {} 2>&1",
+      test::sourcePath(""), python(), (dir / "peer.json").string(), dir.string(),
+      (dir / "cache").string(), IGACAST_BINARY, log);
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(log);
+  const std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(rc, 0) << out;
+  const nlohmann::json doc = readJson((dir / "results.json").string());
+  ASSERT_EQ(doc["results"].size(), 2u) << out;
+  std::map<std::string, nlohmann::json> by;
+  for (const auto& r : doc["results"]) {
+    EXPECT_EQ(r["group"], "peer");
+    EXPECT_GT(r["stats"]["counters"]["boundary_triangles"].get<int>(), 0);
+    EXPECT_GT(r["stats"]["counters"]["iso_triangles"].get<int>(), 0);
+    EXPECT_GT(r["timings_ms"]["vtk"].get<double>(), 0.0);
+    by[r["label"]] = r;
+  }
+  ASSERT_TRUE(by.count("vtk-contour") && by.count("vtk-tess1-contour")) << out;
+  EXPECT_LT(by["vtk-tess1-contour"]["error"]["depth_p99_px_f64"].get<double>(),
+            by["vtk-contour"]["error"]["depth_p99_px_f64"].get<double>());
+  ASSERT_EQ(doc["peer_skipped"].size(), 1u);
+  EXPECT_EQ(doc["peer_skipped"][0]["label"], "vtk-tess2-contour");
+  EXPECT_NE(doc["peer_skipped"][0]["reason"].get<std::string>().find("tetrahedra"),
+            std::string::npos);
 }
 
 }  // namespace
