@@ -24,7 +24,8 @@ isosurface (no iso stage runs), `off` hides the boundary.
 Levels that would not fit are skipped and recorded with the reason: a Tessellate level
 is predicted from the one below it (8x the tetrahedra and the time per level; level 1
 from the cells), a surface level from the one below (4x the triangles), against the
-matrix's max_tetrahedra, max_triangles and max_stage_s.
+matrix's max_tetrahedra (about 210 bytes each were measured: 6e7 is about 13 GB),
+max_triangles and max_stage_s.
 
   bench_peer.py --out DIR [--matrix bench/peer.json] [--igacast BIN] [--cache DIR]
                 [--commit C] [--work DIR]
@@ -100,8 +101,7 @@ def load(vtu, attribute):
     cells.SetData(numpy_to_vtkIdTypeArray(offs, deep=True),
                   numpy_to_vtkIdTypeArray(inv[conn].astype(np.int64), deep=True))
     types = vtk_to_numpy(g.GetCellTypesArray()).copy()
-    from vtkmodules.util.numpy_support import numpy_to_vtk as n2v
-    out.SetCells(n2v(types, deep=True, array_type=3), cells)  # VTK_UNSIGNED_CHAR
+    out.SetCells(numpy_to_vtk(types, deep=True), cells)  # uint8: a vtkUnsignedCharArray
     wa = numpy_to_vtk(w[first], deep=True)
     wa.SetName("RationalWeights")
     out.GetPointData().SetRationalWeights(wa)
@@ -164,7 +164,8 @@ class View:
         self.tess_out = {}   # level -> (vtkUnstructuredGrid, ms): the last one only
         self.tess_seen = {}  # level -> (tetrahedra, ms)
         self.surf_seen = {}  # level -> (triangles, ms)
-        self.done = {}       # stage key -> ((vertices, triangles), ms)
+        self.done = {}       # stage key -> ((vertices, triangles), ms, triangulation ms)
+        self.tess_ms = {}    # level -> ms of Tessellate (charged once per configuration)
 
     def repeat(self, f):
         """Median of 2 runs where one takes under a second, else the one run."""
@@ -204,11 +205,13 @@ class View:
         if level != "default":
             self.tess_seen[level] = (out.GetNumberOfCells(), ms)
         self.tess_out[level] = (out, ms)
+        self.tess_ms[level] = ms
         return out, ms
 
     def stage(self, key):
-        """((vertices, triangles), ms) of ("contour", tess level or 0), ("tess-surface",
-        level) or ("surface", subdivision level)."""
+        """((vertices, triangles), ms, triangulation ms) of ("contour", tess level or 0),
+        ("tess-surface", level) or ("surface", subdivision level); ms is the stage's own
+        filter, without the Tessellate it reads (tess_ms)."""
         if key in self.done:
             return self.done[key]
         what, level = key
@@ -226,7 +229,7 @@ class View:
                 return s.GetOutput()
             poly, ms = self.repeat(run)
         else:
-            src, tms = (self.grid, 0.0) if level == 0 else self.tess(level)
+            src = self.grid if level == 0 else self.tess(level)[0]
 
             def run():
                 f = vtkContourFilter() if what == "contour" else vtkDataSetSurfaceFilter()
@@ -236,7 +239,6 @@ class View:
                 f.Update()
                 return f.GetOutput()
             poly, ms = self.repeat(run)
-            ms += tms
         tri, tri_ms = timed(lambda: triangles(poly))
         if what == "surface":
             self.surf_seen[level] = (len(tri[1]), ms)
@@ -244,10 +246,12 @@ class View:
         return self.done[key]
 
 
-def describe(c, boundary_mode):
+def describe(c, boundary_mode, iso_level):
+    """The pipeline in words; iso_level: (the Tessellate level the isosurface used, why
+    the configuration's own was not) where a fallback took a lower one."""
     def one(part, kind):
         if kind == "iso":
-            t = part["tess"]
+            t = part["tess"] if iso_level[0] is None else iso_level[0]
             return ("Contour on the Bezier cells" if t == 0 else
                     "Tessellate ({}) + Contour".format(
                         "defaults: chord error 1e-3, 3 subdivisions" if t == "default" else
@@ -262,6 +266,8 @@ def describe(c, boundary_mode):
         shown.append("boundary: " + one(c["boundary"], "boundary"))
     if boundary_mode != "opaque":
         shown.append("isosurface: " + one(c["iso"], "iso"))
+        if iso_level[1]:
+            shown[-1] += " (the finest that fits: {})".format(iso_level[1])
     return "; ".join(shown)
 
 
@@ -278,10 +284,10 @@ def run_view(args, mat, scene_file, view, configs, work):
                        stdout=subprocess.DEVNULL)
     grid, input_ms = timed(lambda: load(vtu, attribute))
     v = View(grid, iso, mat)
-    entries, skipped = [], []
+    entries, skipped, iso_levels = [], [], {}
     for c in configs:
         label = c["label"]
-        parts, ms, tri_ms = [], 0.0, 0.0
+        parts, ms, tri_ms, tess_used = [], 0.0, 0.0, set()
         try:
             if boundary_mode != "off":
                 b = c["boundary"]
@@ -289,10 +295,25 @@ def run_view(args, mat, scene_file, view, configs, work):
                 tri, t, tt = v.stage(key)
                 parts.append((tri[0], tri[1], 1))
                 ms, tri_ms = ms + t, tri_ms + tt
+                if key[0] == "tess-surface":
+                    tess_used.add(key[1])
             if boundary_mode != "opaque":
-                tri, t, tt = v.stage(("contour", c["iso"]["tess"]))
+                level, why = c["iso"]["tess"], None
+                while True:
+                    try:
+                        tri, t, tt = v.stage(("contour", level))
+                        break
+                    except Skip as e:
+                        # "fallback": the finest Tessellate level below that fits.
+                        if not c["iso"].get("fallback") or not isinstance(level, int) or level < 1:
+                            raise
+                        why, level = why or str(e), level - 1
                 parts.append((tri[0], tri[1], 2))
                 ms, tri_ms = ms + t, tri_ms + tt
+                iso_levels[label] = (level, why)
+                if level != 0:
+                    tess_used.add(level)
+            ms += sum(v.tess_ms[t] for t in tess_used)  # one Tessellate per level
         except Skip as e:
             log("{} {} {}: skipped: {}".format(name, view, label, e))
             skipped.append({"label": label, "reason": str(e)})
@@ -300,9 +321,11 @@ def run_view(args, mat, scene_file, view, configs, work):
         path = os.path.join(work, "{}_{}_{}.tri".format(name, view, label))
         n = write_tri(path, parts)
         log("{} {} {}: VTK {:.0f} ms, {} triangles".format(name, view, label, ms, n))
-        entries.append({"label": label, "pipeline": describe(c, boundary_mode), "triangles": path,
+        pipeline = describe(c, boundary_mode, iso_levels.get(label, (None, None)))
+        entries.append({"label": label, "pipeline": pipeline, "triangles": path,
                         "vtk_ms": ms, "triangulate_ms": tri_ms, "input_ms": input_ms,
                         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
+        # peak_rss_mb: the process's peak so far (its views run one after the other).
     manifest = {"scene_file": scene_file, "view": view, "size": mat["size"],
                 "error_size": mat["error_size"], "repeat": mat.get("repeat", 2),
                 "vtk_version": vtkVersion.GetVTKVersion(), "configs": entries,

@@ -1,9 +1,9 @@
 """The peer's part of the benchmark report (scripts/bench_report.py calls it after the
 speed-against-error plots, which draw the peer's points): what each VTK pipeline does,
 the configurations skipped and why, and per view the time ratio igacast / VTK at each
-error both reach: for every peer result, the fastest eligible igacast configuration
-(no more wrong-kind pixels than igacast's default on that view) whose error is at most
-the peer's, against the peer's time. Results come from scripts/bench_peer.py and
+error both reach: for every peer result, the fastest igacast configuration at least as
+good (p99 at most the peer's, and no more wrong-kind pixels than the peer or igacast's
+default on that view, whichever is more), against the peer's time. Results come from scripts/bench_peer.py and
 `igacast bench-peer` (bench/runner/peer.h), as the group `peer`.
 """
 
@@ -52,10 +52,11 @@ def section(rep, rs, peer, views):
                         key=lambda r: r["timings_ms"]["total"])
         d = next((r for r in pts if r["label"] == rep.PARETO_DEFAULT), None)
         kmax = d["error"]["kind_mismatch"] if d else min(r["error"]["kind_mismatch"] for r in pts)
-        ok = [r for r in pts if r["error"]["kind_mismatch"] <= kmax]
         for o in others:
             e = max(rep.err(o), rep.ERROR_RESOLUTION)
-            meet = [r for r in ok if max(rep.err(r), rep.ERROR_RESOLUTION) <= e]
+            kind = max(kmax, o["error"]["kind_mismatch"])
+            meet = [r for r in pts if max(rep.err(r), rep.ERROR_RESOLUTION) <= e and
+                    r["error"]["kind_mismatch"] <= kind]
             row = [v, "`{}`".format(o["label"]), "{:.0f}".format(o["timings_ms"]["total"]),
                    "{:.3g}".format(rep.err(o)), o["error"]["kind_mismatch"]]
             if meet:
@@ -67,9 +68,10 @@ def section(rep, rs, peer, views):
                 row += ["(none)", "", "", ""]
             rows.append(row)
     if rows:
-        rep.p("igacast against VTK: for every peer result, the fastest eligible igacast "
-              "configuration with at most its error (p99 of Z and Ziso), and the ratio of the "
-              "frame times igacast / VTK (below 1: igacast is faster at that error):")
+        rep.p("igacast against VTK: for every peer result, the fastest igacast configuration "
+              "at least as good (p99 of Z and Ziso at most the peer's, and no more wrong-kind "
+              "pixels than the peer or igacast's default, whichever is more), and the ratio of "
+              "the frame times igacast / VTK (below 1: igacast is faster at that error):")
         rep.table(["view", "VTK", "VTK ms", "VTK p99 (px)", "VTK wrong-kind px",
                    "fastest igacast at that error", "igacast ms", "igacast p99 (px)",
                    "igacast / VTK"], rows)
