@@ -14,7 +14,8 @@
 #                               results replace the group's in bench/results/results.json,
 #                               the micro benchmarks and the other groups are kept
 #   options: --out DIR, --matrix FILE, --report-only (redo the report from DIR),
-#            --no-peer (no VTK step)
+#            --no-peer (no VTK step); IGACAST_VTK_PYTHON: the interpreter with VTK
+#            (default /usr/bin/python3, where Debian's python3-vtk9 is)
 # Truth renders are cached in build/bench-truth-cache/ (by scene content, view, size,
 # attribute, isovalues, boundary), so a second run does not redo them.
 set -euo pipefail
@@ -75,14 +76,15 @@ if [ "$report_only" = 0 ]; then
   fi
   [ ${#groups[@]} = 0 ] && run_peer=1  # the whole matrix: the peer too
   if [ "$peer" = 1 ] && [ "$run_peer" = 1 ]; then
-    if /usr/bin/python3 scripts/bench_peer.py --probe >/dev/null 2>&1; then
+    vtkpy="${IGACAST_VTK_PYTHON:-/usr/bin/python3}"
+    if "$vtkpy" scripts/bench_peer.py --probe >/dev/null 2>&1; then
       echo "bench: peer $peer_matrix -> $out" >&2
-      /usr/bin/python3 scripts/bench_peer.py --matrix "$peer_matrix" --out "$out" \
+      "$vtkpy" scripts/bench_peer.py --matrix "$peer_matrix" --out "$out" \
         --cache build/bench-truth-cache --commit "$commit"
     elif [ "$mode" = quick ] && grep -q python3-vtk9 scripts/setup.sh; then
       echo "bench: VTK for Python (python3-vtk9) is missing though scripts/setup.sh installs it:" \
            "the quick peer cannot run" >&2
-      /usr/bin/python3 scripts/bench_peer.py --probe || true
+      "$vtkpy" scripts/bench_peer.py --probe || true
       exit 1
     else
       echo "bench: VTK for Python (python3-vtk9) is missing: the peer (VTK's pipelines) is" \
