@@ -581,7 +581,9 @@ class Report:
                     dt = float(np.median(same))
             for t in self.TARGET_ERRORS:
                 meet = [i for i in idx if yr[i] <= t]
-                peer_meet = [r for r in others if self.err(r) <= t]
+                # The same eligibility as igacast's: no more wrong-kind pixels than the default.
+                peer_meet = [r for r in others
+                             if self.err(r) <= t and r["error"]["kind_mismatch"] <= kmax]
                 row = [v, "{:g}".format(t)]
                 if meet:
                     i = min(meet, key=lambda i: (x[i], y[i]))
@@ -610,7 +612,8 @@ class Report:
                                  r["error"].get("kind_mismatch_interior", 0),
                                  "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6), ""])
         self.p("The fastest eligible configuration per view and target error (p99 at most the "
-               "target, no more wrong-kind pixels than `{}`); `x default`: the default's frame "
+               "target, no more wrong-kind pixels than `{}`, for the peer too); `x default`: "
+               "the default's frame "
                "time (the median over the configurations doing its work, where there are "
                "several) over this one's:".format(self.PARETO_DEFAULT))
         self.table(["view", "target p99 (px)", "fastest", "total ms", "x default", "p99 (px)",
