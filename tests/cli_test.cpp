@@ -367,7 +367,12 @@ TEST(Cli, DiffRefusesAnExrHeaderThatDeclaresMoreThanTheFile) {
   EXPECT_EQ(whole.problem, "");
   EXPECT_EQ(whole.pixels, 64.0);
   EXPECT_EQ(whole.channels, kChannelCount);
-  EXPECT_NE(walkExrHeader(d, 60, 60).problem, "");
+  const ExrHeaderWalk cut = walkExrHeader(d, 60, 60);
+  EXPECT_NE(cut.problem, "");
+  EXPECT_FALSE(cut.truncated);
+  // The first 60 bytes of the whole file: the walk asks for more (readExr reads more).
+  EXPECT_TRUE(walkExrHeader(d, 60, bytes.size()).truncated);
+  EXPECT_FALSE(whole.truncated);
 }
 
 TEST(Cli, UnknownFrontEndListsTheValidOnes) {

@@ -18,7 +18,8 @@ class Walker {
     p_ = 8;
     while (r_.problem.empty()) {
       if (p_ >= n_) {
-        fail(n_ < size_ ? "a header longer than igacast reads" : "the header is cut short");
+        r_.truncated = n_ < size_;
+        fail(r_.truncated ? "a header longer than igacast reads" : "the header is cut short");
         break;
       }
       if (d_[p_] == 0) {  // the end of one header; multipart files end with an empty one
@@ -72,6 +73,7 @@ class Walker {
       return;
     }
     if (!left(static_cast<size_t>(size))) {
+      r_.truncated = true;
       fail("a header longer than igacast reads");
       return;
     }

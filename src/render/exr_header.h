@@ -14,9 +14,10 @@
 namespace igacast {
 
 struct ExrHeaderWalk {
-  std::string problem;   // empty: every declared size fits in the file
-  double pixels = 0;     // the (last) data window's pixels (double: two 32-bit extents)
-  int64_t channels = 0;  // the channel lists' entries
+  std::string problem;     // empty: every declared size fits in the file
+  bool truncated = false;  // the walk ran past `available` while the file goes on
+  double pixels = 0;       // the (last) data window's pixels (double: two 32-bit extents)
+  int64_t channels = 0;    // the channel lists' entries
 };
 
 // data: the file's first `available` bytes; fileSize: its whole size (>= available). A

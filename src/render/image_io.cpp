@@ -67,19 +67,24 @@ void writeExr(const std::string& path, const Framebuffer& fb, const Camera& came
 
 namespace {
 
-// The bytes of a file's start that readExr walks (walkExrHeader): more than any header
-// igacast writes or meets (a 256 x 256 preview is 256 kB).
-inline constexpr size_t kExrHeaderBytes = size_t(16) << 20;
+// The bytes of a file's start that readExr walks (walkExrHeader): first what holds the
+// headers igacast writes (a few kB), then, only for a header longer than that, more than
+// any header igacast meets (a 256 x 256 preview is 256 kB).
+inline constexpr size_t kExrHeaderBytes[2] = {size_t(64) << 10, size_t(16) << 20};
 
 // The header's declared sizes against the file, before OpenEXR allocates them.
 void checkExrHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return;  // OpenEXR names the missing file
   const auto size = static_cast<uint64_t>(in.tellg());
-  std::vector<uint8_t> head(static_cast<size_t>(std::min<uint64_t>(size, kExrHeaderBytes)));
-  in.seekg(0);
-  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
-  const ExrHeaderWalk walk = walkExrHeader(head.data(), head.size(), size);
+  ExrHeaderWalk walk;
+  for (size_t bytes : kExrHeaderBytes) {
+    std::vector<uint8_t> head(static_cast<size_t>(std::min<uint64_t>(size, bytes)));
+    in.seekg(0);
+    in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+    walk = walkExrHeader(head.data(), head.size(), size);
+    if (!walk.truncated) break;
+  }
   if (!walk.problem.empty())
     throw std::runtime_error(fmt::format("{}: cannot read EXR: {}", path, walk.problem));
 }
