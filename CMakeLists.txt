@@ -25,6 +25,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(hwy REQUIRED)
 
 add_library(igacast_warnings INTERFACE)
 target_compile_options(igacast_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

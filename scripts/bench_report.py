@@ -661,6 +661,28 @@ class Report:
                      r.get("error", {}).get("kind_mismatch", ""),
                      "{:.3g}".format(self.err(r)) if r.get("error") else ""] for r in rs])
 
+    def kernel(self):
+        # --kernel scalar against simd, per view and precision (labels KERNEL-PRECISION).
+        rs = self.group("kernel")
+        if not rs:
+            return
+        self.h("The scalar kernel against the vectorised one (--kernel)")
+        by = {(self.view_key(r), r["label"]): r for r in rs}
+        rows = []
+        for r in rs:
+            kernel, prec = r["label"].split("-", 1)
+            ref = by.get((self.view_key(r), "scalar-" + prec))
+            t = r["timings_ms"]
+            rows.append([self.view_key(r), kernel, prec, "{:.0f}".format(t["total"]),
+                         "{:.0f}".format(t.get("cast", 0)),
+                         "{:.2f}".format(ref["timings_ms"]["cast"] / t["cast"])
+                         if ref and t.get("cast") else "",
+                         "{:.2f}".format(self.counter(r, "point_evaluations") / 1e6),
+                         r.get("error", {}).get("kind_mismatch", ""),
+                         "{:.3g}".format(self.err(r)) if r.get("error") else ""])
+        self.table(["view", "kernel", "precision", "total ms", "cast ms", "cast speed-up",
+                    "evaluations (M)", "wrong-kind px", "p99 depth err (px)"], rows)
+
     def gpu(self):
         # Two parts of one group: the passes of lists on the CPU and on Vulkan (labels
         # cpu-* and vulkan-*, the same views, sizes and precisions), and the allocation
@@ -746,33 +768,41 @@ class Report:
         for T in ("double", "float"):
             peak = by.get("BM_FmaPeak<{}>".format(T))
             base = by.get("BM_MulAddBaseline<{}>".format(T))
-            ev = [(d, by.get("BM_EvaluateCell<{}>/degree:{}".format(T, d))) for d in range(1, 5)]
-            ev = [(d, b) for d, b in ev if b]
-            if not peak or not ev:
+            # Per kernel (--kernel scalar, simd: the micro benchmarks' simd argument).
+            evk = {}
+            for k, kname in ((0, "scalar"), (1, "simd")):
+                ev = [(d, by.get("BM_EvaluateCell<{}>/degree:{}/simd:{}".format(T, d, k)))
+                      for d in range(1, 5)]
+                ev = [(d, b) for d, b in ev if b]
+                if ev:
+                    evk[kname] = ev
+            if not peak or not evk:
                 continue
-            if T == "double":
+            if not hasattr(self, "_fig"):
                 self.h("Point evaluation against the FMA peak")
                 self.p("Peak: {} fused multiply-adds ({} bit vectors), one core; baseline: the "
-                       "same loop as the rest of the binary is compiled (x86-64 baseline, "
-                       "SSE2, no FMA). Evaluation FLOP are an estimate (a multiply-add counts "
-                       "2; see bench/micro/micro_common.h).".format(
-                           peak.get("label", ""), int(peak.get("vector_bits", 0))))
+                       "same loop as the scalar kernel is compiled (x86-64 baseline, "
+                       "SSE2, no FMA). Evaluation FLOP are an estimate of the scalar "
+                       "contraction's (a multiply-add counts 2; see "
+                       "bench/micro/micro_common.h), the same for both kernels: `simd` is "
+                       "the vectorised kernel (--kernel simd, Highway target {}).".format(
+                           peak.get("label", ""), int(peak.get("vector_bits", 0)),
+                           next((b.get("label", "?") for _, b in evk.get("simd", [])), "-")))
                 fig, ax = plt.subplots(figsize=(5.5, 3.5))
                 self._fig = (fig, ax)
             fig, ax = self._fig
-            pct = [100 * b["flops_per_s"] / peak["flops_per_s"] for _, b in ev]
-            ax.plot([d for d, _ in ev], pct, "o-", label="{} (of FMA peak)".format(T))
-            if base:
-                ax.plot([d for d, _ in ev],
-                        [100 * b["flops_per_s"] / base["flops_per_s"] for _, b in ev], "s--",
-                        label="{} (of baseline mul+add)".format(T))
-            self.table(["precision", "degree", "evaluations/s (M)", "GFLOP/s (est.)",
-                        "% of FMA peak", "% of baseline peak"],
-                       [[T, d, "{:.2f}".format(b["evals_per_s"] / 1e6),
-                         "{:.2f}".format(b["flops_per_s"] / 1e9),
-                         "{:.1f}".format(100 * b["flops_per_s"] / peak["flops_per_s"]),
-                         "{:.1f}".format(100 * b["flops_per_s"] / base["flops_per_s"])
-                         if base else ""] for d, b in ev])
+            rows = []
+            for kname, ev in evk.items():
+                pct = [100 * b["flops_per_s"] / peak["flops_per_s"] for _, b in ev]
+                ax.plot([d for d, _ in ev], pct, "o-" if kname == "simd" else "s--",
+                        label="{} {} (of FMA peak)".format(T, kname))
+                rows += [[T, kname, d, "{:.2f}".format(b["evals_per_s"] / 1e6),
+                          "{:.2f}".format(b["flops_per_s"] / 1e9),
+                          "{:.1f}".format(100 * b["flops_per_s"] / peak["flops_per_s"]),
+                          "{:.1f}".format(100 * b["flops_per_s"] / base["flops_per_s"])
+                          if base else ""] for d, b in ev]
+            self.table(["precision", "kernel", "degree", "evaluations/s (M)", "GFLOP/s (est.)",
+                        "% of FMA peak", "% of baseline peak"], rows)
             self.p("FMA peak ({}): {:.1f} GFLOP/s; baseline: {:.1f} GFLOP/s.".format(
                 T, peak["flops_per_s"] / 1e9, base["flops_per_s"] / 1e9 if base else 0))
         if hasattr(self, "_fig"):
@@ -787,7 +817,7 @@ class Report:
     def write(self):
         self.header()
         for s in (self.frontends, self.reference, self.passes, self.sampling, self.tmax, self.faces,
-                  self.memory, self.speed_vs_error, self.threads, self.precision, self.gpu,
+                  self.memory, self.speed_vs_error, self.threads, self.precision, self.kernel, self.gpu,
                   self.micro_section):
             s()
         with open(os.path.join(self.out, "report.md"), "w") as f:

@@ -12,7 +12,7 @@ packages=(
   libgtest-dev cmake ninja-build pkg-config glslc glslang-tools spirv-tools
   mesa-vulkan-drivers libvulkan-dev vulkan-tools vulkan-validationlayers libcli11-dev
   nlohmann-json3-dev libeigen3-dev libfmt-dev clang-format clang-tidy g++ zlib1g-dev
-  python3-matplotlib python3-numpy python3-vtk9
+  python3-matplotlib python3-numpy python3-vtk9 libhwy-dev
   clang-14 libclang-rt-14-dev llvm
 )
 

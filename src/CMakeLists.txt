@@ -7,6 +7,15 @@ target_link_libraries(igacast_kernel INTERFACE glm::glm)
 # compiled, so float renders can agree to the last bit (DESIGN.md "The GPU twin").
 target_compile_options(igacast_kernel INTERFACE -ffp-contract=off)
 
+# The vectorised twin of the point evaluation (--kernel simd): compiled by Highway for
+# every x86 target and chosen at run time (kernel/simd/evaluate_simd.cpp). It fuses
+# multiply-adds explicitly (hn::MulAdd, std::fma), still with -ffp-contract=off.
+add_library(igacast_simd STATIC kernel/simd/evaluate_simd.cpp)
+target_include_directories(igacast_simd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(igacast_simd PUBLIC glm::glm hwy::hwy PRIVATE igacast_warnings)
+target_compile_options(igacast_simd PRIVATE -ffp-contract=off)
+target_link_libraries(igacast_kernel INTERFACE igacast_simd)
+
 # CGAL lives in this one small library, linked PRIVATE (TOOLCHAIN.md: -frounding-math
 # and GMP/MPFR must not spread to everything else).
 add_library(igacast_hull STATIC model/hull_cgal.cpp)

@@ -19,6 +19,7 @@ add_executable(igacast_tests
   frontends_test.cpp
   vtu_test.cpp
   peer_test.cpp
+  simd_test.cpp
 )
 target_link_libraries(igacast_tests PRIVATE igacast_model igacast_accel igacast_scenes igacast_truth igacast_render igacast_setup igacast_bench_runner GTest::gtest_main
                       nlohmann_json::nlohmann_json igacast_warnings)

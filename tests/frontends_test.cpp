@@ -17,6 +17,7 @@
 #include "accel/registry.h"
 #include "model/model.h"
 #include "render/compare.h"
+#include "render/names.h"
 #include "render/renderer.h"
 #include "scene.h"
 #include "test_util.h"
@@ -224,13 +225,15 @@ TEST(FrontEndVsTruth, EveryFrontEndMatchesTheTruthOnLightViews) {
     RenderSettings settings = rr.settings;
     const TruthRenderer truth(m.nurbs, setup::truthSettings(settings));
     const ExrImage ref = toImage(truth.render(cam));
-    for (const FrontEndEntry& fe : frontEndRegistry()) {
-      SCOPED_TRACE(std::string(scene) + " " + view + " " + fe.name);
-      settings.frontEnd = fe.name;
-      const RenderOutput out = renderFrame(m, cam, settings);
-      const DiffReport d = compareImages(toImage(out.fb), ref, cam);
-      test::expectMatchesTheTruth(d, settings);
-    }
+    for (const FrontEndEntry& fe : frontEndRegistry())
+      for (CpuKernel k : {CpuKernel::Scalar, CpuKernel::Simd}) {
+        SCOPED_TRACE(std::string(scene) + " " + view + " " + fe.name + " " + cpuKernelName(k));
+        settings.frontEnd = fe.name;
+        settings.cpuKernel = k;
+        const RenderOutput out = renderFrame(m, cam, settings);
+        const DiffReport d = compareImages(toImage(out.fb), ref, cam);
+        test::expectMatchesTheTruth(d, settings);
+      }
   }
 }
 

@@ -219,7 +219,7 @@ class GpuRender : public Gpu {
                                    const std::string& name, std::size_t& pixels,
                                    std::size_t& identical, std::size_t& castAlone,
                                    bool limitedAllowed = false) {
-    const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
+    const RenderOutput cpu = renderFrame(m, view.camera, scalarKernel(view.settings));
     last_ = renderFrameVulkan(ctx, m, view.camera, view.settings);
     const Precision p = view.settings.precision;
     // The loop limiter's view (limitedAllowed) is cast alone always, so that the path
@@ -258,7 +258,7 @@ TEST_F(GpuRender, TurbineFullMatchesTheCpu) {
   for (Precision precision : {Precision::Float, Precision::Double}) {
     setup::ResolvedRender view = test::sceneRender(scene, m, "total", 256, 256);
     view.settings.precision = precision;
-    const RenderOutput cpu = renderFrame(m, view.camera, view.settings);
+    const RenderOutput cpu = renderFrame(m, view.camera, scalarKernel(view.settings));
     const RenderOutput gpu = renderFrameVulkan(ctx, m, view.camera, view.settings);
     const ImageAgreement a = compareFrames(gpu.fb, cpu.fb);
     std::printf(

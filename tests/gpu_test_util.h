@@ -28,6 +28,7 @@
 #include "gpu/instance.h"
 #include "render/camera.h"
 #include "render/kernel_data.h"
+#include "render/renderer.h"
 #include "scene.h"
 
 namespace igacast::gpu {
@@ -331,6 +332,13 @@ class IntervalRecorder : public PixelCaster {
     std::vector<Interval>* cur = nullptr;
   };
 };
+
+// The CPU frame the GPU twin is diffed against: the scalar kernel it mirrors (the
+// default CPU kernel is simd where the CPU has it).
+inline RenderSettings scalarKernel(RenderSettings s) {
+  s.cpuKernel = CpuKernel::Scalar;
+  return s;
+}
 
 inline PixelIntervals cpuListsIntervals(Model& model, const FrameSetup& setup) {
   ListsFrontEnd fe;

@@ -27,8 +27,10 @@ TEST_P(InversionRoundTrip, NewtonReturnsToTheParameters) {
   std::uniform_real_distribution<double> U(0.02, 0.98);
   const size_t step = std::max<size_t>(1, m.cells.count() / 300);
   int checked = 0, converged = 0;
-  for (size_t c = 0; c < m.cells.count(); c += step) {
-    const CellView<double> v = m.cells.view(c);
+  // Both CPU kernels (--kernel scalar, simd).
+  for (size_t c = 0; c < 2 * m.cells.count(); c += step) {
+    CellView<double> v = m.cells.view(c % m.cells.count());
+    v.simd = c >= m.cells.count();
     for (int k = 0; k < 4; ++k) {
       const glm::dvec3 u(U(rng), U(rng), U(rng));
       const CellPoint<double> p = evaluateCell(v, u);
@@ -42,7 +44,8 @@ TEST_P(InversionRoundTrip, NewtonReturnsToTheParameters) {
       const double cond = glm::length(J[0]) * glm::length(J[1]) * glm::length(J[2]) /
                           std::max(std::abs(glm::determinant(J)), 1e-300);
       if (cond < 1e6) {
-        EXPECT_LT(glm::length(r.u - u), 1e-7) << "cell " << c;
+        EXPECT_LT(glm::length(r.u - u), 1e-7)
+            << "cell " << c % m.cells.count() << " simd " << v.simd;
       }
     }
   }
@@ -61,15 +64,20 @@ TEST_P(InversionRoundTrip, FaceEvaluationEqualsCellEvaluationOnTheFace) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(-0.2, 1.2);
   const size_t step = std::max<size_t>(1, m.cells.count() / 200);
-  for (size_t c = 0; c < m.cells.count(); c += step) {
-    const CellView<double> v = m.cells.view(c);
+  // Both CPU kernels: the vectorised twin's fused multiply-adds by exact 0 and 1 are
+  // exact too, and it contracts in the same order.
+  for (size_t c = 0; c < 2 * m.cells.count(); c += step) {
+    CellView<double> v = m.cells.view(c % m.cells.count());
+    v.simd = c >= m.cells.count();
     for (int f = 0; f < kFacesPerCell; ++f) {
       const glm::dvec2 st(U(rng), U(rng));
       const CellPoint<double> p = evaluateCell(v, faceToCell(f, st));
       const FacePoint<double> q = evaluateFace(v, f, st);
-      ASSERT_EQ(p.x, q.x) << "cell " << c << " face " << f;
-      ASSERT_EQ(p.J[faceAxisS(f)], q.Cs) << "cell " << c << " face " << f;
-      ASSERT_EQ(p.J[faceAxisT(f)], q.Ct) << "cell " << c << " face " << f;
+      ASSERT_EQ(p.x, q.x) << "cell " << c % m.cells.count() << " face " << f << " simd " << v.simd;
+      ASSERT_EQ(p.J[faceAxisS(f)], q.Cs)
+          << "cell " << c % m.cells.count() << " face " << f << " simd " << v.simd;
+      ASSERT_EQ(p.J[faceAxisT(f)], q.Ct)
+          << "cell " << c % m.cells.count() << " face " << f << " simd " << v.simd;
       ASSERT_EQ(p.w, q.w);
     }
   }
@@ -133,12 +141,15 @@ TEST(FaceHits, PlanarFacesMatchTheAnalyticIntersection) {
   validateModel(nm);
   const Model m = preprocess(std::move(nm));
   ASSERT_EQ(m.cells.count(), 1u);
-  const CellView<double> v = m.cells.view(0);
+  CellView<double> v = m.cells.view(0);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(0.05, 0.95);
   KernelOptions<double> opt;
   int hits = 0;
-  for (FaceMethod method : {FaceMethod::RootIso, FaceMethod::Heuristic}) {
+  // Both face methods, with both CPU kernels.
+  for (int variant = 0; variant < 4; ++variant) {
+    const FaceMethod method = variant % 2 ? FaceMethod::Heuristic : FaceMethod::RootIso;
+    v.simd = variant >= 2;
     opt.faces = method;
     for (int k = 0; k < 240; ++k) {
       const int f = k % kFacesPerCell;
@@ -189,7 +200,7 @@ TEST(FaceHits, PlanarFacesMatchTheAnalyticIntersection) {
       ++hits;
     }
   }
-  EXPECT_EQ(hits, 480);
+  EXPECT_EQ(hits, 960);  // 240 rays, 2 methods, 2 kernels
 }
 
 // The outer (r = 2) and inner (r = 1) faces of a one-cell quarter ring are exact
@@ -345,11 +356,13 @@ TEST(IsoSearch, AdaptiveAndEquidistantFindTheSameRoots) {
   fine.stepPx = 1.0;  // one footprint: 1e-3 t here, about 1/600 of a cell
   uint64_t evalsAdaptive = 0, evalsFine = 0;
   int roots = 0;
-  for (int k = 0; k < 300; ++k) {
+  // The first 300 rays with the scalar kernel, the next 300 with simd.
+  for (int k = 0; k < 600; ++k) {
     // Rays through random cells along random directions; the segment is where the
     // ray is inside the cell's parameter cube (found by sampling in the test).
     const uint32_t c = static_cast<uint32_t>(U(rng) * m.cells.count()) % m.cells.count();
-    const CellView<double> v = m.cells.view(c, a);
+    CellView<double> v = m.cells.view(c, a);
+    v.simd = k >= 300;
     const glm::dvec3 u0(U(rng), U(rng), U(rng));
     const glm::dvec3 x0 = evaluateCell(v, u0).x;
     const glm::dvec3 dir = glm::normalize(glm::dvec3(U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5));
@@ -381,7 +394,7 @@ TEST(IsoSearch, AdaptiveAndEquidistantFindTheSameRoots) {
     evalsAdaptive += na.pointEvaluations;
     evalsFine += nf.pointEvaluations;
   }
-  EXPECT_GT(roots, 50);
+  EXPECT_GT(roots, 100);
   EXPECT_LT(evalsAdaptive, evalsFine);
 }
 

@@ -44,13 +44,18 @@ TEST_P(RenderVsTruth, LowResolutionRenderMatchesTheTruth) {
   Model m = preprocess(loadSceneModel(s));
   const setup::ResolvedRender r = test::sceneRender(s, m, c.view, 96, 96);
   const Camera& cam = r.camera;
-  const RenderSettings& settings = r.settings;
-  const RenderOutput out = renderFrame(m, cam, settings);
-  const TruthRenderer truth(m.nurbs, setup::truthSettings(settings, c.truthStepPx));
+  const TruthRenderer truth(m.nurbs, setup::truthSettings(r.settings, c.truthStepPx));
   const Framebuffer ref = truth.render(cam);
-  const DiffReport d = compareImages(toImage(out.fb), toImage(ref), cam);
-  test::expectMatchesTheTruth(d, settings);
-  RecordProperty("report", d.json().dump());
+  // Both CPU kernels against the same truth.
+  for (CpuKernel k : {CpuKernel::Scalar, CpuKernel::Simd}) {
+    SCOPED_TRACE(cpuKernelName(k));
+    RenderSettings settings = r.settings;
+    settings.cpuKernel = k;
+    const RenderOutput out = renderFrame(m, cam, settings);
+    const DiffReport d = compareImages(toImage(out.fb), toImage(ref), cam);
+    test::expectMatchesTheTruth(d, settings);
+    RecordProperty(std::string("report_") + cpuKernelName(k), d.json().dump());
+  }
 }
 
 const Case kCases[] = {
@@ -136,18 +141,15 @@ TEST(SingularScenes, DiscCornersAreSingularWithoutCollapsedFaces) {
 // orientation and, converged on the other sheet, starts again from its end reflected
 // into the cell (kernel/invert.h); extrapolated guesses move at most half the cube; a
 // crossing where a run of samples that fail to invert begins or ends is looked for by
-// Newton from the good sample's parameters (kernel/face_hits.h). Now at 96x96 and at 64x64 all nine views
-// match: no kind mismatch away from silhouettes (2 at them in disc_pipe default at
-// 96x96), no isosurface hit in one image only, every depth error 0 as igacast diff
-// reports it (disc_pipe default at 64x64: Ziso 7.8e-6 footprints).
-// CI runs the five views that failed (at 64x64 as at 96x96) at 64x64: the truth's
-// sampling takes most of the time, about 110 s together on 2 busy cores. The ball's
-// views and disc_pipe grazing were right before the fix too.
+// Newton from the good sample's parameters (kernel/face_hits.h). Now at 96x96 and at 64x64 all nine
+// views match: no kind mismatch away from silhouettes (2 at them in disc_pipe default at 96x96), no
+// isosurface hit in one image only, every depth error 0 as igacast diff reports it (disc_pipe
+// default at 64x64: Ziso 7.8e-6 footprints). CI runs the five views that failed (at 64x64 as at
+// 96x96) at 64x64: the truth's sampling takes most of the time, about 110 s together on 2 busy
+// cores. The ball's views and disc_pipe grazing were right before the fix too.
 const Case kSingularCheckedCases[] = {
-    {"scenes/singular/disc_pipe.json", "default"},
-    {"scenes/singular/disc_pipe.json", "corner"},
-    {"scenes/singular/disc_torus.json", "default"},
-    {"scenes/singular/disc_torus.json", "corner"},
+    {"scenes/singular/disc_pipe.json", "default"},  {"scenes/singular/disc_pipe.json", "corner"},
+    {"scenes/singular/disc_torus.json", "default"}, {"scenes/singular/disc_torus.json", "corner"},
     {"scenes/singular/disc_torus.json", "grazing"},
 };
 
@@ -156,11 +158,17 @@ TEST_P(SingularVsTruth, LowResolutionRenderMatchesTheTruth) {
   const Scene s = loadScene(test::sourcePath(c.scene));
   Model m = preprocess(loadSceneModel(s));
   const setup::ResolvedRender r = test::sceneRender(s, m, c.view, 64, 64);
-  const RenderOutput out = renderFrame(m, r.camera, r.settings);
   const TruthRenderer truth(m.nurbs, setup::truthSettings(r.settings, c.truthStepPx));
-  const DiffReport d = compareImages(toImage(out.fb), toImage(truth.render(r.camera)), r.camera);
-  test::expectMatchesTheTruth(d, r.settings);
-  RecordProperty("report", d.json().dump());
+  const Framebuffer ref = truth.render(r.camera);
+  for (CpuKernel k : {CpuKernel::Scalar, CpuKernel::Simd}) {
+    SCOPED_TRACE(cpuKernelName(k));
+    RenderSettings settings = r.settings;
+    settings.cpuKernel = k;
+    const RenderOutput out = renderFrame(m, r.camera, settings);
+    const DiffReport d = compareImages(toImage(out.fb), toImage(ref), r.camera);
+    test::expectMatchesTheTruth(d, settings);
+    RecordProperty(std::string("report_") + cpuKernelName(k), d.json().dump());
+  }
 }
 
 // Rays that pass the disc torus's singular corners outside the cells meet points with
@@ -196,9 +204,10 @@ TEST(SingularScenes, RaysPastTheSingularCornersStayCheap) {
 //     of its faces meet, and finds both entries 5e-6 apart: entered twice, the later
 //     entry kept (the trace names each anomaly's kind, kernel/trace.h).
 TEST(SingularScenes, AnomaliesAreTheKnownOnes) {
-  const std::map<std::string, int> known = {
-      {"disc_torus/default/double", 1}, {"disc_torus/default/float", 1},
-      {"disc_torus/grazing/float", 3}, {"disc_ball/pole/float", 1}};
+  const std::map<std::string, int> known = {{"disc_torus/default/double", 1},
+                                            {"disc_torus/default/float", 1},
+                                            {"disc_torus/grazing/float", 3},
+                                            {"disc_ball/pole/float", 1}};
   for (const char* name : {"disc_pipe", "disc_torus", "disc_ball"}) {
     const Scene s = loadScene(test::sourcePath(std::string("scenes/singular/") + name + ".json"));
     Model m = preprocess(loadSceneModel(s));

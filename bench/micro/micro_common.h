@@ -18,7 +18,7 @@ namespace igacast::micro {
 template <class T>
 struct SyntheticCell {
   int n;
-  std::vector<T> ctrl, attr;
+  std::vector<T> ctrl, attr, attrW;  // attrW: w a (for --kernel simd)
   CellView<T> view() const {
     CellView<T> v;
     v.degree[0] = v.degree[1] = v.degree[2] = n;
@@ -26,6 +26,7 @@ struct SyntheticCell {
     v.stride[1] = (n + 1) * (n + 1);
     v.ctrl = ctrl.data();
     v.attr = attr.data();
+    v.attrW = attrW.data();
     v.orientation = 1;  // a jittered identity grid: det J > 0
     return v;
   }
@@ -47,7 +48,9 @@ SyntheticCell<T> syntheticCell(int n, unsigned seed = 1) {
         const double z = (n ? double(k) / n : 0.5) + J(rng) / m;
         c.ctrl.insert(c.ctrl.end(), {T(w * x), T(w * y), T(w * z), T(w)});
         c.attr.push_back(T(A(rng)));
+        c.attrW.push_back(c.ctrl.back() * c.attr.back());
       }
+  c.attrW.insert(c.attrW.end(), 3, T(0));  // padded as useSimdKernel pads it
   return c;
 }
 

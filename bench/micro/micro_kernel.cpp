@@ -6,6 +6,7 @@
 
 #include "kernel/face_hits.h"
 #include "kernel/iso.h"
+#include "kernel/simd/simd.h"
 #include "micro_common.h"
 
 namespace igacast::micro {
@@ -22,11 +23,13 @@ std::vector<Vec3<T>> randomPoints(size_t n, double lo, double hi, unsigned seed)
 
 // ---- Point evaluation (paper section 4, eq. 12-13) -------------------------------
 
+// Arg 1: the kernel (0 scalar, the reference; 1 simd, kernel/simd/).
 template <class T>
 void BM_EvaluateCell(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const SyntheticCell<T> c = syntheticCell<T>(n);
-  const CellView<T> v = c.view();
+  CellView<T> v = c.view();
+  v.simd = state.range(1) != 0;
   const auto pts = randomPoints<T>(1024, 0.0, 1.0, 3);
   size_t i = 0;
   for (auto _ : state) {
@@ -38,15 +41,22 @@ void BM_EvaluateCell(benchmark::State& state) {
   state.counters["flops_per_eval"] = evaluateFlops(n, true);
   state.counters["flops_per_s"] =
       benchmark::Counter(evals * evaluateFlops(n, true), benchmark::Counter::kIsRate);
+  if (v.simd) state.SetLabel(simd::targetName());
 }
-BENCHMARK_TEMPLATE(BM_EvaluateCell, float)->DenseRange(1, 4)->ArgName("degree");
-BENCHMARK_TEMPLATE(BM_EvaluateCell, double)->DenseRange(1, 4)->ArgName("degree");
+BENCHMARK_TEMPLATE(BM_EvaluateCell, float)
+    ->ArgsProduct({{1, 2, 3, 4}, {0, 1}})
+    ->ArgNames({"degree", "simd"});
+BENCHMARK_TEMPLATE(BM_EvaluateCell, double)
+    ->ArgsProduct({{1, 2, 3, 4}, {0, 1}})
+    ->ArgNames({"degree", "simd"});
 
+// Arg 1: the kernel, as BM_EvaluateCell.
 template <class T>
 void BM_EvaluateFace(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const SyntheticCell<T> c = syntheticCell<T>(n);
-  const CellView<T> v = c.view();
+  CellView<T> v = c.view();
+  v.simd = state.range(1) != 0;
   const auto pts = randomPoints<T>(1024, 0.0, 1.0, 4);
   size_t i = 0;
   for (auto _ : state) {
@@ -55,9 +65,14 @@ void BM_EvaluateFace(benchmark::State& state) {
   }
   state.counters["evals_per_s"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  if (v.simd) state.SetLabel(simd::targetName());
 }
-BENCHMARK_TEMPLATE(BM_EvaluateFace, float)->DenseRange(1, 4)->ArgName("degree");
-BENCHMARK_TEMPLATE(BM_EvaluateFace, double)->DenseRange(1, 4)->ArgName("degree");
+BENCHMARK_TEMPLATE(BM_EvaluateFace, float)
+    ->ArgsProduct({{1, 2, 3, 4}, {0, 1}})
+    ->ArgNames({"degree", "simd"});
+BENCHMARK_TEMPLATE(BM_EvaluateFace, double)
+    ->ArgsProduct({{1, 2, 3, 4}, {0, 1}})
+    ->ArgNames({"degree", "simd"});
 
 // ---- Point inversion (section 5, eq. 2-5) ----------------------------------------
 // From a guess 0.05 away in every parameter, as the ray walk's continuation gives.

@@ -20,6 +20,13 @@ struct CellView {
   const T* ctrl;    // the cell's first control point (4 values per index)
   const T* attr;    // the cell's first value of one attribute, or nullptr
   int orientation;  // sign of det J inside the cell (+1, -1), 0 if not known
+  // Evaluate with the vectorised twin (--kernel simd, kernel/simd/): the same
+  // contraction with multiply-adds fused, within 1e-9 x the cell size of the scalar
+  // reference in double. The GLSL twin has no such field: the GPU mirrors scalar.
+  bool simd = false;
+  // The attribute's control values times their weights (w a, one per index, as attr),
+  // which the vectorised twin loads a row at a time; nullptr: it multiplies per point.
+  const T* attrW = nullptr;
 };
 
 template <class T>

@@ -28,6 +28,18 @@ struct CellSample {
   Vec3<T> da;  // d Psi / d u_c, eq. (12)
 };
 
+// A point of face f (face.h) and its two tangents: the cell's net restricted to the
+// face's (n_s+1)(n_t+1) control points and contracted in s, then t, so O(n^2) instead
+// of the O(n^3) of evaluateCell at faceToCell(f, st). The Bernstein values of the fixed
+// parameter (0 or 1) are exact unit vectors, so both give bit-identical results.
+template <class T>
+struct FacePoint {
+  Vec3<T> x;   // C(s, t)
+  Vec3<T> Cs;  // d C / d s
+  Vec3<T> Ct;  // d C / d t
+  T w;
+};
+
 namespace detail {
 
 // Homogeneous sums H = sum B w P (4 comps) and A = sum B w a with their three
@@ -130,29 +142,21 @@ inline void contractFace(const CellView<T>& cell, int f, const Vec2<T>& st, Vec4
   }
 }
 
-}  // namespace detail
-
-// Position and Jacobian at local parameters uvw in [0,1]^3 (extrapolates outside).
+// The quotient rule d(h/w) = (dh - x dw) / w on the homogeneous sums: shared by the
+// scalar reference and its vectorised twin (kernel/simd/), which differ only in how
+// they contract the net.
 template <class T>
-inline CellPoint<T> evaluateCell(const CellView<T>& cell, const Vec3<T>& uvw) {
-  Vec4<T> H[4];
-  T A[4];
-  detail::contractCell<T, false>(cell, uvw, H, A);
+inline CellPoint<T> cellPointFrom(const Vec4<T> H[4]) {
   CellPoint<T> r;
   r.w = H[0].w;
   const T inv = T(1) / r.w;
   r.x = Vec3<T>(H[0]) * inv;
-  // Quotient rule: d(h/w) = (dh - x dw) / w.
   for (int c = 0; c < 3; ++c) r.J[c] = (Vec3<T>(H[c + 1]) - r.x * H[c + 1].w) * inv;
   return r;
 }
 
-// Position, Jacobian, attribute value and its parameter gradient (cell.attr set).
 template <class T>
-inline CellSample<T> evaluateCellWithAttribute(const CellView<T>& cell, const Vec3<T>& uvw) {
-  Vec4<T> H[4];
-  T A[4];
-  detail::contractCell<T, true>(cell, uvw, H, A);
+inline CellSample<T> cellSampleFrom(const Vec4<T> H[4], const T A[4]) {
   CellSample<T> r;
   r.w = H[0].w;
   const T inv = T(1) / r.w;
@@ -165,20 +169,53 @@ inline CellSample<T> evaluateCellWithAttribute(const CellView<T>& cell, const Ve
   return r;
 }
 
-// A point of face f (face.h) and its two tangents: the cell's net restricted to the
-// face's (n_s+1)(n_t+1) control points and contracted in s, then t, so O(n^2) instead
-// of the O(n^3) of evaluateCell at faceToCell(f, st). The Bernstein values of the fixed
-// parameter (0 or 1) are exact unit vectors, so both give bit-identical results.
 template <class T>
-struct FacePoint {
-  Vec3<T> x;   // C(s, t)
-  Vec3<T> Cs;  // d C / d s
-  Vec3<T> Ct;  // d C / d t
-  T w;
-};
+inline FacePoint<T> facePointFrom(const Vec4<T>& h, const Vec4<T>& hs, const Vec4<T>& ht) {
+  FacePoint<T> r;
+  r.w = h.w;
+  const T inv = T(1) / r.w;
+  r.x = Vec3<T>(h) * inv;
+  r.Cs = (Vec3<T>(hs) - r.x * hs.w) * inv;
+  r.Ct = (Vec3<T>(ht) - r.x * ht.w) * inv;
+  return r;
+}
+
+}  // namespace detail
+
+// The vectorised twins (kernel/simd/evaluate_simd.cpp, chosen at run time for the CPU
+// by Highway's dynamic dispatch): reached where cell.simd is set.
+namespace simd {
+CellPoint<float> evaluateCell(const CellView<float>& cell, const Vec3<float>& uvw);
+CellPoint<double> evaluateCell(const CellView<double>& cell, const Vec3<double>& uvw);
+CellSample<float> evaluateCellWithAttribute(const CellView<float>& cell, const Vec3<float>& uvw);
+CellSample<double> evaluateCellWithAttribute(const CellView<double>& cell, const Vec3<double>& uvw);
+FacePoint<float> evaluateFace(const CellView<float>& cell, int f, const Vec2<float>& st);
+FacePoint<double> evaluateFace(const CellView<double>& cell, int f, const Vec2<double>& st);
+}  // namespace simd
+
+// Position and Jacobian at local parameters uvw in [0,1]^3 (extrapolates outside).
+template <class T>
+inline CellPoint<T> evaluateCell(const CellView<T>& cell, const Vec3<T>& uvw) {
+  if (cell.simd) return simd::evaluateCell(cell, uvw);
+  Vec4<T> H[4];
+  T A[4];
+  detail::contractCell<T, false>(cell, uvw, H, A);
+  return detail::cellPointFrom(H);
+}
+
+// Position, Jacobian, attribute value and its parameter gradient (cell.attr set).
+template <class T>
+inline CellSample<T> evaluateCellWithAttribute(const CellView<T>& cell, const Vec3<T>& uvw) {
+  if (cell.simd) return simd::evaluateCellWithAttribute(cell, uvw);
+  Vec4<T> H[4];
+  T A[4];
+  detail::contractCell<T, true>(cell, uvw, H, A);
+  return detail::cellSampleFrom(H, A);
+}
 
 template <class T>
 inline FacePoint<T> evaluateFace(const CellView<T>& cell, int f, const Vec2<T>& st) {
+  if (cell.simd) return simd::evaluateFace(cell, f, st);
   const int na = cell.degree[faceAxisS(f)], nb = cell.degree[faceAxisT(f)];
   Vec4<T> h, hs, ht;
   if (na == 2 && nb == 2)
@@ -187,13 +224,7 @@ inline FacePoint<T> evaluateFace(const CellView<T>& cell, int f, const Vec2<T>& 
     detail::contractFace<T, 3, 3>(cell, f, st, h, hs, ht);
   else
     detail::contractFace<T, -1, -1>(cell, f, st, h, hs, ht);
-  FacePoint<T> r;
-  r.w = h.w;
-  const T inv = T(1) / r.w;
-  r.x = Vec3<T>(h) * inv;
-  r.Cs = (Vec3<T>(hs) - r.x * hs.w) * inv;
-  r.Ct = (Vec3<T>(ht) - r.x * ht.w) * inv;
-  return r;
+  return detail::facePointFrom(h, hs, ht);
 }
 
 }  // namespace igacast

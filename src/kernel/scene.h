@@ -46,6 +46,8 @@ struct KernelScene {
   const uint8_t* faceKind;         // kKindOuter / kKindInner / kKindDegenerate
   const int32_t* faceTwin;         // the same surface seen from the neighbour, or -1
   const uint8_t* twinOrientation;  // maps our face parameters to the twin's
+  bool simd = false;               // evaluate with the vectorised twin (CellView::simd)
+  const T* attrW = nullptr;        // w a per control point for it (CellView::attrW)
 
   CellView<T> cell(uint32_t c) const {
     CellView<T> v;
@@ -55,6 +57,8 @@ struct KernelScene {
     v.ctrl = ctrl + 4 * cellOffset[c];
     v.attr = attr ? attr + cellOffset[c] : nullptr;
     v.orientation = cellOrientation ? cellOrientation[c] : 0;
+    v.simd = simd;
+    v.attrW = attrW ? attrW + cellOffset[c] : nullptr;
     return v;
   }
 };

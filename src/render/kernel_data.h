@@ -14,6 +14,7 @@ template <class T>
 struct KernelData {
   BigVector<T> ctrl, attr;              // float copies (empty for double)
   std::vector<T> size, bounds, lo, hi;  // float copies (empty for double)
+  std::vector<T> attrW;                 // w a per control point (--kernel simd)
   KernelScene<T> scene{};
 };
 
@@ -62,6 +63,19 @@ void makeKernelData(const Model& m, int attribute, KernelData<T>& out) {
   s.faceKind = reinterpret_cast<const uint8_t*>(m.faces.kind.data());
   s.faceTwin = m.faces.twin.data();
   s.twinOrientation = m.faces.twinOrientation.data();
+}
+
+// The scene for the vectorised kernel (--kernel simd): its flag, and the attribute's
+// control values times their weights, rounded once as the scalar kernel rounds them.
+template <class T>
+void useSimdKernel(const Model& m, KernelData<T>& out) {
+  KernelScene<T>& s = out.scene;
+  s.simd = true;
+  if (!s.attr) return;
+  const size_t n = m.cells.ctrl.size() / 4;
+  out.attrW.assign(n + 3, T(0));  // padded: the kernel loads 4 of a row's values
+  for (size_t i = 0; i < n; ++i) out.attrW[i] = s.ctrl[4 * i + 3] * s.attr[i];
+  s.attrW = out.attrW.data();
 }
 
 }  // namespace igacast

@@ -16,6 +16,7 @@ inline constexpr const char* kSamplingMethodNames[] = {"adaptive", "equidistant"
 inline constexpr const char* kBoundaryModeNames[] = {"opaque", "transparent", "off"};
 inline constexpr const char* kPrecisionNames[] = {"float", "double"};
 inline constexpr const char* kDeviceNames[] = {"cpu", "vulkan"};
+inline constexpr const char* kCpuKernelNames[] = {"scalar", "simd"};
 
 template <size_t N>
 inline const char* nameOf(const char* const (&names)[N], int value) {
@@ -47,6 +48,9 @@ inline const char* precisionName(Precision p) {
 }
 inline const char* deviceName(Device d) {
   return nameOf(kDeviceNames, static_cast<int>(d));
+}
+inline const char* cpuKernelName(CpuKernel k) {
+  return nameOf(kCpuKernelNames, static_cast<int>(k));
 }
 
 }  // namespace igacast

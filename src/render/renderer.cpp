@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "kernel/simd/simd.h"
 #include "render/camera.h"
 #include "render/caster.h"
 #include "render/kernel_data.h"
@@ -21,6 +22,7 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
 
   KernelData<T> data;
   makeKernelData(model, s.attribute, data);
+  if (s.cpuKernel == CpuKernel::Simd) useSimdKernel(model, data);
   const KernelOptions<T> opt = convertOptions<T>(s.kernel);
   out.fb.resize(camera.width, camera.height);
   const T tNear = T(setup.tNear);
@@ -36,6 +38,11 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
 }
 
 }  // namespace
+
+CpuKernel defaultCpuKernel() {
+  static const CpuKernel k = simd::vectorised(true) ? CpuKernel::Simd : CpuKernel::Scalar;
+  return k;
+}
 
 FrameSetup makeFrameSetup(Model& model, const Camera& camera, const RenderSettings& s) {
   FrameSetup setup;

@@ -19,16 +19,22 @@ enum class Precision { Float = 0, Double = 1 };  // render/names.h spells them
 // Where the frame is rendered: the CPU reference, or the GPU twin on a Vulkan device
 // (gpu/renderer.h; setup/render.h picks). render/names.h spells them.
 enum class Device { Cpu = 0, Vulkan = 1 };
+// The CPU kernel's point evaluation (--kernel): the scalar reference the GLSL twin
+// mirrors, or its vectorised twin (kernel/simd/). render/names.h spells them.
+enum class CpuKernel { Scalar = 0, Simd = 1 };
+// simd where this CPU evaluates double with vectors (AVX2 or better), else scalar.
+CpuKernel defaultCpuKernel();
 
 struct RenderSettings {
   std::string frontEnd = defaultFrontEnd();  // its name (--accel)
   FrontEndOptions frontEndOptions;
   KernelOptions<double> kernel;  // converted for the float kernel
   Precision precision = Precision::Double;
-  Device device = Device::Cpu;  // --device
-  std::string gpu;              // --gpu NAME: the Vulkan device whose name contains it
-  int attribute = -1;                 // index into the model's attributes, -1: none
-  std::optional<PixelWindow> window;  // default: the whole image
+  Device device = Device::Cpu;               // --device
+  CpuKernel cpuKernel = defaultCpuKernel();  // --kernel (the CPU's; the GPU mirrors scalar)
+  std::string gpu;                           // --gpu NAME: the Vulkan device whose name contains it
+  int attribute = -1;                        // index into the model's attributes, -1: none
+  std::optional<PixelWindow> window;         // default: the whole image
   std::function<void(double)> progress;
 };
 

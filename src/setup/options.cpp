@@ -29,6 +29,9 @@ std::vector<std::string> precisionNames() {
 std::vector<std::string> deviceNames() {
   return names(kDeviceNames);
 }
+std::vector<std::string> cpuKernelNames() {
+  return names(kCpuKernelNames);
+}
 std::vector<std::string> sortNames() {
   return names(kSortMethodNames);
 }
@@ -90,6 +93,10 @@ const std::vector<OptionRow> kOptionTable = {
    IGACAST_FIELD(render.kernel.maxNewton)},
   {"--precision", "precision", "kernel scalar", OptionType::Choice, 0, 0, precisionNames,
    IGACAST_FIELD(render.precision)},
+  {"--kernel", "kernel",
+   "CPU point evaluation (scalar: the reference the GLSL twin mirrors; simd: vectorised, "
+   "fused multiply-adds)",
+   OptionType::Choice, 0, 0, cpuKernelNames, IGACAST_FIELD(render.cpuKernel)},
   {"--device", "device", "render device (vulkan: the GPU twin, --accel lists only)",
    OptionType::Choice, 0, 0, deviceNames, IGACAST_FIELD(render.device)},
   {"--threads", nullptr, "worker threads (0: all cores; 1: the calling thread)",

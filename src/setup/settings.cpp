@@ -224,6 +224,8 @@ ResolvedRender resolveRender(const Scene* s, const Model& m, const ViewOptions& 
     o.legendLo = m.attributeRange[rs.attribute].x;
     o.legendHi = m.attributeRange[rs.attribute].y;
   }
+  // The GPU twin mirrors the scalar kernel: what its frame is diffed against.
+  if (rs.device == Device::Vulkan) rs.cpuKernel = CpuKernel::Scalar;
   checkMemory(r, v, m, src);
   return r;
 }
@@ -318,7 +320,8 @@ std::map<std::string, std::string> exrInfo(const std::string& scene, const Resol
           {"accel", truth ? "truth" : r.settings.frontEnd},
           {"attribute", r.attributeName},
           {"isovalues", isoValuesText(r.settings)},
-          {"precision", truth ? "double" : precisionName(r.settings.precision)}};
+          {"precision", truth ? "double" : precisionName(r.settings.precision)},
+          {"kernel", truth ? "truth" : cpuKernelName(r.settings.cpuKernel)}};
 }
 
 struct ThreadLimit::Impl {
