@@ -213,7 +213,7 @@ std::vector<std::pair<std::string, std::string>> everySceneView() {
 
 // Every scene view at 64x64 (turbine_full aside: the turbine's views cover it), both
 // precisions. Double: the same kind at every pixel and Z, Ziso within 1e-9 x the model
-// size (measured: at most 4.2e-14 over 143,360 pixels: the converged roots agree to
+// size (measured: at most 4.9e-14 over 143,360 pixels: the converged roots agree to
 // rounding, no Newton stop moved by an iteration). Float: the float kernel's own
 // tolerances against double (test::expectFloatMatchesDouble), which the two float
 // kernels meet by far (measured: no kind differs, at most 2.6e-5 x the model size).

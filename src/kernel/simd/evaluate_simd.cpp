@@ -10,8 +10,10 @@
 // fuses. The results differ from the scalar reference's by the rounding of the fused
 // multiply-adds: within 1e-9 x the cell size in double (tests/simd_test.cpp).
 //
-// The attribute's sums stay scalar: five homogeneous components do not fill a vector,
-// and packing them costs more than it saves (measured: bench/micro BM_EvaluateCell).
+// Where the target has 8 lanes of T (double on AVX-512, float on AVX2), the value and
+// the u-derivative of a row share one vector (contractCell8): tri-quadratic double
+// evaluation 26 ns against 33 ns with 4 lanes, one AMD EPYC core (BM_EvaluateCell).
+// The attribute is contracted by rows of w a (CellView::attrW), v and w first, u last.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernel/simd/evaluate_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -42,10 +44,8 @@ template <class T>
 HWY_INLINE void basis(int n, T t, T* b, T* d) {
   const T s = T(1) - t;
   b[0] = T(1);
-#pragma GCC unroll 8
   for (int k = 1; k < n; ++k) {
     b[k] = t * b[k - 1];
-#pragma GCC unroll 8
     for (int j = k - 1; j > 0; --j) b[j] = s * b[j] + t * b[j - 1];
     b[0] = s * b[0];
   }
@@ -55,11 +55,9 @@ HWY_INLINE void basis(int n, T t, T* b, T* d) {
   }
   const T nn = T(n);
   d[n] = nn * b[n - 1];
-#pragma GCC unroll 8
   for (int j = n - 1; j > 0; --j) d[j] = nn * (b[j - 1] - b[j]);
   d[0] = -nn * b[0];
   b[n] = t * b[n - 1];
-#pragma GCC unroll 8
   for (int j = n - 1; j > 0; --j) b[j] = s * b[j] + t * b[j - 1];
   b[0] = s * b[0];
 }
@@ -95,17 +93,14 @@ HWY_INLINE void contractCell4(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<
   const bool rows = withAttr && cell.attrW != nullptr && n0 < 4;
   const auto inRow = hn::FirstN(d, static_cast<size_t>(n0 + 1));
   V Ubb = hn::Zero(d), Udb = hn::Zero(d), Ubd = hn::Zero(d);
-#pragma GCC unroll 8
   for (int k = 0; k <= n2; ++k) {
     V hk = hn::Zero(d), huk = hn::Zero(d), hvk = hn::Zero(d);
     V Sb = hn::Zero(d), Sd = hn::Zero(d);
     T ak = T(0), auk = T(0), avk = T(0);
-#pragma GCC unroll 8
     for (int j = 0; j <= n1; ++j) {
       V hj = hn::Zero(d), huj = hn::Zero(d);
       T aj = T(0), auj = T(0);
       const int row = j * cell.stride[0] + k * cell.stride[1];
-#pragma GCC unroll 8
       for (int i = 0; i <= n0; ++i) {
         const int idx = row + i;
         const V p = hn::LoadU(d, P + 4 * idx);
@@ -165,14 +160,122 @@ HWY_INLINE void contractCell4(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<
   A[3] = A3;
 }
 
+#undef IGACAST_SIMD_HAS8  // (this file is compiled once per target)
+#if HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128
+#define IGACAST_SIMD_HAS8 1
+// contractCell4 with the value and the u-derivative of a row side by side in one
+// 8-lane vector (double on AVX-512, float on AVX2): [p | p] times [B_i | dB_i] is one
+// multiply-add per control point instead of two; rows and slabs likewise pair what
+// shares a factor. The attribute as in contractCell4.
+template <class T, bool withAttr, int N0, int N1, int N2>
+HWY_INLINE void contractCell8(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
+  const hn::FixedTag<T, 4> d;
+  const hn::FixedTag<T, 8> d8;
+  using V = hn::Vec<decltype(d)>;
+  using V8 = hn::Vec<decltype(d8)>;
+  const int n0 = N0 >= 0 ? N0 : cell.degree[0];
+  const int n1 = N1 >= 0 ? N1 : cell.degree[1];
+  const int n2 = N2 >= 0 ? N2 : cell.degree[2];
+  T bu[kMaxOrder] = {}, du[kMaxOrder] = {};
+  T bv[kMaxOrder], dv[kMaxOrder], bw[kMaxOrder], dw[kMaxOrder];
+  basis(n0, uvw.x, bu, du);
+  basis(n1, uvw.y, bv, dv);
+  basis(n2, uvw.z, bw, dw);
+  V8 c[kMaxOrder];  // [B_i | dB_i] of u
+  for (int i = 0; i <= n0; ++i) c[i] = hn::Combine(d8, hn::Set(d, du[i]), hn::Set(d, bu[i]));
+  V8 H01 = hn::Zero(d8);  // [H0 | H1]
+  V H2 = hn::Zero(d), H3 = hn::Zero(d);
+  T A0 = T(0), A1 = T(0), A2 = T(0), A3 = T(0);
+  const T* P = cell.ctrl;
+  const T* a = cell.attr;
+  const bool rows = withAttr && cell.attrW != nullptr && n0 < 4;
+  const auto inRow = hn::FirstN(d, static_cast<size_t>(n0 + 1));
+  V Ubb = hn::Zero(d), Udb = hn::Zero(d), Ubd = hn::Zero(d);
+  for (int k = 0; k <= n2; ++k) {
+    V8 K = hn::Zero(d8);  // [hk | huk]
+    V hvk = hn::Zero(d);
+    V Sb = hn::Zero(d), Sd = hn::Zero(d);
+    T ak = T(0), auk = T(0), avk = T(0);
+    for (int j = 0; j <= n1; ++j) {
+      V8 R = hn::Zero(d8);  // [hj | huj]
+      T aj = T(0), auj = T(0);
+      const int row = j * cell.stride[0] + k * cell.stride[1];
+      for (int i = 0; i <= n0; ++i) {
+        const int idx = row + i;
+        const V p = hn::LoadU(d, P + 4 * idx);
+        R = hn::MulAdd(c[i], hn::Combine(d8, p, p), R);
+        if (withAttr && !rows) {
+          const T wa = P[4 * idx + 3] * a[idx];
+          aj = madd(bu[i], wa, aj);
+          auj = madd(du[i], wa, auj);
+        }
+      }
+      const V dvj = hn::Set(d, dv[j]);
+      K = hn::MulAdd(hn::Set(d8, bv[j]), R, K);
+      hvk = hn::MulAdd(dvj, hn::LowerHalf(d, R), hvk);
+      if (rows) {
+        const V wa = hn::IfThenElseZero(inRow, hn::LoadU(d, cell.attrW + row));
+        Sb = hn::MulAdd(hn::Set(d, bv[j]), wa, Sb);
+        Sd = hn::MulAdd(dvj, wa, Sd);
+      } else if constexpr (withAttr) {
+        ak = madd(bv[j], aj, ak);
+        auk = madd(bv[j], auj, auk);
+        avk = madd(dv[j], aj, avk);
+      }
+    }
+    const V bwk = hn::Set(d, bw[k]), dwk = hn::Set(d, dw[k]);
+    H01 = hn::MulAdd(hn::Set(d8, bw[k]), K, H01);
+    H2 = hn::MulAdd(bwk, hvk, H2);
+    H3 = hn::MulAdd(dwk, hn::LowerHalf(d, K), H3);
+    if (rows) {
+      Ubb = hn::MulAdd(bwk, Sb, Ubb);
+      Udb = hn::MulAdd(bwk, Sd, Udb);
+      Ubd = hn::MulAdd(dwk, Sb, Ubd);
+    } else if constexpr (withAttr) {
+      A0 = madd(bw[k], ak, A0);
+      A1 = madd(bw[k], auk, A1);
+      A2 = madd(bw[k], avk, A2);
+      A3 = madd(dw[k], ak, A3);
+    }
+  }
+  hn::StoreU(H01, d8, &H[0][0]);  // H[0] and H[1] are adjacent
+  hn::StoreU(H2, d, &H[2][0]);
+  hn::StoreU(H3, d, &H[3][0]);
+  if (rows) {
+    const V vb = hn::LoadU(d, bu), vd = hn::LoadU(d, du);
+    A0 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Ubb)));
+    A1 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vd, Ubb)));
+    A2 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Udb)));
+    A3 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Ubd)));
+  }
+  A[0] = A0;
+  A[1] = A1;
+  A[2] = A2;
+  A[3] = A3;
+}
+#else
+#define IGACAST_SIMD_HAS8 0
+#endif
+
 // Bytes of this target's vectors; 0 for the emulated ones (no vector instructions).
 constexpr int kVectorBytes =
     (HWY_TARGET == HWY_EMU128 || HWY_TARGET == HWY_SCALAR) ? 0 : HWY_MAX_BYTES;
 
 template <class T, bool withAttr>
 HWY_INLINE void contract(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
+  const int* n = cell.degree;
+#if IGACAST_SIMD_HAS8
+  if constexpr (8 * sizeof(T) <= kVectorBytes) {
+    if (n[0] == 2 && n[1] == 2 && n[2] == 2)
+      contractCell8<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
+    else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
+      contractCell8<T, withAttr, 3, 3, 3>(cell, uvw, H, A);
+    else
+      contractCell8<T, withAttr, -1, -1, -1>(cell, uvw, H, A);
+    return;
+  }
+#endif
   if constexpr (4 * sizeof(T) <= kVectorBytes) {
-    const int* n = cell.degree;
     if (n[0] == 2 && n[1] == 2 && n[2] == 2)
       contractCell4<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
     else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
@@ -200,10 +303,8 @@ HWY_INLINE void contractFace4(const CellView<T>& cell, int f, const Vec2<T>& st,
   const int sa = strides[a], sb = strides[b];
   const T* P = cell.ctrl + 4 * (faceSide(f) * cell.degree[dir] * strides[dir]);
   V vh = hn::Zero(d), vhs = hn::Zero(d), vht = hn::Zero(d);
-#pragma GCC unroll 8
   for (int j = 0; j <= nb; ++j) {
     V hj = hn::Zero(d), hsj = hn::Zero(d);
-#pragma GCC unroll 8
     for (int i = 0; i <= na; ++i) {
       const V p = hn::LoadU(d, P + 4 * (i * sa + j * sb));
       hj = hn::MulAdd(hn::Set(d, bs[i]), p, hj);
