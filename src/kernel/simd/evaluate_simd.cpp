@@ -266,7 +266,9 @@ HWY_INLINE void contract(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[
   const int* n = cell.degree;
 #if IGACAST_SIMD_HAS8
   if constexpr (8 * sizeof(T) <= kVectorBytes) {
-    if (n[0] == 2 && n[1] == 2 && n[2] == 2)
+    if (n[0] == 1 && n[1] == 1 && n[2] == 1)
+      contractCell8<T, withAttr, 1, 1, 1>(cell, uvw, H, A);
+    else if (n[0] == 2 && n[1] == 2 && n[2] == 2)
       contractCell8<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
     else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
       contractCell8<T, withAttr, 3, 3, 3>(cell, uvw, H, A);
@@ -276,7 +278,9 @@ HWY_INLINE void contract(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[
   }
 #endif
   if constexpr (4 * sizeof(T) <= kVectorBytes) {
-    if (n[0] == 2 && n[1] == 2 && n[2] == 2)
+    if (n[0] == 1 && n[1] == 1 && n[2] == 1)
+      contractCell4<T, withAttr, 1, 1, 1>(cell, uvw, H, A);
+    else if (n[0] == 2 && n[1] == 2 && n[2] == 2)
       contractCell4<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
     else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
       contractCell4<T, withAttr, 3, 3, 3>(cell, uvw, H, A);

@@ -134,7 +134,7 @@ NurbsModel readGismoModel(const std::string& content, const std::string& path) {
     if (!pl) throw ModelError(path, -1, "MultiPatch", "has no <patches>");
     const std::string* t = pl->attribute("type");
     const std::vector<double> v = numbers(pl->text, path, -1, "MultiPatch patches");
-    const auto id = [&](double x) {
+    const auto patchId = [&](double x) {
       if (!(std::abs(x) <= 1e9) || x != std::floor(x))
         throw ModelError(path, -1, "MultiPatch patches", fmt::format("{} is not a patch id", x));
       return static_cast<int>(x);
@@ -142,14 +142,14 @@ NurbsModel readGismoModel(const std::string& content, const std::string& path) {
     std::vector<int> ids;
     if (t && *t == "id_range") {
       if (v.size() != 2) throw ModelError(path, -1, "MultiPatch patches", "id_range needs 2 ids");
-      const int first = id(v[0]), last = id(v[1]);
+      const int first = patchId(v[0]), last = patchId(v[1]);
       if (last - first >= static_cast<int>(geoms.size()))
         throw ModelError(path, -1, "MultiPatch patches",
                          fmt::format("id_range {} {} names more patches than the file's {}", first,
                                      last, geoms.size()));
       for (int i = first; i <= last; ++i) ids.push_back(i);
     } else {
-      for (double x : v) ids.push_back(id(x));
+      for (double x : v) ids.push_back(patchId(x));
     }
     for (int id : ids) {
       const xml::Element* found = nullptr;
