@@ -18,14 +18,13 @@
 #include "accel/lists/raster.h"
 #include "gpu/context.h"
 #include "gpu/lists_passes.h"
+#include "gpu_test_util.h"
 #include "kernel/camera.h"
 #include "render/camera.h"
 #include "scene.h"
-#include "gpu_test_util.h"
 
 namespace igacast::gpu {
 namespace {
-
 
 // Scenes with what a frame needs (the model is hull-computed in place: not const).
 struct ListsScene {
@@ -35,14 +34,9 @@ struct ListsScene {
 
 std::vector<ListsScene>& listsScenes() {
   static std::vector<ListsScene> scenes = [] {
-    std::vector<std::string> files;
-    for (const auto& e : std::filesystem::directory_iterator(IGACAST_SOURCE_DIR "/scenes"))
-      if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
-        files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
     std::vector<ListsScene> out;
-    for (const std::string& f : files) {
-      Scene s = loadScene(f);
+    for (const std::string& n : test::sceneNames("")) {
+      Scene s = loadScene(test::scenePath(n));
       Model m = preprocess(loadSceneModel(s));
       out.push_back({std::move(s), std::move(m)});
     }
@@ -65,7 +59,8 @@ FrameSetup frameSetup(ListsScene& ls, Camera c, int size) {
   setup.camera = cameraFrame(c);
   setup.tNear = nearPlaneDepth(setup.camera, ls.model.size, 0.5 * (ls.model.lo + ls.model.hi));
   setup.window = PixelWindow::image(c.width, c.height);
-  setup.attribute = ls.scene.attribute.empty() ? -1 : ls.model.nurbs.attributeIndex(ls.scene.attribute);
+  setup.attribute =
+      ls.scene.attribute.empty() ? -1 : ls.model.nurbs.attributeIndex(ls.scene.attribute);
   for (const auto& iso : ls.scene.iso) setup.isovalues.push_back(iso.value);
   setup.boundary = ls.scene.boundary != BoundaryMode::Off;
   return setup;
@@ -124,9 +119,10 @@ void compareInto(const PixelIntervals& gpu, const PixelIntervals& cpu, int width
 }
 
 void expectAllEqual(const Comparison& c, const char* test) {
-  std::printf("%s: %zu pixels, %zu CPU intervals, %zu GPU intervals, %zu equal bit for bit, %zu "
-              "pixels differ\n",
-              test, c.pixels, c.intervalsCpu, c.intervalsGpu, c.equal, c.pixelsDiffering);
+  std::printf(
+      "%s: %zu pixels, %zu CPU intervals, %zu GPU intervals, %zu equal bit for bit, %zu "
+      "pixels differ\n",
+      test, c.pixels, c.intervalsCpu, c.intervalsGpu, c.equal, c.pixelsDiffering);
   ::testing::Test::RecordProperty("pixels", std::to_string(c.pixels));
   ::testing::Test::RecordProperty("intervals", std::to_string(c.intervalsCpu));
   ::testing::Test::RecordProperty("equal", std::to_string(c.equal));
@@ -178,12 +174,13 @@ TEST_F(Gpu, ListsIntervalsEqualTheCpuInEveryView) {
       bool clipped = false;
       for (const ScreenHull& h : proj.hulls()) clipped = clipped || h.clipped;
       clippedViews += clipped;
-      std::printf("  %s/%s: %llu triangles, %llu fragments, %llu intervals, most %llu per pixel, "
-                  "generate %.1f ms, sort %.1f ms%s\n",
-                  ls.scene.name.c_str(), name.c_str(), (unsigned long long)r.triangles,
-                  (unsigned long long)r.fragments, (unsigned long long)r.intervals,
-                  (unsigned long long)r.maxFragmentsPerPixel, r.generateMs, r.sortMs,
-                  clipped ? ", near plane clips hulls" : "");
+      std::printf(
+          "  %s/%s: %llu triangles, %llu fragments, %llu intervals, most %llu per pixel, "
+          "generate %.1f ms, sort %.1f ms%s\n",
+          ls.scene.name.c_str(), name.c_str(), (unsigned long long)r.triangles,
+          (unsigned long long)r.fragments, (unsigned long long)r.intervals,
+          (unsigned long long)r.maxFragmentsPerPixel, r.generateMs, r.sortMs,
+          clipped ? ", near plane clips hulls" : "");
       compareInto(gpu, cpu, 256, ls.scene.name + "/" + name, c);
     }
   }
@@ -203,10 +200,11 @@ TEST_F(Gpu, ListsOverflowRendersAgainWithTheSameIntervals) {
   EXPECT_EQ(big.reRenders, 0);
   setup.options.listBudgetMb = 0.25;
   const PixelIntervals small = gpuIntervals(passes, bridge, setup, &tiny);
-  std::printf("bridge closeup: default budget %llu bytes, %d re-renders; budget 0.25 MB: %d "
-              "re-renders, final pool %llu bytes, extent %llu bytes\n",
-              (unsigned long long)big.listBudget, big.reRenders, tiny.reRenders,
-              (unsigned long long)tiny.listBudget, (unsigned long long)tiny.listExtent);
+  std::printf(
+      "bridge closeup: default budget %llu bytes, %d re-renders; budget 0.25 MB: %d "
+      "re-renders, final pool %llu bytes, extent %llu bytes\n",
+      (unsigned long long)big.listBudget, big.reRenders, tiny.reRenders,
+      (unsigned long long)tiny.listBudget, (unsigned long long)tiny.listExtent);
   EXPECT_GT(tiny.reRenders, 0);
   EXPECT_EQ(tiny.fragments, big.fragments);
   Comparison c;
@@ -257,12 +255,13 @@ TEST_F(Gpu, DISABLED_ListsTimingsOnTheBridge) {
       ListsPassesReport r;
       gpuIntervals(passes, bridge, setup, &r);
       gpuIntervals(passes, bridge, setup, &r);
-      std::printf("bridge/%s %dx%d: %llu triangles, %llu fragments, %llu intervals, most %llu; "
-                  "generate %.1f ms, sort %.1f ms, upload %.1f ms, extent %.1f MiB\n",
-                  name.c_str(), size, size, (unsigned long long)r.triangles,
-                  (unsigned long long)r.fragments, (unsigned long long)r.intervals,
-                  (unsigned long long)r.maxFragmentsPerPixel, r.generateMs, r.sortMs, r.uploadMs,
-                  r.listExtent / 1048576.0);
+      std::printf(
+          "bridge/%s %dx%d: %llu triangles, %llu fragments, %llu intervals, most %llu; "
+          "generate %.1f ms, sort %.1f ms, upload %.1f ms, extent %.1f MiB\n",
+          name.c_str(), size, size, (unsigned long long)r.triangles,
+          (unsigned long long)r.fragments, (unsigned long long)r.intervals,
+          (unsigned long long)r.maxFragmentsPerPixel, r.generateMs, r.sortMs, r.uploadMs,
+          r.listExtent / 1048576.0);
     }
 }
 

@@ -52,13 +52,8 @@ struct ViewCase {
 std::vector<ViewCase> sceneViews() {
   std::vector<ViewCase> out;
   for (const char* dir : {"", "data/", "singular/"}) {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes/") + dir))
-      if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
-        names.push_back(dir + e.path().stem().string());
-    std::sort(names.begin(), names.end());
-    for (const std::string& n : names) {
-      const Scene s = loadScene(test::sourcePath("scenes/" + n + ".json"));
+    for (const std::string& n : test::sceneNames(dir)) {
+      const Scene s = loadScene(test::scenePath(n));
       if (*dir == 0)
         for (const auto& v : s.views) out.push_back({n, v.first});
       else if (std::string(dir) == "singular/")

@@ -30,6 +30,7 @@
 #include "render/kernel_data.h"
 #include "render/renderer.h"
 #include "scene.h"
+#include "test_util.h"
 
 namespace igacast::gpu {
 
@@ -91,22 +92,16 @@ struct EvalScene {
 
 inline const std::vector<EvalScene>& evalScenes() {
   static const std::vector<EvalScene> scenes = [] {
-    std::vector<std::string> files;
-    for (const char* dir : {"/scenes", "/scenes/singular"})
-      for (const auto& e :
-           std::filesystem::directory_iterator(IGACAST_SOURCE_DIR + std::string(dir)))
-        if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
-          files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
     std::vector<EvalScene> out;
-    for (const std::string& f : files) {
-      const Scene s = loadScene(f);
-      Model m = preprocess(loadSceneModel(s));
-      const int a = s.attribute.empty() ? 0 : m.nurbs.attributeIndex(s.attribute);
-      std::vector<Camera> views;
-      for (const auto& v : s.views) views.push_back(v.second);
-      out.push_back({s.name, std::move(m), a, std::move(views)});
-    }
+    for (const char* dir : {"", "singular/"})
+      for (const std::string& n : test::sceneNames(dir)) {
+        const Scene s = loadScene(test::scenePath(n));
+        Model m = preprocess(loadSceneModel(s));
+        const int a = s.attribute.empty() ? 0 : m.nurbs.attributeIndex(s.attribute);
+        std::vector<Camera> views;
+        for (const auto& v : s.views) views.push_back(v.second);
+        out.push_back({s.name, std::move(m), a, std::move(views)});
+      }
     return out;
   }();
   return scenes;

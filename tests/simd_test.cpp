@@ -45,8 +45,8 @@ struct RandomCell {
           ctrl[4 * idx + 3] = T(w);
           attr[idx] = T(A(rng));
         }
-    attrW.assign(count + 3, T(0));
-    for (int i = 0; i < count; ++i) attrW[i] = ctrl[4 * i + 3] * attr[i];
+    attrW.resize(count + kAttrWPadding);
+    weightAttribute(ctrl.data(), attr.data(), count, attrW.data());
     view.degree[0] = n0;
     view.degree[1] = n1;
     view.degree[2] = n2;
@@ -198,16 +198,9 @@ FrameDifference frameDifference(const Framebuffer& a, const Framebuffer& b, doub
 
 std::vector<std::pair<std::string, std::string>> everySceneView() {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const char* dir : {"", "data/", "singular/"}) {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes/") + dir))
-      if (e.path().extension() == ".json" && e.path().stem() != "turbine_full")
-        names.push_back(dir + e.path().stem().string());
-    std::sort(names.begin(), names.end());
-    for (const std::string& n : names)
-      for (const auto& v : loadScene(test::sourcePath("scenes/" + n + ".json")).views)
-        out.push_back({n, v.first});
-  }
+  for (const char* dir : {"", "data/", "singular/"})
+    for (const std::string& n : test::sceneNames(dir))
+      for (const auto& v : loadScene(test::scenePath(n)).views) out.push_back({n, v.first});
   return out;
 }
 
@@ -221,7 +214,7 @@ TEST(SimdKernel, EverySceneViewMatchesTheScalarKernel) {
   size_t pixels = 0;
   double worst = 0;
   for (const auto& [name, view] : everySceneView()) {
-    const Scene scene = loadScene(test::sourcePath("scenes/" + name + ".json"));
+    const Scene scene = loadScene(test::scenePath(name));
     Model m = preprocess(loadSceneModel(scene));
     for (Precision p : {Precision::Double, Precision::Float}) {
       SCOPED_TRACE(name + "/" + view + " " + precisionName(p));

@@ -35,7 +35,8 @@ setup::ResolvedRender sceneRender(const Scene& scene, const Model& model, const 
   setup::ViewOptions v;
   v.view = view;
   if (width > 0) v.size = std::to_string(width) + "x" + std::to_string(height);
-  return setup::resolveRender(&scene, model, v, setup::KernelCliOptions{});
+  const setup::KernelCliOptions defaults;  // (a named object: GCC 12 warns of the temporary)
+  return setup::resolveRender(&scene, model, v, defaults);
 }
 
 std::vector<NamedModel> allModels() {

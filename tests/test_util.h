@@ -3,9 +3,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -32,6 +34,23 @@ inline std::string tempPath(const std::string& name) {
 
 inline std::string sourcePath(const std::string& rel) {
   return std::string(IGACAST_SOURCE_DIR) + "/" + rel;
+}
+
+// The scene files in scenes/<dir> (dir "", "data/" or "singular/") as names below
+// scenes/ without ".json" ("data/mfem_pipe"), sorted. turbine_full is left out unless
+// asked for: its views are the turbine's at many times the cost.
+inline std::vector<std::string> sceneNames(const std::string& dir, bool turbineFull = false) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(sourcePath("scenes/" + dir)))
+    if (e.path().extension() == ".json" && (turbineFull || e.path().stem() != "turbine_full"))
+      names.push_back(dir + e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// scenes/<name>.json of a name from sceneNames.
+inline std::string scenePath(const std::string& name) {
+  return sourcePath("scenes/" + name + ".json");
 }
 
 }  // namespace igacast::test

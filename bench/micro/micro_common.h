@@ -48,9 +48,9 @@ SyntheticCell<T> syntheticCell(int n, unsigned seed = 1) {
         const double z = (n ? double(k) / n : 0.5) + J(rng) / m;
         c.ctrl.insert(c.ctrl.end(), {T(w * x), T(w * y), T(w * z), T(w)});
         c.attr.push_back(T(A(rng)));
-        c.attrW.push_back(c.ctrl.back() * c.attr.back());
       }
-  c.attrW.insert(c.attrW.end(), 3, T(0));  // padded as useSimdKernel pads it
+  c.attrW.resize(c.attr.size() + kAttrWPadding);
+  weightAttribute(c.ctrl.data(), c.attr.data(), c.attr.size(), c.attrW.data());
   return c;
 }
 

@@ -12,8 +12,10 @@
 namespace igacast {
 
 // b[0..n] = B_{i,n}(t), d[0..n] = d/dt B_{i,n}(t), for 0 <= n <= kMaxDegree.
+// Always inlined: the vectorised twin (kernel/simd/) calls it from code compiled for
+// the CPU's target, where an out-of-line baseline copy cost 11% of its evaluation.
 template <class T>
-inline void bernsteinBasis(int n, T t, T* b, T* d) {
+[[gnu::always_inline]] inline void bernsteinBasis(int n, T t, T* b, T* d) {
   const T s = T(1) - t;
   b[0] = T(1);
   // Triangle up to degree n-1 (needed for the derivative), in place from the back.

@@ -1,6 +1,8 @@
 // A rational Bezier cell as the kernel sees it: a view into flat arrays.
 #pragma once
 
+#include <cstddef>
+
 #include "kernel/types.h"
 
 namespace igacast {
@@ -28,6 +30,18 @@ struct CellView {
   // which the vectorised twin loads a row at a time; nullptr: it multiplies per point.
   const T* attrW = nullptr;
 };
+
+// The vectorised twin loads 4 of a row's attrW values from the row's first, so an
+// attrW array holds this many (zero) values past its last control point's.
+inline constexpr int kAttrWPadding = 3;
+
+// attrW of n control points: out[i] = w_i a_i, rounded once as the scalar kernel
+// rounds the product, then kAttrWPadding zeros (out holds n + kAttrWPadding values).
+template <class T>
+inline void weightAttribute(const T* ctrl, const T* attr, size_t n, T* out) {
+  for (size_t i = 0; i < n; ++i) out[i] = ctrl[4 * i + 3] * attr[i];
+  for (int i = 0; i < kAttrWPadding; ++i) out[n + i] = T(0);
+}
 
 template <class T>
 inline int controlIndex(const CellView<T>& c, int i, int j, int k) {

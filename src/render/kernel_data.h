@@ -73,8 +73,8 @@ void useSimdKernel(const Model& m, KernelData<T>& out) {
   s.simd = true;
   if (!s.attr) return;
   const size_t n = m.cells.ctrl.size() / 4;
-  out.attrW.assign(n + 3, T(0));  // padded: the kernel loads 4 of a row's values
-  for (size_t i = 0; i < n; ++i) out.attrW[i] = s.ctrl[4 * i + 3] * s.attr[i];
+  out.attrW.resize(n + kAttrWPadding);
+  weightAttribute(s.ctrl, s.attr, n, out.attrW.data());
   s.attrW = out.attrW.data();
 }
 

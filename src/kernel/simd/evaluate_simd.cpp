@@ -38,29 +38,88 @@ HWY_INLINE T madd(T a, T b, T c) {
 #endif
 }
 
-// bernstein.h's bernsteinBasis, the same steps, compiled for the target and inlined
-// (the shared one is an out-of-line baseline function here: 11% of the time).
-template <class T>
-HWY_INLINE void basis(int n, T t, T* b, T* d) {
-  const T s = T(1) - t;
-  b[0] = T(1);
-  for (int k = 1; k < n; ++k) {
-    b[k] = t * b[k - 1];
-    for (int j = k - 1; j > 0; --j) b[j] = s * b[j] + t * b[j - 1];
-    b[0] = s * b[0];
+// The attribute's sums, shared by contractCell4 and contractCell8 and called at the
+// same steps of their loops. Where attrW is set and a row has at most 4 points, by
+// rows of w a as vectors over i, contracted in v and w first and in u last by four
+// dot products: Ubb(i) = sum_jk Bv_j Bw_k wa_ijk, Udb with dBv, Ubd with dBw. Else per
+// point, in the scalar reference's order (u, v, w).
+template <class T, bool withAttr>
+struct AttributeSums {
+  using D = hn::FixedTag<T, 4>;
+  using V = hn::Vec<D>;
+  D d;
+  const T* a;
+  const T* attrW;
+  bool rows;
+  hn::Mask<D> inRow;
+  V Ubb, Udb, Ubd;  // by rows: over the slabs
+  V Sb, Sd;         // by rows: over the rows of one slab
+  T A0 = T(0), A1 = T(0), A2 = T(0), A3 = T(0);
+  T ak = T(0), auk = T(0), avk = T(0);  // per point: over the rows of one slab
+  T aj = T(0), auj = T(0);              // per point: over the points of one row
+
+  HWY_INLINE AttributeSums(const CellView<T>& cell, int n0)
+      : a(cell.attr),
+        attrW(cell.attrW),
+        rows(withAttr && cell.attrW != nullptr && n0 < 4),
+        inRow(hn::FirstN(d, static_cast<size_t>(n0 + 1))),
+        Ubb(hn::Zero(d)),
+        Udb(hn::Zero(d)),
+        Ubd(hn::Zero(d)),
+        Sb(hn::Zero(d)),
+        Sd(hn::Zero(d)) {}
+  HWY_INLINE void beginSlab() {
+    Sb = Sd = hn::Zero(d);
+    ak = auk = avk = T(0);
   }
-  if (n == 0) {
-    d[0] = T(0);
-    return;
+  HWY_INLINE void beginRow() { aj = auj = T(0); }
+  // Control point idx, the i-th of its row, with homogeneous weight w.
+  HWY_INLINE void point(int idx, T w, T bu, T du) {
+    if (withAttr && !rows) {
+      const T wa = w * a[idx];
+      aj = madd(bu, wa, aj);
+      auj = madd(du, wa, auj);
+    }
   }
-  const T nn = T(n);
-  d[n] = nn * b[n - 1];
-  for (int j = n - 1; j > 0; --j) d[j] = nn * (b[j - 1] - b[j]);
-  d[0] = -nn * b[0];
-  b[n] = t * b[n - 1];
-  for (int j = n - 1; j > 0; --j) b[j] = s * b[j] + t * b[j - 1];
-  b[0] = s * b[0];
-}
+  HWY_INLINE void endRow(int row, T bv, T dv) {
+    if (rows) {
+      // attrW has kAttrWPadding values past its last row: 4 lanes are readable.
+      const V wa = hn::IfThenElseZero(inRow, hn::LoadU(d, attrW + row));
+      Sb = hn::MulAdd(hn::Set(d, bv), wa, Sb);
+      Sd = hn::MulAdd(hn::Set(d, dv), wa, Sd);
+    } else if constexpr (withAttr) {
+      ak = madd(bv, aj, ak);
+      auk = madd(bv, auj, auk);
+      avk = madd(dv, aj, avk);
+    }
+  }
+  HWY_INLINE void endSlab(T bw, T dw) {
+    if (rows) {
+      Ubb = hn::MulAdd(hn::Set(d, bw), Sb, Ubb);
+      Udb = hn::MulAdd(hn::Set(d, bw), Sd, Udb);
+      Ubd = hn::MulAdd(hn::Set(d, dw), Sb, Ubd);
+    } else if constexpr (withAttr) {
+      A0 = madd(bw, ak, A0);
+      A1 = madd(bw, auk, A1);
+      A2 = madd(bw, avk, A2);
+      A3 = madd(dw, ak, A3);
+    }
+  }
+  // bu, du: the u basis, zeroed past n0 (4 lanes are read).
+  HWY_INLINE void finish(const T* bu, const T* du, T A[4]) {
+    if (rows) {
+      const V vb = hn::LoadU(d, bu), vd = hn::LoadU(d, du);
+      A0 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Ubb)));
+      A1 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vd, Ubb)));
+      A2 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Udb)));
+      A3 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Ubd)));
+    }
+    A[0] = A0;
+    A[1] = A1;
+    A[2] = A2;
+    A[3] = A3;
+  }
+};
 
 // evaluate.h's contractCellN with 4-lane vectors: the same loops, the same order of
 // the sums, each accumulation one fused multiply-add of the whole homogeneous point.
@@ -71,12 +130,12 @@ HWY_INLINE void contractCell4(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<
   const int n0 = N0 >= 0 ? N0 : cell.degree[0];
   const int n1 = N1 >= 0 ? N1 : cell.degree[1];
   const int n2 = N2 >= 0 ? N2 : cell.degree[2];
-  // bu, du zeroed past n0: the attribute's dot products below read 4 lanes of them.
+  // bu, du zeroed past n0: the attribute's dot products read 4 lanes of them.
   T bu[kMaxOrder] = {}, du[kMaxOrder] = {};
   T bv[kMaxOrder], dv[kMaxOrder], bw[kMaxOrder], dw[kMaxOrder];
-  basis(n0, uvw.x, bu, du);
-  basis(n1, uvw.y, bv, dv);
-  basis(n2, uvw.z, bw, dw);
+  bernsteinBasis(n0, uvw.x, bu, du);
+  bernsteinBasis(n1, uvw.y, bv, dv);
+  bernsteinBasis(n2, uvw.z, bw, dw);
   // The u basis broadcast once: it multiplies every row.
   V vbu[kMaxOrder], vdu[kMaxOrder];
   for (int i = 0; i <= n0; ++i) {
@@ -84,80 +143,40 @@ HWY_INLINE void contractCell4(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<
     vdu[i] = hn::Set(d, du[i]);
   }
   V H0 = hn::Zero(d), H1 = hn::Zero(d), H2 = hn::Zero(d), H3 = hn::Zero(d);
-  T A0 = T(0), A1 = T(0), A2 = T(0), A3 = T(0);
+  AttributeSums<T, withAttr> attr(cell, n0);
   const T* P = cell.ctrl;
-  const T* a = cell.attr;
-  // The attribute with rows of w a as vectors over i (at most 4 of them): contracted
-  // in v and w first, in u last by four dot products. Ubb(i) = sum_jk Bv_j Bw_k wa_ijk,
-  // Udb with dBv, Ubd with dBw.
-  const bool rows = withAttr && cell.attrW != nullptr && n0 < 4;
-  const auto inRow = hn::FirstN(d, static_cast<size_t>(n0 + 1));
-  V Ubb = hn::Zero(d), Udb = hn::Zero(d), Ubd = hn::Zero(d);
   for (int k = 0; k <= n2; ++k) {
     V hk = hn::Zero(d), huk = hn::Zero(d), hvk = hn::Zero(d);
-    V Sb = hn::Zero(d), Sd = hn::Zero(d);
-    T ak = T(0), auk = T(0), avk = T(0);
+    attr.beginSlab();
     for (int j = 0; j <= n1; ++j) {
       V hj = hn::Zero(d), huj = hn::Zero(d);
-      T aj = T(0), auj = T(0);
+      attr.beginRow();
       const int row = j * cell.stride[0] + k * cell.stride[1];
       for (int i = 0; i <= n0; ++i) {
         const int idx = row + i;
         const V p = hn::LoadU(d, P + 4 * idx);
         hj = hn::MulAdd(vbu[i], p, hj);
         huj = hn::MulAdd(vdu[i], p, huj);
-        if (withAttr && !rows) {
-          const T wa = P[4 * idx + 3] * a[idx];
-          aj = madd(bu[i], wa, aj);
-          auj = madd(du[i], wa, auj);
-        }
+        attr.point(idx, P[4 * idx + 3], bu[i], du[i]);
       }
       const V bvj = hn::Set(d, bv[j]), dvj = hn::Set(d, dv[j]);
       hk = hn::MulAdd(bvj, hj, hk);
       huk = hn::MulAdd(bvj, huj, huk);
       hvk = hn::MulAdd(dvj, hj, hvk);
-      if (rows) {
-        // attrW is padded past its last row (useSimdKernel): 4 lanes are readable.
-        const V wa = hn::IfThenElseZero(inRow, hn::LoadU(d, cell.attrW + row));
-        Sb = hn::MulAdd(bvj, wa, Sb);
-        Sd = hn::MulAdd(dvj, wa, Sd);
-      } else if constexpr (withAttr) {
-        ak = madd(bv[j], aj, ak);
-        auk = madd(bv[j], auj, auk);
-        avk = madd(dv[j], aj, avk);
-      }
+      attr.endRow(row, bv[j], dv[j]);
     }
     const V bwk = hn::Set(d, bw[k]), dwk = hn::Set(d, dw[k]);
     H0 = hn::MulAdd(bwk, hk, H0);
     H1 = hn::MulAdd(bwk, huk, H1);
     H2 = hn::MulAdd(bwk, hvk, H2);
     H3 = hn::MulAdd(dwk, hk, H3);
-    if (rows) {
-      Ubb = hn::MulAdd(bwk, Sb, Ubb);
-      Udb = hn::MulAdd(bwk, Sd, Udb);
-      Ubd = hn::MulAdd(dwk, Sb, Ubd);
-    } else if constexpr (withAttr) {
-      A0 = madd(bw[k], ak, A0);
-      A1 = madd(bw[k], auk, A1);
-      A2 = madd(bw[k], avk, A2);
-      A3 = madd(dw[k], ak, A3);
-    }
+    attr.endSlab(bw[k], dw[k]);
   }
   hn::StoreU(H0, d, &H[0][0]);
   hn::StoreU(H1, d, &H[1][0]);
   hn::StoreU(H2, d, &H[2][0]);
   hn::StoreU(H3, d, &H[3][0]);
-  if (rows) {
-    const V vb = hn::LoadU(d, bu), vd = hn::LoadU(d, du);
-    A0 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Ubb)));
-    A1 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vd, Ubb)));
-    A2 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Udb)));
-    A3 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Ubd)));
-  }
-  A[0] = A0;
-  A[1] = A1;
-  A[2] = A2;
-  A[3] = A3;
+  attr.finish(bu, du, A);
 }
 
 #undef IGACAST_SIMD_HAS8  // (this file is compiled once per target)
@@ -178,80 +197,42 @@ HWY_INLINE void contractCell8(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<
   const int n2 = N2 >= 0 ? N2 : cell.degree[2];
   T bu[kMaxOrder] = {}, du[kMaxOrder] = {};
   T bv[kMaxOrder], dv[kMaxOrder], bw[kMaxOrder], dw[kMaxOrder];
-  basis(n0, uvw.x, bu, du);
-  basis(n1, uvw.y, bv, dv);
-  basis(n2, uvw.z, bw, dw);
+  bernsteinBasis(n0, uvw.x, bu, du);
+  bernsteinBasis(n1, uvw.y, bv, dv);
+  bernsteinBasis(n2, uvw.z, bw, dw);
   V8 c[kMaxOrder];  // [B_i | dB_i] of u
   for (int i = 0; i <= n0; ++i) c[i] = hn::Combine(d8, hn::Set(d, du[i]), hn::Set(d, bu[i]));
   V8 H01 = hn::Zero(d8);  // [H0 | H1]
   V H2 = hn::Zero(d), H3 = hn::Zero(d);
-  T A0 = T(0), A1 = T(0), A2 = T(0), A3 = T(0);
+  AttributeSums<T, withAttr> attr(cell, n0);
   const T* P = cell.ctrl;
-  const T* a = cell.attr;
-  const bool rows = withAttr && cell.attrW != nullptr && n0 < 4;
-  const auto inRow = hn::FirstN(d, static_cast<size_t>(n0 + 1));
-  V Ubb = hn::Zero(d), Udb = hn::Zero(d), Ubd = hn::Zero(d);
   for (int k = 0; k <= n2; ++k) {
     V8 K = hn::Zero(d8);  // [hk | huk]
     V hvk = hn::Zero(d);
-    V Sb = hn::Zero(d), Sd = hn::Zero(d);
-    T ak = T(0), auk = T(0), avk = T(0);
+    attr.beginSlab();
     for (int j = 0; j <= n1; ++j) {
       V8 R = hn::Zero(d8);  // [hj | huj]
-      T aj = T(0), auj = T(0);
+      attr.beginRow();
       const int row = j * cell.stride[0] + k * cell.stride[1];
       for (int i = 0; i <= n0; ++i) {
         const int idx = row + i;
         const V p = hn::LoadU(d, P + 4 * idx);
         R = hn::MulAdd(c[i], hn::Combine(d8, p, p), R);
-        if (withAttr && !rows) {
-          const T wa = P[4 * idx + 3] * a[idx];
-          aj = madd(bu[i], wa, aj);
-          auj = madd(du[i], wa, auj);
-        }
+        attr.point(idx, P[4 * idx + 3], bu[i], du[i]);
       }
-      const V dvj = hn::Set(d, dv[j]);
       K = hn::MulAdd(hn::Set(d8, bv[j]), R, K);
-      hvk = hn::MulAdd(dvj, hn::LowerHalf(d, R), hvk);
-      if (rows) {
-        const V wa = hn::IfThenElseZero(inRow, hn::LoadU(d, cell.attrW + row));
-        Sb = hn::MulAdd(hn::Set(d, bv[j]), wa, Sb);
-        Sd = hn::MulAdd(dvj, wa, Sd);
-      } else if constexpr (withAttr) {
-        ak = madd(bv[j], aj, ak);
-        auk = madd(bv[j], auj, auk);
-        avk = madd(dv[j], aj, avk);
-      }
+      hvk = hn::MulAdd(hn::Set(d, dv[j]), hn::LowerHalf(d, R), hvk);
+      attr.endRow(row, bv[j], dv[j]);
     }
-    const V bwk = hn::Set(d, bw[k]), dwk = hn::Set(d, dw[k]);
     H01 = hn::MulAdd(hn::Set(d8, bw[k]), K, H01);
-    H2 = hn::MulAdd(bwk, hvk, H2);
-    H3 = hn::MulAdd(dwk, hn::LowerHalf(d, K), H3);
-    if (rows) {
-      Ubb = hn::MulAdd(bwk, Sb, Ubb);
-      Udb = hn::MulAdd(bwk, Sd, Udb);
-      Ubd = hn::MulAdd(dwk, Sb, Ubd);
-    } else if constexpr (withAttr) {
-      A0 = madd(bw[k], ak, A0);
-      A1 = madd(bw[k], auk, A1);
-      A2 = madd(bw[k], avk, A2);
-      A3 = madd(dw[k], ak, A3);
-    }
+    H2 = hn::MulAdd(hn::Set(d, bw[k]), hvk, H2);
+    H3 = hn::MulAdd(hn::Set(d, dw[k]), hn::LowerHalf(d, K), H3);
+    attr.endSlab(bw[k], dw[k]);
   }
   hn::StoreU(H01, d8, &H[0][0]);  // H[0] and H[1] are adjacent
   hn::StoreU(H2, d, &H[2][0]);
   hn::StoreU(H3, d, &H[3][0]);
-  if (rows) {
-    const V vb = hn::LoadU(d, bu), vd = hn::LoadU(d, du);
-    A0 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Ubb)));
-    A1 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vd, Ubb)));
-    A2 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Udb)));
-    A3 = hn::GetLane(hn::SumOfLanes(d, hn::Mul(vb, Ubd)));
-  }
-  A[0] = A0;
-  A[1] = A1;
-  A[2] = A2;
-  A[3] = A3;
+  attr.finish(bu, du, A);
 }
 #else
 #define IGACAST_SIMD_HAS8 0
@@ -261,33 +242,34 @@ HWY_INLINE void contractCell8(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<
 constexpr int kVectorBytes =
     (HWY_TARGET == HWY_EMU128 || HWY_TARGET == HWY_SCALAR) ? 0 : HWY_MAX_BYTES;
 
-template <class T, bool withAttr>
-HWY_INLINE void contract(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
-  const int* n = cell.degree;
+// The widest contraction this target has for T: 8 lanes, else 4.
+template <class T, bool withAttr, int N0, int N1, int N2>
+HWY_INLINE void contractVec(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
 #if IGACAST_SIMD_HAS8
   if constexpr (8 * sizeof(T) <= kVectorBytes) {
-    if (n[0] == 1 && n[1] == 1 && n[2] == 1)
-      contractCell8<T, withAttr, 1, 1, 1>(cell, uvw, H, A);
-    else if (n[0] == 2 && n[1] == 2 && n[2] == 2)
-      contractCell8<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
-    else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
-      contractCell8<T, withAttr, 3, 3, 3>(cell, uvw, H, A);
-    else
-      contractCell8<T, withAttr, -1, -1, -1>(cell, uvw, H, A);
+    contractCell8<T, withAttr, N0, N1, N2>(cell, uvw, H, A);
     return;
   }
 #endif
-  if constexpr (4 * sizeof(T) <= kVectorBytes) {
-    if (n[0] == 1 && n[1] == 1 && n[2] == 1)
-      contractCell4<T, withAttr, 1, 1, 1>(cell, uvw, H, A);
-    else if (n[0] == 2 && n[1] == 2 && n[2] == 2)
-      contractCell4<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
-    else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
-      contractCell4<T, withAttr, 3, 3, 3>(cell, uvw, H, A);
-    else
-      contractCell4<T, withAttr, -1, -1, -1>(cell, uvw, H, A);
-  } else {
+  contractCell4<T, withAttr, N0, N1, N2>(cell, uvw, H, A);
+}
+
+// The degrees fixed at compile time for the common tri-linear, tri-quadratic and
+// tri-cubic cells; a target without 4 lanes of T runs the scalar reference's steps.
+template <class T, bool withAttr>
+HWY_INLINE void contract(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
+  if constexpr (4 * sizeof(T) > kVectorBytes) {
     igacast::detail::contractCell<T, withAttr>(cell, uvw, H, A);
+  } else {
+    const int* n = cell.degree;
+    if (n[0] == 1 && n[1] == 1 && n[2] == 1)
+      contractVec<T, withAttr, 1, 1, 1>(cell, uvw, H, A);
+    else if (n[0] == 2 && n[1] == 2 && n[2] == 2)
+      contractVec<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
+    else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
+      contractVec<T, withAttr, 3, 3, 3>(cell, uvw, H, A);
+    else
+      contractVec<T, withAttr, -1, -1, -1>(cell, uvw, H, A);
   }
 }
 
@@ -301,8 +283,8 @@ HWY_INLINE void contractFace4(const CellView<T>& cell, int f, const Vec2<T>& st,
   const int na = NA >= 0 ? NA : cell.degree[a];
   const int nb = NB >= 0 ? NB : cell.degree[b];
   T bs[kMaxOrder], ds[kMaxOrder], bt[kMaxOrder], dt[kMaxOrder];
-  basis(na, st.x, bs, ds);
-  basis(nb, st.y, bt, dt);
+  bernsteinBasis(na, st.x, bs, ds);
+  bernsteinBasis(nb, st.y, bt, dt);
   const int strides[3] = {1, cell.stride[0], cell.stride[1]};
   const int sa = strides[a], sb = strides[b];
   const T* P = cell.ctrl + 4 * (faceSide(f) * cell.degree[dir] * strides[dir]);
@@ -324,10 +306,15 @@ HWY_INLINE void contractFace4(const CellView<T>& cell, int f, const Vec2<T>& st,
   hn::StoreU(vht, d, &ht[0]);
 }
 
+// A target without 4 lanes of T runs the scalar reference (evaluate.h).
 template <class T>
 HWY_INLINE FacePoint<T> facePoint(const CellView<T>& cell, int f, const Vec2<T>& st) {
-  Vec4<T> h, hs, ht;
-  if constexpr (4 * sizeof(T) <= kVectorBytes) {
+  if constexpr (4 * sizeof(T) > kVectorBytes) {
+    CellView<T> scalar = cell;
+    scalar.simd = false;
+    return igacast::evaluateFace(scalar, f, st);
+  } else {
+    Vec4<T> h, hs, ht;
     const int na = cell.degree[faceAxisS(f)], nb = cell.degree[faceAxisT(f)];
     if (na == 2 && nb == 2)
       contractFace4<T, 2, 2>(cell, f, st, h, hs, ht);
@@ -335,16 +322,8 @@ HWY_INLINE FacePoint<T> facePoint(const CellView<T>& cell, int f, const Vec2<T>&
       contractFace4<T, 3, 3>(cell, f, st, h, hs, ht);
     else
       contractFace4<T, -1, -1>(cell, f, st, h, hs, ht);
-  } else {
-    const int na = cell.degree[faceAxisS(f)], nb = cell.degree[faceAxisT(f)];
-    if (na == 2 && nb == 2)
-      igacast::detail::contractFace<T, 2, 2>(cell, f, st, h, hs, ht);
-    else if (na == 3 && nb == 3)
-      igacast::detail::contractFace<T, 3, 3>(cell, f, st, h, hs, ht);
-    else
-      igacast::detail::contractFace<T, -1, -1>(cell, f, st, h, hs, ht);
+    return igacast::detail::facePointFrom(h, hs, ht);
   }
-  return igacast::detail::facePointFrom(h, hs, ht);
 }
 
 template <class T>
