@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "kernel/shade.h"
 #include "model/error.h"
 #include "render/camera.h"
 #include "runner/peer.h"
@@ -44,6 +45,13 @@ void addQuad(PeerMesh& m, double zPlane, uint8_t kind) {
   m.kind.push_back(kind);
 }
 
+// The kernel's default options with this boundary mode.
+KernelOptions<double> boundaryOptions(BoundaryMode b) {
+  KernelOptions<double> o;
+  o.boundary = b;
+  return o;
+}
+
 // Depth along the pixel's ray of the plane z = zPlane seen from z = 5 down -z.
 double planeDepth(const CameraFrame<double>& k, int row, int col, double zPlane) {
   return (5.0 - zPlane) / -rayDirection(k, row, col).z;
@@ -56,9 +64,9 @@ TEST(PeerCaster, AQuadFacingTheCameraGivesItsExactDepthAtEveryPixelCentre) {
   const Camera cam = frontCamera(37, 23);
   const CameraFrame<double> k = cameraFrame(cam);
   const PeerCaster caster(m, cam.eye);
-  const Framebuffer t = caster.cast(cam, BoundaryMode::Transparent);
-  const Framebuffer o = caster.cast(cam, BoundaryMode::Opaque);
-  const Framebuffer f = caster.cast(cam, BoundaryMode::Off);
+  const Framebuffer t = caster.cast(cam, boundaryOptions(BoundaryMode::Transparent));
+  const Framebuffer o = caster.cast(cam, boundaryOptions(BoundaryMode::Opaque));
+  const Framebuffer f = caster.cast(cam, boundaryOptions(BoundaryMode::Off));
   for (int row = 0; row < cam.height; ++row)
     for (int col = 0; col < cam.width; ++col) {
       const size_t p = size_t(row) * cam.width + col;
@@ -77,8 +85,40 @@ TEST(PeerCaster, AQuadFacingTheCameraGivesItsExactDepthAtEveryPixelCentre) {
     }
   // Nothing there: every pixel a miss.
   PeerMesh empty;
-  const Framebuffer e = PeerCaster(empty, cam.eye).cast(cam, BoundaryMode::Transparent);
+  const Framebuffer e =
+      PeerCaster(empty, cam.eye).cast(cam, boundaryOptions(BoundaryMode::Transparent));
   for (float kind : e.plane[kKind]) EXPECT_EQ(kind, 0.0f);
+}
+
+// Behind a stack of transparent boundary layers the isosurface shows while the layers'
+// opacity, composited as the kernel composites it (compositeFrontToBack), stays below
+// the cutoff where the render stops: at the default 0.35 and 0.995, 12 layers leave
+// 0.9943 and the isosurface shows, 13 give 0.9963 and it does not. The layers are 0.01
+// apart, far more than the one part in 1e6 the caster steps past each.
+TEST(PeerCaster, TheIsosurfaceBehindTransparentLayersStopsAtTheOpacityCutoff) {
+  const KernelOptions<double> opt = boundaryOptions(BoundaryMode::Transparent);
+  int layersToCutoff = 0;
+  for (Vec4<double> acc(0.0); acc.a < opt.opacityCutoff; ++layersToCutoff)
+    compositeFrontToBack(acc, Vec3<double>(0.5), opt.boundaryOpacity);
+  ASSERT_EQ(layersToCutoff, 13);
+  const Camera cam = frontCamera(9, 7);
+  const CameraFrame<double> k = cameraFrame(cam);
+  for (int layers : {layersToCutoff - 1, layersToCutoff}) {
+    PeerMesh m;
+    for (int i = 0; i < layers; ++i) addQuad(m, 0.5 - 0.01 * i, 1);
+    addQuad(m, -1.0, 2);
+    const Framebuffer fb = PeerCaster(m, cam.eye).cast(cam, opt);
+    for (int row = 0; row < cam.height; ++row)
+      for (int col = 0; col < cam.width; ++col) {
+        const size_t p = size_t(row) * cam.width + col;
+        const double zi = planeDepth(k, row, col, -1.0);
+        EXPECT_EQ(fb.plane[kKind][p], 1.0f);
+        if (layers < layersToCutoff)
+          ASSERT_NEAR(fb.depthIso[p], zi, 1e-13 * zi) << layers << " layers, " << row << "," << col;
+        else
+          ASSERT_TRUE(std::isinf(fb.depthIso[p])) << layers << " layers, " << row << "," << col;
+      }
+  }
 }
 
 TEST(PeerCaster, TheTriangleFileRoundTripsAndBadFilesAreNamed) {
@@ -117,12 +157,14 @@ TEST(Peer, APeersErrorIsWhatTheComparisonGivesForAShiftedQuad) {
   addQuad(exact, -1.0, 2);
   addQuad(shifted, delta, 1);
   addQuad(shifted, -1.0, 2);
-  const Framebuffer tf = PeerCaster(exact, cam.eye).cast(cam, BoundaryMode::Transparent);
+  const Framebuffer tf =
+      PeerCaster(exact, cam.eye).cast(cam, boundaryOptions(BoundaryMode::Transparent));
   TruthResult truth;
   truth.image = toImage(tf);
   truth.depth = tf.depth;
   truth.depthIso = tf.depthIso;
-  const Framebuffer pf = PeerCaster(shifted, cam.eye).cast(cam, BoundaryMode::Transparent);
+  const Framebuffer pf =
+      PeerCaster(shifted, cam.eye).cast(cam, boundaryOptions(BoundaryMode::Transparent));
   const json e = errorAgainstTruth(pf, truth, cam);
   const double px = delta / (5.0 * pixelPerT(k));
   EXPECT_NEAR(e["depth_p99_px_f64"].get<double>(), px, 1e-9 * px);

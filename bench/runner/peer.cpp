@@ -105,7 +105,6 @@ int runBenchPeer(const PeerOptions& o) {
   fs::create_directories(out);
   const fs::path cache = o.cache.empty() ? out / "truth-cache" : fs::path(o.cache);
   const TruthResult truth = truthFor(sceneName, m, ev, sceneText, job.scene, cache);
-  const BoundaryMode boundary = view.settings.kernel.boundary;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   json fresh = json::array();
@@ -123,11 +122,11 @@ int runBenchPeer(const PeerOptions& o) {
       const PeerCaster caster(mesh, view.camera.eye);
       build.push_back(msSince(t0));
       const auto t1 = std::chrono::steady_clock::now();
-      const Framebuffer fb = caster.cast(view.camera, boundary);
+      const Framebuffer fb = caster.cast(view.camera, view.settings.kernel);
       cast.push_back(msSince(t1));
     }
     const PeerCaster caster(mesh, ev.camera.eye);
-    const Framebuffer efb = caster.cast(ev.camera, boundary);
+    const Framebuffer efb = caster.cast(ev.camera, view.settings.kernel);
     json r;
     r["id"] = fmt::format("peer_{}_{}_{}", safe(sceneName), safe(viewName), safe(label));
     r["group"] = kPeerGroup;

@@ -54,13 +54,15 @@ RTCScene buildScene(RTCDevice device, const PeerMesh& m, const std::vector<uint3
 struct Hit {
   double t = std::numeric_limits<double>::infinity();
   uint32_t triangle = 0;
+  float tf = 0.0f;  // Embree's float depth, where the next hit is looked for after
 };
 
-// The first hit of the ray (eye + t d) in `scene`, its depth in double: the plane of
-// the triangle Embree found, intersected in double (Embree's float t where the ray is
-// parallel to it).
+// The first hit of the ray (eye + t d) in `scene` past Embree's depth tnear, its depth
+// in double: the plane of the triangle Embree found, intersected in double (Embree's
+// float t where the ray is parallel to it).
 Hit firstHit(RTCScene scene, const std::vector<uint32_t>* ids, const PeerMesh& m,
-             const glm::dvec3& eye, const glm::dvec3& origin, const glm::dvec3& d) {
+             const glm::dvec3& eye, const glm::dvec3& origin, const glm::dvec3& d,
+             float tnear = 0.0f) {
   Hit h;
   if (!scene) return h;
   RTCIntersectContext ctx;
@@ -70,13 +72,14 @@ Hit firstHit(RTCScene scene, const std::vector<uint32_t>* ids, const PeerMesh& m
   const glm::dvec3 o = eye - origin;
   rh.ray.org_x = float(o.x), rh.ray.org_y = float(o.y), rh.ray.org_z = float(o.z);
   rh.ray.dir_x = float(d.x), rh.ray.dir_y = float(d.y), rh.ray.dir_z = float(d.z);
-  rh.ray.tnear = 0.0f;
+  rh.ray.tnear = tnear;
   rh.ray.tfar = std::numeric_limits<float>::infinity();
   rh.ray.mask = 0xFFFFFFFFu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
   h.triangle = ids ? (*ids)[rh.hit.primID] : rh.hit.primID;
+  h.tf = rh.ray.tfar;
   const auto& tri = m.triangles[h.triangle];
   const glm::dvec3 a = m.vertices[tri[0]], b = m.vertices[tri[1]], c = m.vertices[tri[2]];
   const glm::dvec3 n = glm::cross(b - a, c - a);
@@ -84,6 +87,23 @@ Hit firstHit(RTCScene scene, const std::vector<uint32_t>* ids, const PeerMesh& m
   const double t = dn != 0.0 ? glm::dot(n, a - eye) / dn : double(rh.ray.tfar);
   h.t = std::isfinite(t) && t > 0.0 ? t : double(rh.ray.tfar);
   return h;
+}
+
+// The first isosurface hit behind `first` (a boundary hit) that the render reaches: the
+// boundary layers in front of it composite as kernel/shade.h composites them, and
+// once the opacity reaches the cutoff the render stops (kernel/walk.h: composite).
+// Each layer is looked for past the last one's float depth, one part in 1e6 further,
+// so that two triangles meeting at an edge the ray passes count once.
+Hit isoBehind(RTCScene all, const PeerMesh& m, const glm::dvec3& eye, const glm::dvec3& origin,
+              const glm::dvec3& d, const Hit& first, const KernelOptions<double>& opt) {
+  double alpha = 0;
+  for (Hit h = first; std::isfinite(h.t);
+       h = firstHit(all, nullptr, m, eye, origin, d, h.tf * (1.0f + 1e-6f))) {
+    if (m.kind[h.triangle] == 2) return h;
+    alpha += (1 - alpha) * opt.boundaryOpacity;
+    if (alpha >= opt.opacityCutoff) break;
+  }
+  return Hit{};
 }
 
 }  // namespace
@@ -161,12 +181,12 @@ PeerCaster::~PeerCaster() {
   if (device_) rtcReleaseDevice(static_cast<RTCDevice>(device_));
 }
 
-Framebuffer PeerCaster::cast(const Camera& camera, BoundaryMode boundary) const {
+Framebuffer PeerCaster::cast(const Camera& camera, const KernelOptions<double>& opt) const {
+  const BoundaryMode boundary = opt.boundary;
   const CameraFrame<double> k = cameraFrame(camera);
   Framebuffer fb;
   fb.resize(camera.width, camera.height);
   const auto all = static_cast<RTCScene>(boundary == BoundaryMode::Off ? iso_ : all_);
-  const auto iso = static_cast<RTCScene>(iso_);
   tbb::parallel_for(0, camera.height, [&](int row) {
     for (int col = 0; col < camera.width; ++col) {
       const glm::dvec3 d = rayDirection(k, row, col);
@@ -190,7 +210,7 @@ Framebuffer PeerCaster::cast(const Camera& camera, BoundaryMode boundary) const 
       if (kind == 2)
         firstIso = first;
       else if (boundary == BoundaryMode::Transparent)
-        firstIso = firstHit(iso, &isoIds_, mesh_, k.eye, origin_, d);
+        firstIso = isoBehind(static_cast<RTCScene>(all_), mesh_, k.eye, origin_, d, first, opt);
       if (std::isfinite(firstIso.t)) {
         fb.plane[kZiso][p] = float(firstIso.t);
         fb.depthIso[p] = firstIso.t;

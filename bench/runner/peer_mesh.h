@@ -46,11 +46,12 @@ class PeerCaster {
 
   // One ray per pixel centre, on every thread. Per pixel, as the render composites
   // (kernel/shade.h): Z, kind, N and the double depth of the first hit; Ziso and its
-  // double depth of the first isosurface hit, behind a transparent boundary too, but
-  // not behind an opaque one; with the boundary off, boundary triangles are ignored.
-  // (The 0.995 opacity cutoff after a dozen transparent boundary layers is not
-  // modelled.) `cell` stays -1: the triangles have no cells.
-  Framebuffer cast(const Camera& camera, BoundaryMode boundary) const;
+  // double depth of the first isosurface hit, behind a transparent boundary too (while
+  // the boundary layers in front of it stay below opt.opacityCutoff, where the render
+  // stops), but not behind an opaque one; with the boundary off, boundary triangles
+  // are ignored. Of opt only the boundary and the opacities are read. `cell` stays -1:
+  // the triangles have no cells.
+  Framebuffer cast(const Camera& camera, const KernelOptions<double>& opt) const;
 
  private:
   const PeerMesh& mesh_;
