@@ -13,8 +13,9 @@ int runTruth(const TruthOptions& o) {
   Input in = setup::readInput(o.input);
   Model m = setup::preprocessWithProgress(std::move(in.nurbs), o.input.quiet);
   setup::printWarnings(m.warnings);
+  const KernelCliOptions defaults;  // (a named object: GCC 12 warns of the temporary)
   const ResolvedRender view =
-      setup::resolveRender(in.scene ? &*in.scene : nullptr, m, o.view, KernelCliOptions{});
+      setup::resolveRender(in.scene ? &*in.scene : nullptr, m, o.view, defaults);
   TruthSettings t = setup::truthSettings(view.settings, o.stepPx);
   ProgressBar bar("truth", !o.input.quiet);
   t.progress = [&](double f) { bar.update(f); };
