@@ -768,9 +768,10 @@ class Report:
         for T in ("double", "float"):
             peak = by.get("BM_FmaPeak<{}>".format(T))
             base = by.get("BM_MulAddBaseline<{}>".format(T))
-            # Per kernel (--kernel scalar, simd: the micro benchmarks' simd argument).
+            # Per kernel (--kernel scalar, simd: the micro benchmarks' simd argument; 2:
+            # the scalar contraction multiversioned by the compiler, no --kernel).
             evk = {}
-            for k, kname in ((0, "scalar"), (1, "simd")):
+            for k, kname in ((0, "scalar"), (1, "simd"), (2, "multiversion")):
                 ev = [(d, by.get("BM_EvaluateCell<{}>/degree:{}/simd:{}".format(T, d, k)))
                       for d in range(1, 5)]
                 ev = [(d, b) for d, b in ev if b]
@@ -784,8 +785,11 @@ class Report:
                        "same loop as the scalar kernel is compiled (x86-64 baseline, "
                        "SSE2, no FMA). Evaluation FLOP are an estimate of the scalar "
                        "contraction's (a multiply-add counts 2; see "
-                       "bench/micro/micro_common.h), the same for both kernels: `simd` is "
-                       "the vectorised kernel (--kernel simd, Highway target {}).".format(
+                       "bench/micro/micro_common.h), the same for every kernel: `simd` is "
+                       "the vectorised kernel (--kernel simd, Highway target {}); "
+                       "`multiversion` the scalar contraction compiled by GCC's function "
+                       "multiversioning for the CPU, fused by the compiler "
+                       "(bench/micro/micro_multiversion.h: measured, not used).".format(
                            peak.get("label", ""), int(peak.get("vector_bits", 0)),
                            next((b.get("label", "?") for _, b in evk.get("simd", [])), "-")))
                 fig, ax = plt.subplots(figsize=(5.5, 3.5))
@@ -794,7 +798,8 @@ class Report:
             rows = []
             for kname, ev in evk.items():
                 pct = [100 * b["flops_per_s"] / peak["flops_per_s"] for _, b in ev]
-                ax.plot([d for d, _ in ev], pct, "o-" if kname == "simd" else "s--",
+                ax.plot([d for d, _ in ev], pct,
+                        {"simd": "o-", "multiversion": "^:"}.get(kname, "s--"),
                         label="{} {} (of FMA peak)".format(T, kname))
                 rows += [[T, kname, d, "{:.2f}".format(b["evals_per_s"] / 1e6),
                           "{:.2f}".format(b["flops_per_s"] / 1e9),

@@ -8,6 +8,7 @@
 #include "kernel/iso.h"
 #include "kernel/simd/simd.h"
 #include "micro_common.h"
+#include "micro_multiversion.h"
 
 namespace igacast::micro {
 namespace {
@@ -23,31 +24,41 @@ std::vector<Vec3<T>> randomPoints(size_t n, double lo, double hi, unsigned seed)
 
 // ---- Point evaluation (paper section 4, eq. 12-13) -------------------------------
 
-// Arg 1: the kernel (0 scalar, the reference; 1 simd, kernel/simd/).
+// Arg 1: the kernel (0 scalar, the reference; 1 simd, kernel/simd/; 2 the scalar
+// contraction multiversioned by the compiler, micro_multiversion.h).
 template <class T>
 void BM_EvaluateCell(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  const int kernel = static_cast<int>(state.range(1));
   const SyntheticCell<T> c = syntheticCell<T>(n);
   CellView<T> v = c.view();
-  v.simd = state.range(1) != 0;
+  v.simd = kernel == 1;
   const auto pts = randomPoints<T>(1024, 0.0, 1.0, 3);
   size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(evaluateCellWithAttribute(v, pts[i]));
-    i = (i + 1) & 1023;
+  if (kernel == 2) {
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(evaluateCellMultiversioned(v, pts[i]));
+      i = (i + 1) & 1023;
+    }
+  } else {
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(evaluateCellWithAttribute(v, pts[i]));
+      i = (i + 1) & 1023;
+    }
   }
   const double evals = double(state.iterations());
   state.counters["evals_per_s"] = benchmark::Counter(evals, benchmark::Counter::kIsRate);
   state.counters["flops_per_eval"] = evaluateFlops(n, true);
   state.counters["flops_per_s"] =
       benchmark::Counter(evals * evaluateFlops(n, true), benchmark::Counter::kIsRate);
-  if (v.simd) state.SetLabel(simd::targetName());
+  if (kernel == 1) state.SetLabel(simd::targetName());
+  if (kernel == 2) state.SetLabel(multiversionTarget());
 }
 BENCHMARK_TEMPLATE(BM_EvaluateCell, float)
-    ->ArgsProduct({{1, 2, 3, 4}, {0, 1}})
+    ->ArgsProduct({{1, 2, 3, 4}, {0, 1, 2}})
     ->ArgNames({"degree", "simd"});
 BENCHMARK_TEMPLATE(BM_EvaluateCell, double)
-    ->ArgsProduct({{1, 2, 3, 4}, {0, 1}})
+    ->ArgsProduct({{1, 2, 3, 4}, {0, 1, 2}})
     ->ArgNames({"degree", "simd"});
 
 // Arg 1: the kernel, as BM_EvaluateCell.
