@@ -60,10 +60,7 @@ void expectSameCamera(const Camera& got, const Camera& expected, int w, int h) {
 
 TEST(Cli, InfoRunsOnEverySceneAndDataFile) {
   std::vector<std::string> inputs;
-  for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes")))
-    if (e.path().extension() == ".json" &&
-        e.path().string().find("turbine_full") == std::string::npos)
-      inputs.push_back(e.path().string());
+  for (const std::string& n : test::sceneNames("")) inputs.push_back(test::scenePath(n));
   for (const char* f :
        {"examples/quarter_ring.json", "examples/quarter_ring_mfem.mesh",
         "examples/quarter_ring.vtu", "gismo/GshapedVolume.xml", "gismo/cube.xml",

@@ -12,19 +12,12 @@
 namespace igacast {
 namespace {
 
-std::vector<std::string> sceneFiles() {
-  std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("scenes")))
-    if (e.path().extension() == ".json") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 TEST(Scenes, EverySceneFileLoadsAndPreprocesses) {
-  const auto files = sceneFiles();
-  ASSERT_GE(files.size(), 8u);
-  for (const std::string& f : files) {
-    if (f.find("turbine_full") != std::string::npos) continue;  // 705k cells: bench only
+  // turbine_full (705k cells) is the benchmark's only.
+  const auto names = test::sceneNames("");
+  ASSERT_GE(names.size(), 8u);
+  for (const std::string& n : names) {
+    const std::string f = test::scenePath(n);
     SCOPED_TRACE(f);
     const Scene s = loadScene(f);
     EXPECT_FALSE(s.views.empty());
