@@ -142,7 +142,8 @@ const std::vector<OptionRow>& optionTable() {
 }
 
 std::string optionHelp(const OptionRow& row) {
-  const double def = row.get(KernelCliOptions{});
+  const KernelCliOptions defaults;  // (a named object: GCC 12 warns of the temporary)
+  const double def = row.get(defaults);
   if (row.type == OptionType::Flag) return row.help;
   if (row.type == OptionType::Choice) {
     std::string r = std::string(row.help) + ":";
