@@ -23,7 +23,9 @@ void BM_RasterizeHulls(benchmark::State& state) {
   const Scene scene = loadScene(sourceDir() + "/scenes/bridge.json");
   Camera cam = *scene.view("total");
   cam.width = cam.height = 1024;
-  const RenderSettings rs = setup::resolveRender(&scene, m, {}, {}).settings;
+  const setup::ViewOptions view;  // (named objects: GCC 12 warns of the temporaries)
+  const setup::KernelCliOptions defaults;
+  const RenderSettings rs = setup::resolveRender(&scene, m, view, defaults).settings;
   std::vector<double> iso;
   for (int i = 0; i < rs.kernel.isoCount; ++i) iso.push_back(rs.kernel.iso[i].value);
   const std::vector<uint32_t> surfaces = renderedSurfaces(m, rs.attribute, iso, true);
