@@ -9,11 +9,9 @@
 #include <vector>
 
 #include "kernel/evaluate.h"
-#include "kernel/face_hits.h"
 #include "kernel/simd/simd.h"
 #include "model/model.h"
 #include "render/compare.h"
-#include "render/kernel_data.h"
 #include "render/names.h"
 #include "render/renderer.h"
 #include "scene.h"
@@ -171,58 +169,6 @@ TEST(SimdKernel, RunsVectorisedWhereTheCpuHasIt) {
   if (avx2) {
     EXPECT_TRUE(t == "AVX2" || t.rfind("AVX3", 0) == 0) << t;
   }
-}
-
-// The faces' control boxes that the vectorised kernel's scene holds (useSimdKernel)
-// are the ones rayFaceBounds computes per ray, to the bit, and so are its intervals;
-// the box holds the face (convex hull), evaluated at random parameters. Every cell of
-// every data and singular scene model, both precisions; rays from random points
-// around the cell's box through its centre.
-template <class T>
-void checkFaceBoxes(const Model& m, const std::string& name) {
-  KernelData<T> data;
-  makeKernelData(m, -1, data);
-  useSimdKernel(m, data);
-  const KernelScene<T>& sc = data.scene;
-  ASSERT_NE(sc.faceBox, nullptr);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (uint32_t c = 0; c < m.cells.count(); ++c) {
-    const CellView<T> with = sc.cell(c);
-    CellView<T> without = with;
-    without.faceBox = nullptr;
-    const Vec3<T> lo(T(m.cells.lo[c].x), T(m.cells.lo[c].y), T(m.cells.lo[c].z));
-    const Vec3<T> hi(T(m.cells.hi[c].x), T(m.cells.hi[c].y), T(m.cells.hi[c].z));
-    const Vec3<T> o = lo - (hi - lo) + T(3) * (hi - lo) * Vec3<T>(T(U(rng)), T(U(rng)), T(U(rng)));
-    const Vec3<T> d = glm::normalize(T(0.5) * (lo + hi) - o);
-    const Ray<T> ray = makeRay(o, d, T(100), T(0));
-    for (int f = 0; f < kFacesPerCell; ++f) {
-      SCOPED_TRACE(::testing::Message() << name << " cell " << c << " face " << f);
-      T box[kFaceBoxValues];
-      faceControlBox(without, f, box);
-      for (int k = 0; k < kFaceBoxValues; ++k)
-        ASSERT_EQ(box[k], with.faceBox[kFaceBoxValues * f + k]) << k;
-      T a0, a1, b0, b1;
-      rayFaceBounds(with, f, ray, T(0), a0, a1);
-      rayFaceBounds(without, f, ray, T(0), b0, b1);
-      ASSERT_EQ(a0, b0);
-      ASSERT_EQ(a1, b1);
-      const FacePoint<T> p = evaluateFace(without, f, Vec2<T>(T(U(rng)), T(U(rng))));
-      for (int k = 0; k < 3; ++k) {
-        ASSERT_GE(p.x[k], box[k] - box[6]);
-        ASSERT_LE(p.x[k], box[3 + k] + box[6]);
-      }
-    }
-  }
-}
-
-TEST(SimdKernel, PrecomputedFaceBoxesAreTheComputedOnes) {
-  for (const char* dir : {"data/", "singular/"})
-    for (const std::string& n : test::sceneNames(dir)) {
-      const Model m = preprocess(loadSceneModel(loadScene(test::scenePath(n))));
-      checkFaceBoxes<double>(m, n);
-      checkFaceBoxes<float>(m, n);
-    }
 }
 
 struct FrameDifference {

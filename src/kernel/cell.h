@@ -15,10 +15,6 @@ namespace igacast {
 // control values are plain (not times w), one per index:
 // a(u) = sum B_I w_I a_I / sum B_I w_I (rational with the geometry's weights).
 // Local parameters are in [0,1]^3; the cell's box in its patch maps them to knots.
-// Values per face of CellView::faceBox: lo and hi of the face's control points, and
-// the margin for their rounding (face_hits.h: faceControlBox).
-inline constexpr int kFaceBoxValues = 7;
-
 template <class T>
 struct CellView {
   int degree[3];
@@ -33,10 +29,6 @@ struct CellView {
   // The attribute's control values times their weights (w a, one per index, as attr),
   // which the vectorised twin loads a row at a time; nullptr: it multiplies per point.
   const T* attrW = nullptr;
-  // The boxes of its six faces' control points (kFaceBoxValues per face, from
-  // faceControlBox), which rayFaceBounds reads instead of computing them per ray;
-  // nullptr: it computes them. The same values either way, to the bit.
-  const T* faceBox = nullptr;
 };
 
 // The vectorised twin loads 4 of a row's attrW values from the row's first, so an

@@ -93,11 +93,11 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
   }
 }
 
-// The bounding box of face f's control points, which holds the face (convex-hull
-// property), and a little more than the rounding of its coordinates: lo, hi and the
-// margin, kFaceBoxValues (cell.h) values in that order.
+// The ray's interval inside the bounding box of face f's control points, which holds
+// the face (convex-hull property), grown by `pad` (world units) and by a little more
+// than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
 template <class T>
-inline void faceControlBox(const CellView<T>& cell, int f, T box[kFaceBoxValues]) {
+inline void rayFaceBounds(const CellView<T>& cell, int f, const Ray<T>& ray, T pad, T& t0, T& t1) {
   const int a = faceAxisS(f), b = faceAxisT(f);
   Vec3<T> lo(std::numeric_limits<T>::max()), hi(-std::numeric_limits<T>::max());
   for (int j = 0; j <= cell.degree[b]; ++j)
@@ -109,25 +109,10 @@ inline void faceControlBox(const CellView<T>& cell, int f, T box[kFaceBoxValues]
       lo = glm::min(lo, p);
       hi = glm::max(hi, p);
     }
-  for (int k = 0; k < 3; ++k) {
-    box[k] = lo[k];
-    box[3 + k] = hi[k];
-  }
-  box[6] = T(64) * std::numeric_limits<T>::epsilon() *
-           (glm::length(hi - lo) + glm::length(glm::abs(lo) + glm::abs(hi)));
-}
-
-// The ray's interval inside face f's control box grown by `pad` (world units) and its
-// margin: [t0, t1], empty if t0 > t1. The box is the cell's precomputed one where it
-// has them (CellView::faceBox), else computed here.
-template <class T>
-inline void rayFaceBounds(const CellView<T>& cell, int f, const Ray<T>& ray, T pad, T& t0, T& t1) {
-  T computed[kFaceBoxValues];
-  const T* box = cell.faceBox ? cell.faceBox + kFaceBoxValues * f : computed;
-  if (!cell.faceBox) faceControlBox(cell, f, computed);
-  pad += box[6];
-  const Vec3<T> lo = Vec3<T>(box[0], box[1], box[2]) - Vec3<T>(pad);
-  const Vec3<T> hi = Vec3<T>(box[3], box[4], box[5]) + Vec3<T>(pad);
+  pad += T(64) * std::numeric_limits<T>::epsilon() *
+         (glm::length(hi - lo) + glm::length(glm::abs(lo) + glm::abs(hi)));
+  lo -= Vec3<T>(pad);
+  hi += Vec3<T>(pad);
   rayBoxInterval(ray.o, ray.d, &lo.x, &hi.x, t0, t1);
 }
 

@@ -48,7 +48,6 @@ struct KernelScene {
   const uint8_t* twinOrientation;  // maps our face parameters to the twin's
   bool simd = false;               // evaluate with the vectorised twin (CellView::simd)
   const T* attrW = nullptr;        // w a per control point for it (CellView::attrW)
-  const T* faceBox = nullptr;      // 6 kFaceBoxValues per cell, or nullptr (CellView::faceBox)
 
   CellView<T> cell(uint32_t c) const {
     CellView<T> v;
@@ -60,7 +59,6 @@ struct KernelScene {
     v.orientation = cellOrientation ? cellOrientation[c] : 0;
     v.simd = simd;
     v.attrW = attrW ? attrW + cellOffset[c] : nullptr;
-    v.faceBox = faceBox ? faceBox + size_t(kFacesPerCell * kFaceBoxValues) * c : nullptr;
     return v;
   }
 };

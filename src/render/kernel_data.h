@@ -5,9 +5,6 @@
 #include <type_traits>
 #include <vector>
 
-#include <tbb/parallel_for.h>
-
-#include "kernel/face_hits.h"
 #include "kernel/scene.h"
 #include "model/model.h"
 
@@ -18,7 +15,6 @@ struct KernelData {
   BigVector<T> ctrl, attr;              // float copies (empty for double)
   std::vector<T> size, bounds, lo, hi;  // float copies (empty for double)
   std::vector<T> attrW;                 // w a per control point (--kernel simd)
-  std::vector<T> faceBox;               // faces' control boxes (--kernel simd)
   KernelScene<T> scene{};
 };
 
@@ -69,22 +65,12 @@ void makeKernelData(const Model& m, int attribute, KernelData<T>& out) {
   s.twinOrientation = m.faces.twinOrientation.data();
 }
 
-// The scene for the vectorised kernel (--kernel simd): its flag, the boxes of the
-// faces' control points (rayFaceBounds reads them instead of computing them per ray:
-// the same values), and the attribute's control values times their weights, rounded
-// once as the scalar kernel rounds them.
+// The scene for the vectorised kernel (--kernel simd): its flag, and the attribute's
+// control values times their weights, rounded once as the scalar kernel rounds them.
 template <class T>
 void useSimdKernel(const Model& m, KernelData<T>& out) {
   KernelScene<T>& s = out.scene;
   s.simd = true;
-  const size_t cells = m.cells.count();
-  constexpr size_t perCell = size_t(kFacesPerCell) * kFaceBoxValues;
-  out.faceBox.resize(cells * perCell);
-  tbb::parallel_for(size_t(0), cells, [&](size_t c) {
-    for (int f = 0; f < kFacesPerCell; ++f)
-      faceControlBox(s.cell(uint32_t(c)), f, out.faceBox.data() + c * perCell + kFaceBoxValues * f);
-  });
-  s.faceBox = out.faceBox.data();
   if (!s.attr) return;
   const size_t n = m.cells.ctrl.size() / 4;
   out.attrW.resize(n + kAttrWPadding);

@@ -55,11 +55,6 @@ layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_ATTR) readonly
 };
 #endif
 
-// Values per face of a face's control box (cell.h; face_hits.glsl: faceControlBox).
-// The C++ CellView may hold the six boxes precomputed (faceBox, --kernel simd); here
-// they are always computed, the same values to the bit.
-const int kFaceBoxValues = 7;
-
 struct CellView {
   int degree[3];
   int stride[2];

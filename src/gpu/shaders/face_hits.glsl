@@ -123,10 +123,10 @@ FaceNewtonResult intersectRayFace(CellView cell, int f, Ray ray, SCALAR2 st, SCA
   return r;  // not reached
 }
 
-// The bounding box of face f's control points, which holds the face (convex-hull
-// property), and a little more than the rounding of its coordinates: lo, hi and the
-// margin, kFaceBoxValues values in that order.
-void faceControlBox(CellView cell, int f, out SCALAR box[kFaceBoxValues]) {
+// The ray's interval inside the bounding box of face f's control points, which holds
+// the face (convex-hull property), grown by `pad` (world units) and by a little more
+// than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
+void rayFaceBounds(CellView cell, int f, Ray ray, SCALAR pad, out SCALAR t0, out SCALAR t1) {
   const int a = faceAxisS(f), b = faceAxisT(f);
   SCALAR3 lo = SCALAR3(kScalarMax), hi = SCALAR3(-kScalarMax);
   for (int j = 0; j <= cell.degree[b]; ++j)
@@ -141,22 +141,9 @@ void faceControlBox(CellView cell, int f, out SCALAR box[kFaceBoxValues]) {
         hi[k] = hi[k] < p[k] ? p[k] : hi[k];  // glm::max(hi, p)
       }
     }
-  for (int k = 0; k < 3; ++k) {
-    box[k] = lo[k];
-    box[3 + k] = hi[k];
-  }
-  box[6] = SCALAR(64) * kScalarEpsilon * (glmLength(hi - lo) + glmLength(abs(lo) + abs(hi)));
-}
-
-// The ray's interval inside face f's control box grown by `pad` (world units) and its
-// margin: [t0, t1], empty if t0 > t1 (the C++ reads the box precomputed where the cell
-// has them: the same values).
-void rayFaceBounds(CellView cell, int f, Ray ray, SCALAR pad, out SCALAR t0, out SCALAR t1) {
-  SCALAR box[kFaceBoxValues];
-  faceControlBox(cell, f, box);
-  pad += box[6];
-  const SCALAR3 lo = SCALAR3(box[0], box[1], box[2]) - SCALAR3(pad);
-  const SCALAR3 hi = SCALAR3(box[3], box[4], box[5]) + SCALAR3(pad);
+  pad += SCALAR(64) * kScalarEpsilon * (glmLength(hi - lo) + glmLength(abs(lo) + abs(hi)));
+  lo -= SCALAR3(pad);
+  hi += SCALAR3(pad);
   rayBoxInterval(ray.o, ray.d, lo, hi, t0, t1);
 }
 
