@@ -31,6 +31,7 @@ add_library(igacast_model STATIC
   model/proxies.cpp
   model/bins.cpp
   model/model.cpp
+  model/kernel_arrays.cpp
   model/io/xml.cpp
   model/io/model_io.cpp
   model/io/json_model.cpp

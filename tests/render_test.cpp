@@ -223,6 +223,70 @@ TEST(SingularScenes, AnomaliesAreTheKnownOnes) {
   }
 }
 
+// The kernel's arrays kept with the model (model/kernel_arrays.h): made once, equal to
+// what they are derived from (float: the cells' values rounded to float; w a: the product
+// rounded once, as weightAttribute), handed out again to every later frame, and made
+// anew for a copy of the model; two frames of one model (float, simd) give the same image.
+TEST(KernelArrays, AreMadeOnceAndEqualTheCells) {
+  const Scene s = loadScene(test::sourcePath("scenes/bridge.json"));
+  Model m = preprocess(loadSceneModel(s));
+  const CellSet& c = m.cells;
+  ASSERT_FALSE(c.attr.empty());
+  const int a = static_cast<int>(c.attr.size()) - 1;
+  const KernelArrays<float>& f = m.kernelArrays.get<float>(c, a, true);
+  ASSERT_EQ(f.ctrl.size(), c.ctrl.size());
+  for (size_t i = 0; i < c.ctrl.size(); ++i) ASSERT_EQ(f.ctrl[i], float(c.ctrl[i])) << i;
+  const AttributeArrays<float>& fa = f.attributes[a];
+  ASSERT_EQ(fa.attr.size(), c.attr[a].size());
+  ASSERT_EQ(fa.attrW.size(), c.pointCount() + kAttrWPadding);
+  for (size_t i = 0; i < c.pointCount(); ++i) {
+    ASSERT_EQ(fa.attr[i], float(c.attr[a][i])) << i;
+    ASSERT_EQ(fa.attrW[i], f.ctrl[4 * i + 3] * fa.attr[i]) << i;
+  }
+  for (size_t i = 0; i < c.count(); ++i) {
+    ASSERT_EQ(fa.bounds[2 * i], float(c.bounds[a][i].x)) << i;
+    ASSERT_EQ(fa.bounds[2 * i + 1], float(c.bounds[a][i].y)) << i;
+    for (int d = 0; d < 3; ++d) {
+      ASSERT_EQ(f.lo[3 * i + d], float(c.lo[i][d])) << i;
+      ASSERT_EQ(f.hi[3 * i + d], float(c.hi[i][d])) << i;
+    }
+  }
+  for (int k = 0; k < kAttrWPadding; ++k) EXPECT_EQ(fa.attrW[c.pointCount() + k], 0.0f);
+  // Double: no copies, w a of the cells' own values.
+  const KernelArrays<double>& d = m.kernelArrays.get<double>(c, a, true);
+  EXPECT_TRUE(d.ctrl.empty());
+  EXPECT_TRUE(d.attributes[a].attr.empty());
+  for (size_t i = 0; i < c.pointCount(); ++i)
+    ASSERT_EQ(d.attributes[a].attrW[i], c.ctrl[4 * i + 3] * c.attr[a][i]) << i;
+  // Asked again: the same arrays, not remade.
+  const float* ctrl = f.ctrl.data();
+  const float* attrW = fa.attrW.data();
+  const double* attrWd = d.attributes[a].attrW.data();
+  EXPECT_EQ(m.kernelArrays.get<float>(c, a, true).ctrl.data(), ctrl);
+  EXPECT_EQ(m.kernelArrays.get<float>(c, a, true).attributes[a].attrW.data(), attrW);
+  EXPECT_EQ(m.kernelArrays.get<double>(c, a, true).attributes[a].attrW.data(), attrWd);
+  // A copy starts empty and makes its own.
+  const Model copy = m;
+  const KernelArrays<float>& fc = copy.kernelArrays.get<float>(copy.cells, a, false);
+  EXPECT_NE(fc.ctrl.data(), ctrl);
+  EXPECT_TRUE(fc.attributes[a].attrW.empty());
+  // Two frames (float, simd, the attribute shown): the same image, the second making
+  // nothing (its arrays were there; the counter is the time the frame spent on them).
+  setup::ResolvedRender r = test::sceneRender(s, m, "", 48, 48);
+  r.settings.precision = Precision::Float;
+  r.settings.cpuKernel = CpuKernel::Simd;
+  Model fresh = preprocess(loadSceneModel(s));
+  const RenderOutput first = renderFrame(fresh, r.camera, r.settings);
+  const float* made = fresh.kernelArrays.get<float>(fresh.cells, r.settings.attribute, true)
+                          .ctrl.data();
+  const RenderOutput second = renderFrame(fresh, r.camera, r.settings);
+  EXPECT_EQ(fresh.kernelArrays.get<float>(fresh.cells, r.settings.attribute, true).ctrl.data(),
+            made);
+  EXPECT_GT(first.report.counters.at("kernel_arrays_ms"), 0.0);
+  for (int ch = 0; ch < kChannelCount; ++ch)
+    EXPECT_TRUE(first.fb.plane[ch] == second.fb.plane[ch]) << kChannelNames[ch];
+}
+
 INSTANTIATE_TEST_SUITE_P(Singular, SingularVsTruth, ::testing::ValuesIn(kSingularCheckedCases),
                          [](const auto& p) {
                            std::string n = p.param.scene.substr(p.param.scene.rfind('/') + 1);

@@ -87,6 +87,7 @@ RenderOutput run(Context& ctx, Model& model, const Camera& camera, const RenderS
   t0 = Clock::now();
   KernelData<T> data;
   makeKernelData(model, s.attribute, data);
+  report.counters["kernel_arrays_ms"] = data.arraysMs;
   const KernelScene<T>& ks = data.scene;
   const CellSet& cells = model.cells;
   const std::size_t nc = cells.count(), nf = kFacesPerCell * nc;

@@ -10,6 +10,7 @@
 #include "model/bins.h"
 #include "model/cells.h"
 #include "model/faces.h"
+#include "model/kernel_arrays.h"
 #include "model/nurbs.h"
 #include "model/proxies.h"
 
@@ -43,6 +44,9 @@ struct Model {
   std::vector<StageTime> times;
   std::vector<std::string> warnings;
   std::vector<std::string> notes;  // findings that are by design (see NurbsModel)
+  // The kernel's float copies and w a, made on a frame's first use (model/kernel_arrays.h):
+  // derived data, so a const model fills it too.
+  mutable KernelArraysCache kernelArrays;
 
   double preprocessMs() const;
 };

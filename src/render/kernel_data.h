@@ -1,9 +1,8 @@
 // The kernel's view of a preprocessed model for one attribute, in the kernel's scalar
-// type: pointers into the model for double, converted copies for float.
+// type: pointers into the model, its cells for double, its kept float copies for float.
 #pragma once
 
 #include <type_traits>
-#include <vector>
 
 #include "kernel/scene.h"
 #include "model/model.h"
@@ -12,17 +11,18 @@ namespace igacast {
 
 template <class T>
 struct KernelData {
-  BigVector<T> ctrl, attr;              // float copies (empty for double)
-  std::vector<T> size, bounds, lo, hi;  // float copies (empty for double)
-  std::vector<T> attrW;                 // w a per control point (--kernel simd)
   KernelScene<T> scene{};
+  double arraysMs = 0.0;  // time spent making the model's kernel arrays (0 once made)
 };
 
-// attribute < 0: no attribute (boundary in grey, no isosurfaces).
+// attribute < 0: no attribute (boundary in grey, no isosurfaces). The double kernel
+// reads the cells' arrays, the float one the model's float copies (Model::kernelArrays,
+// made on the first frame that needs them).
 template <class T>
 void makeKernelData(const Model& m, int attribute, KernelData<T>& out) {
   const CellSet& c = m.cells;
   KernelScene<T>& s = out.scene;
+  const KernelArrays<T>& k = m.kernelArrays.get<T>(c, attribute, false, &out.arraysMs);
   if constexpr (std::is_same_v<T, double>) {
     s.ctrl = c.ctrl.data();
     s.attr = attribute >= 0 ? c.attr[attribute].data() : nullptr;
@@ -31,29 +31,12 @@ void makeKernelData(const Model& m, int attribute, KernelData<T>& out) {
     s.cellLo = &c.lo[0].x;
     s.cellHi = &c.hi[0].x;
   } else {
-    out.ctrl.assign(c.ctrl.begin(), c.ctrl.end());
-    out.size.assign(c.size.begin(), c.size.end());
-    s.ctrl = out.ctrl.data();
-    s.cellSize = out.size.data();
-    for (size_t i = 0; i < c.count(); ++i)
-      for (int k = 0; k < 3; ++k) {
-        out.lo.push_back(static_cast<T>(c.lo[i][k]));
-        out.hi.push_back(static_cast<T>(c.hi[i][k]));
-      }
-    s.cellLo = out.lo.data();
-    s.cellHi = out.hi.data();
-    s.attr = nullptr;
-    s.attrBounds = nullptr;
-    if (attribute >= 0) {
-      out.attr.assign(c.attr[attribute].begin(), c.attr[attribute].end());
-      out.bounds.resize(2 * c.count());
-      for (size_t i = 0; i < c.count(); ++i) {
-        out.bounds[2 * i] = static_cast<T>(c.bounds[attribute][i].x);
-        out.bounds[2 * i + 1] = static_cast<T>(c.bounds[attribute][i].y);
-      }
-      s.attr = out.attr.data();
-      s.attrBounds = out.bounds.data();
-    }
+    s.ctrl = k.ctrl.data();
+    s.cellSize = k.size.data();
+    s.cellLo = k.lo.data();
+    s.cellHi = k.hi.data();
+    s.attr = attribute >= 0 ? k.attributes[attribute].attr.data() : nullptr;
+    s.attrBounds = attribute >= 0 ? k.attributes[attribute].bounds.data() : nullptr;
   }
   s.cellOffset = c.offset.data();
   s.cellStride = c.stride.data()->data();
@@ -66,16 +49,16 @@ void makeKernelData(const Model& m, int attribute, KernelData<T>& out) {
 }
 
 // The scene for the vectorised kernel (--kernel simd): its flag, and the attribute's
-// control values times their weights, rounded once as the scalar kernel rounds them.
+// control values times their weights (the model's, made on first use), rounded once as
+// the scalar kernel rounds them.
 template <class T>
-void useSimdKernel(const Model& m, KernelData<T>& out) {
+void useSimdKernel(const Model& m, int attribute, KernelData<T>& out) {
   KernelScene<T>& s = out.scene;
   s.simd = true;
-  if (!s.attr) return;
-  const size_t n = m.cells.ctrl.size() / 4;
-  out.attrW.resize(n + kAttrWPadding);
-  weightAttribute(s.ctrl, s.attr, n, out.attrW.data());
-  s.attrW = out.attrW.data();
+  if (attribute < 0) return;
+  double ms = 0.0;
+  s.attrW = m.kernelArrays.get<T>(m.cells, attribute, true, &ms).attributes[attribute].attrW.data();
+  out.arraysMs += ms;
 }
 
 }  // namespace igacast

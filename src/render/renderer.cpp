@@ -22,7 +22,8 @@ RenderOutput run(Model& model, const Camera& camera, const RenderSettings& s, Tr
 
   KernelData<T> data;
   makeKernelData(model, s.attribute, data);
-  if (s.cpuKernel == CpuKernel::Simd) useSimdKernel(model, data);
+  if (s.cpuKernel == CpuKernel::Simd) useSimdKernel(model, s.attribute, data);
+  out.report.counters["kernel_arrays_ms"] = data.arraysMs;
   const KernelOptions<T> opt = convertOptions<T>(s.kernel);
   out.fb.resize(camera.width, camera.height);
   const T tNear = T(setup.tNear);

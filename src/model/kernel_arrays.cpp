@@ -1,0 +1,79 @@
+#include "model/kernel_arrays.h"
+
+#include <chrono>
+#include <type_traits>
+
+#include "kernel/cell.h"
+#include "model/cells.h"
+
+namespace igacast {
+
+KernelArraysCache& KernelArraysCache::operator=(const KernelArraysCache&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  float_ = {};
+  double_ = {};
+  return *this;
+}
+
+template <class T>
+const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, bool weighted,
+                                              double* ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(mutex_);
+  KernelArrays<T>* arrays;
+  if constexpr (std::is_same_v<T, float>)
+    arrays = &float_;
+  else
+    arrays = &double_;
+  KernelArrays<T>& k = *arrays;
+  if (k.attributes.size() != c.attr.size()) k.attributes.resize(c.attr.size());
+  constexpr bool kCopy = !std::is_same_v<T, double>;
+  if (kCopy && !k.converted) {
+    k.ctrl.assign(c.ctrl.begin(), c.ctrl.end());
+    k.size.assign(c.size.begin(), c.size.end());
+    k.lo.resize(3 * c.count());
+    k.hi.resize(3 * c.count());
+    for (size_t i = 0; i < c.count(); ++i)
+      for (int d = 0; d < 3; ++d) {
+        k.lo[3 * i + d] = static_cast<T>(c.lo[i][d]);
+        k.hi[3 * i + d] = static_cast<T>(c.hi[i][d]);
+      }
+    k.converted = true;
+  }
+  if (attribute >= 0) {
+    AttributeArrays<T>& a = k.attributes[attribute];
+    const BigVector<double>& values = c.attr[attribute];
+    if (kCopy && a.attr.empty() && !values.empty()) {
+      a.attr.assign(values.begin(), values.end());
+      a.bounds.resize(2 * c.count());
+      for (size_t i = 0; i < c.count(); ++i) {
+        a.bounds[2 * i] = static_cast<T>(c.bounds[attribute][i].x);
+        a.bounds[2 * i + 1] = static_cast<T>(c.bounds[attribute][i].y);
+      }
+    }
+    if (weighted && a.attrW.empty()) {
+      const T* ctrl;
+      const T* attr;
+      if constexpr (kCopy) {
+        ctrl = k.ctrl.data();
+        attr = a.attr.data();
+      } else {
+        ctrl = c.ctrl.data();
+        attr = values.data();
+      }
+      const size_t n = c.pointCount();
+      a.attrW.resize(n + kAttrWPadding);
+      weightAttribute(ctrl, attr, n, a.attrW.data());
+    }
+  }
+  if (ms)
+    *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return k;
+}
+
+template const KernelArrays<float>& KernelArraysCache::get<float>(const CellSet&, int, bool,
+                                                                  double*);
+template const KernelArrays<double>& KernelArraysCache::get<double>(const CellSet&, int, bool,
+                                                                    double*);
+
+}  // namespace igacast

@@ -1,0 +1,62 @@
+// The arrays the kernel reads that the cells do not hold as they are: the float copies
+// (the double kernel points into CellSet itself) and w a per control point for the
+// vectorised kernel (CellView::attrW). They are derived from the cells on first use and
+// kept with the model, so that every frame after the first only points into them (as the
+// hulls, ensureHulls): on turbine_full, w a alone took 56 ms and the float copies several
+// times that, per frame, outside the frame's timed total, before they were kept here.
+//
+// A model's cells do not change after preprocess(); a copy of a model starts with an
+// empty cache (it may be changed), and kernelArrays() is safe to call from several
+// threads on one model.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "model/big_array.h"
+
+namespace igacast {
+
+struct CellSet;
+
+template <class T>
+struct AttributeArrays {
+  BigVector<T> attr;      // the control values in T (empty for double: CellSet::attr)
+  std::vector<T> bounds;  // (min, max) per cell in T (empty for double: CellSet::bounds)
+  std::vector<T> attrW;   // w a per control point, kAttrWPadding more; empty until asked
+};
+
+template <class T>
+struct KernelArrays {
+  BigVector<T> ctrl;                       // empty for double (CellSet::ctrl)
+  std::vector<T> size, lo, hi;             // per cell, lo and hi 3 values each
+  std::vector<AttributeArrays<T>> attributes;  // per attribute of the cells
+  bool converted = false;                  // ctrl, size, lo, hi filled (float)
+};
+
+class KernelArraysCache {
+ public:
+  KernelArraysCache() = default;
+  KernelArraysCache(const KernelArraysCache&) {}
+  KernelArraysCache& operator=(const KernelArraysCache&);
+
+  // The arrays of `cells` in T with what a frame of `attribute` (< 0: none) needs, w a
+  // when `weighted`; made where missing. `ms` (if given) gets the time spent making them
+  // (0 when every one was there). The reference stays valid for the model's life.
+  template <class T>
+  const KernelArrays<T>& get(const CellSet& cells, int attribute, bool weighted,
+                             double* ms = nullptr);
+
+ private:
+  std::mutex mutex_;
+  KernelArrays<float> float_;
+  KernelArrays<double> double_;
+};
+
+extern template const KernelArrays<float>& KernelArraysCache::get<float>(const CellSet&, int, bool,
+                                                                         double*);
+extern template const KernelArrays<double>& KernelArraysCache::get<double>(const CellSet&, int,
+                                                                           bool, double*);
+
+}  // namespace igacast
