@@ -178,9 +178,12 @@ class Report:
     def header(self):
         d = self.doc
         self.md.append("# igacast benchmark report\n")
-        self.p("Machine: **{}**, {} cores. Date: {}. Commit: `{}`. Matrix: `{}` ({} jobs)."
-               .format(d["machine"]["cpu"], d["machine"]["cores"], d["date"], d["commit"],
-                       d["matrix_file"], len(self.results)))
+        m = d["machine"]
+        ident = ", ".join(x for x in (m.get("cpu_id"), "Highway target " + m["simd"]
+                                      if "simd" in m else None) if x)
+        self.p("Machine: **{}**{}, {} cores. Date: {}. Commit: `{}`. Matrix: `{}` ({} jobs)."
+               .format(m["cpu"], " ({})".format(ident) if ident else "", m["cores"], d["date"],
+                       d["commit"], d["matrix_file"], len(self.results)))
         self.p("Times are medians over the repetitions of each job (warm-up excluded), in ms, "
                "of the frame (`total` = generate + sort + cast; a single-pass front end "
                "reports its interleaved work as `cast`); `build` is the front end's "

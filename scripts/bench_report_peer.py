@@ -8,6 +8,58 @@ default on that view, whichever is more), against the peer's time. Results come 
 """
 
 
+HIGH_GROUP = "pareto-hires"  # bench/matrix.json: the pareto views at 1024x1024 (quick: 512x512)
+
+
+def width(size):
+    return int(size.split("x")[0])
+
+
+def at_high_resolution(rep, peer, views):
+    """Where the peer cannot get: pixel accuracy at 1024x1024. The `pareto-hires` group
+    times igacast at 1024x1024 on the pareto views; errors are measured at the error
+    size and scaled to the timed size in footprints (a depth error fixed in model units,
+    as a triangle's distance from the spline, grows in footprints with the width)."""
+    high = [r for r in rep.group(HIGH_GROUP) if r.get("error")]
+    if not high:
+        return
+    rows = []
+    for v in views:
+        mine = [r for r in high if rep.view_key(r) == v]
+        if not mine:
+            continue
+        size = mine[0]["size"]
+        d = next((r for r in mine if r["label"] == rep.PARETO_DEFAULT), None)
+        kmax = d["error"]["kind_mismatch"] if d else min(r["error"]["kind_mismatch"] for r in mine)
+
+        def scaled(r):
+            return rep.err(r) * width(size) / width(r["error_size"])
+        ok = [r for r in mine if scaled(r) <= 1.0 and r["error"]["kind_mismatch"] <= kmax]
+        b = min(ok, key=lambda r: r["timings_ms"]["total"]) if ok else None
+        theirs = [r for r in peer if rep.view_key(r) == v]
+        best = min(theirs, key=lambda r: (rep.err(r), r["timings_ms"]["total"])) if theirs else None
+        row = [v]
+        row += (["`{}`".format(b["label"]), "{:.0f}".format(b["timings_ms"]["total"]),
+                 "{:.3g}".format(scaled(b))] if b else ["(none)", "", ""])
+        if best:
+            e = rep.err(best) * width(size) / width(best["error_size"])
+            row += ["`{}`".format(best["label"]), "{:.3g}".format(rep.err(best)),
+                    "{:.3g}".format(e), "{:.0f}".format(best["timings_ms"]["total"]),
+                    "yes" if e <= 1.0 else "no"]
+        else:
+            row += ["", "", "", "", ""]
+        rows.append(row)
+    rep.p("At {0} (the group `{1}`: igacast's configurations timed at {0}, their errors "
+          "measured at the pareto error size and scaled to {0} in footprints, x{0}/error "
+          "width, as a depth error fixed in model units grows; the same scaling for VTK's "
+          "most accurate result, which is timed at the pareto size): the fastest igacast "
+          "configuration within 1 pixel at {0} (no more wrong-kind pixels than the default), "
+          "and whether VTK gets there at all.".format(size, HIGH_GROUP))
+    rep.table(["view", "igacast within 1 px", "igacast ms", "igacast p99 (px, scaled)",
+               "most accurate VTK", "VTK p99 (px, measured)", "VTK p99 (px, scaled)",
+               "VTK ms (pareto size)", "VTK within 1 px"], rows)
+
+
 def section(rep, rs, peer, views):
     """rep: the Report; rs: the pareto results with errors; peer: the peer's; views:
     the pareto views in order."""
@@ -75,3 +127,4 @@ def section(rep, rs, peer, views):
         rep.table(["view", "VTK", "VTK ms", "VTK p99 (px)", "VTK wrong-kind px",
                    "fastest igacast at that error", "igacast ms", "igacast p99 (px)",
                    "igacast / VTK"], rows)
+    at_high_resolution(rep, peer, views)

@@ -551,6 +551,21 @@ TEST(Bench, GroupRerunReplacesOnlyThatGroup) {
   const CliResult m = run(args + " --group g");
   EXPECT_EQ(m.code, 2);
   EXPECT_NE(m.out.find("results.json: machine"), std::string::npos) << m.out;
+  // The same model name on another CPU ("AMD EPYC" named a Zen 3 and a Zen 4): refused
+  // by its family, model and stepping, and by the vector target.
+  ASSERT_TRUE(after["machine"].contains("cpu_id"));
+  ASSERT_TRUE(after["machine"].contains("simd"));
+  for (const char* key : {"cpu_id", "simd"}) {
+    auto same = after;
+    same["machine"][key] = "another";
+    {
+      std::ofstream f(dir + "/o/results.json");
+      f << same.dump();
+    }
+    const CliResult k = run(args + " --group g");
+    EXPECT_EQ(k.code, 2) << key;
+    EXPECT_NE(k.out.find("results.json: machine"), std::string::npos) << k.out;
+  }
 }
 
 TEST(Bench, BadMatrixNamesTheFileAndTheField) {

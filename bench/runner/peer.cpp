@@ -164,7 +164,7 @@ int runBenchPeer(const PeerOptions& o) {
 
   json doc;
   doc["matrix"] = "peer";
-  doc["machine"] = {{"cpu", cpuModel()}, {"cores", cores}};
+  doc["machine"] = machine(cores);
   doc["date"] = utcNow();
   doc["commit"] = o.commit.empty() ? "unknown" : o.commit;
   doc = mergeBase(out / "results.json", doc);

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "kernel/simd/simd.h"
 #include "model/error.h"
 #include "model/io/json_field.h"
 #include "model/io/model_io.h"
@@ -24,15 +25,40 @@ std::string safe(const std::string& s) {
   return r;
 }
 
-std::string cpuModel() {
+namespace {
+
+// The first value of a /proc/cpuinfo field ("model name", "cpu family", ...), or "".
+std::string cpuInfo(const std::string& field) {
   std::ifstream f("/proc/cpuinfo");
   std::string line;
   while (std::getline(f, line))
-    if (line.rfind("model name", 0) == 0) {
+    if (line.rfind(field, 0) == 0 && line.size() > field.size() &&
+        (line[field.size()] == '\t' || line[field.size()] == ' ' || line[field.size()] == ':')) {
       const size_t c = line.find(':');
-      return c == std::string::npos ? line : line.substr(c + 2);
+      return c == std::string::npos || c + 2 > line.size() ? "" : line.substr(c + 2);
     }
-  return "unknown";
+  return "";
+}
+
+}  // namespace
+
+std::string cpuModel() {
+  const std::string m = cpuInfo("model name");
+  return m.empty() ? "unknown" : m;
+}
+
+json machine(int cores) {
+  // A model name alone does not tell CPUs apart ("AMD EPYC" names Zen 3 without AVX-512
+  // and Zen 4 with it): the family, model and stepping, and the vector target the
+  // kernel runs, are part of what a merge compares.
+  const std::string family = cpuInfo("cpu family"), model = cpuInfo("model"),
+                    stepping = cpuInfo("stepping");
+  return {{"cpu", cpuModel()},
+          {"cpu_id", family.empty() ? std::string("unknown")
+                                    : fmt::format("family {} model {} stepping {}", family, model,
+                                                  stepping)},
+          {"simd", simd::targetName()},
+          {"cores", cores}};
 }
 
 std::string utcNow() {

@@ -14,6 +14,9 @@ namespace igacast::bench {
 std::string safe(const std::string& s);
 
 std::string cpuModel();
+// The machine a results document records and a merge compares: the CPU's model name,
+// its family, model and stepping, the vectorised kernel's target, and the cores.
+nlohmann::json machine(int cores);
 std::string utcNow();
 
 // The CSV: one row per result, the fields a spreadsheet needs.

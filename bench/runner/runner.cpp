@@ -71,7 +71,7 @@ int runBench(const BenchOptions& o) {
   json doc;
   doc["matrix"] = matrix.name;
   doc["matrix_file"] = o.matrix;
-  doc["machine"] = {{"cpu", cpuModel()}, {"cores", cores}};
+  doc["machine"] = machine(cores);
   doc["date"] = utcNow();
   doc["commit"] = commit;
   json results = json::array();
