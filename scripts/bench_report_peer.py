@@ -50,11 +50,12 @@ def at_high_resolution(rep, peer, views):
             row += ["", "", "", "", ""]
         rows.append(row)
     rep.p("At {0} (the group `{1}`: igacast's configurations timed at {0}, their errors "
-          "measured at the pareto error size and scaled to {0} in footprints, x{0}/error "
-          "width, as a depth error fixed in model units grows; the same scaling for VTK's "
+          "measured at {2} and scaled to {0} in footprints, x{3}/{4}, as a depth error "
+          "fixed in model units grows; the same scaling for VTK's "
           "most accurate result, which is timed at the pareto size): the fastest igacast "
           "configuration within 1 pixel at {0} (no more wrong-kind pixels than the default), "
-          "and whether VTK gets there at all.".format(size, HIGH_GROUP))
+          "and whether VTK gets there at all.".format(size, HIGH_GROUP, high[0]["error_size"],
+                                                      width(size), width(high[0]["error_size"])))
     rep.table(["view", "igacast within 1 px", "igacast ms", "igacast p99 (px, scaled)",
                "most accurate VTK", "VTK p99 (px, measured)", "VTK p99 (px, scaled)",
                "VTK ms (pareto size)", "VTK within 1 px"], rows)
