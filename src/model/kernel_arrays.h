@@ -2,8 +2,9 @@
 // (the double kernel points into CellSet itself) and w a per control point for the
 // vectorised kernel (CellView::attrW). They are derived from the cells on first use and
 // kept with the model, so that every frame after the first only points into them (as the
-// hulls, ensureHulls): on turbine_full, w a alone took 56 ms and the float copies several
-// times that, per frame, outside the frame's timed total, before they were kept here.
+// hulls, ensureHulls): on turbine_full, w a alone took 56 ms per frame, outside the
+// frame's timed total, before it was kept here (the float copies, not measured, convert
+// five values per control point to its one product).
 //
 // A model's cells do not change after preprocess(); a copy of a model starts with an
 // empty cache (it may be changed), and kernelArrays() is safe to call from several
