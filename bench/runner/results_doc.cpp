@@ -27,16 +27,19 @@ std::string safe(const std::string& s) {
 
 namespace {
 
-// The first value of a /proc/cpuinfo field ("model name", "cpu family", ...), or "".
+// The first value of a /proc/cpuinfo field ("model name", "cpu family", ...), or "". A
+// line is "name<tabs>: value"; the name must equal `field` ("model" is not "model name").
 std::string cpuInfo(const std::string& field) {
   std::ifstream f("/proc/cpuinfo");
   std::string line;
-  while (std::getline(f, line))
-    if (line.rfind(field, 0) == 0 && line.size() > field.size() &&
-        (line[field.size()] == '\t' || line[field.size()] == ' ' || line[field.size()] == ':')) {
-      const size_t c = line.find(':');
-      return c == std::string::npos || c + 2 > line.size() ? "" : line.substr(c + 2);
-    }
+  while (std::getline(f, line)) {
+    const size_t c = line.find(':');
+    if (c == std::string::npos) continue;
+    const size_t end = line.find_last_not_of(" \t", c == 0 ? 0 : c - 1);
+    if (end == std::string::npos || line.compare(0, end + 1, field) != 0 || end + 1 != field.size())
+      continue;
+    return c + 2 > line.size() ? "" : line.substr(c + 2);
+  }
   return "";
 }
 

@@ -7,11 +7,10 @@
 // five values per control point to its one product).
 //
 // A model's cells do not change after preprocess(); a copy of a model starts with an
-// empty cache (it may be changed), and kernelArrays() is safe to call from several
-// threads on one model.
+// empty cache (it may be changed), and get() is safe to call from several threads on
+// one model.
 #pragma once
 
-#include <memory>
 #include <mutex>
 #include <vector>
 
