@@ -3,8 +3,7 @@
 // vectorised kernel (CellView::attrW). They are derived from the cells on first use and
 // kept with the model, so that every frame after the first only points into them (as the
 // hulls, ensureHulls): on turbine_full, w a alone took 56 ms per frame, outside the
-// frame's timed total, before it was kept here (the float copies, not measured, convert
-// five values per control point to its one product).
+// frame's timed total, before it was kept here (the float copies were not measured).
 //
 // A model's cells do not change after preprocess(); a copy of a model starts with an
 // empty cache (it may be changed), and get() is safe to call from several threads on
