@@ -22,6 +22,7 @@ set(igacast_test_sources
   truth_test.cpp
   render_test.cpp
   kernel_test.cpp
+  face_miss_test.cpp
   consistency_test.cpp
   frontends_test.cpp
   vtu_test.cpp

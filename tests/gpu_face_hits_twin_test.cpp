@@ -33,6 +33,18 @@ struct FaceHitsStats {
   std::size_t hits[2] = {}, withHit[2] = {}, flat = 0, padded = 0, bounds = 0;
   std::size_t evaluations[2] = {}, mostEvaluations[2] = {};
   std::size_t limited = 0, stillLimited = 0;  // lavapipe's loop limiter: cases, and alone
+  std::size_t missesShown = 0;                // rootiso cases the face's net ended (CPU)
+};
+
+// A trace policy that counts the face-miss events (findFaceHits' arithmetic does not
+// depend on the policy).
+struct FaceMissCount {
+  static constexpr bool enabled = true;
+  std::size_t misses = 0;
+  template <class T, class V>
+  void operator()(TraceEvent e, T, T, int, int, const V&) {
+    misses += e == TraceEvent::FaceMiss;
+  }
 };
 
 template <class T>
@@ -54,8 +66,11 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
     const uint32_t c = static_cast<uint32_t>(pick(rng));
     const int f = face(rng);
     const CellView<T> cv = ks.cell(c);
-    // A point on the face, a little beyond its edges now and then.
-    const Vec2<T> st0(T(-0.05 + 1.1 * unit(rng)), T(-0.05 + 1.1 * unit(rng)));
+    // A point on the face, a little beyond its edges now and then; in every eighth
+    // case up to half a face beyond them, for rays that miss the face (face_miss.h).
+    const double spread = i % 8 == 7 ? 0.5 : 0.05;
+    const Vec2<T> st0(T(-spread + (1 + 2 * spread) * unit(rng)),
+                      T(-spread + (1 + 2 * spread) * unit(rng)));
     const Vec3<T> p = evaluateFace(cv, f, st0).x;
     const Ray<T> ray = rayThrough<T>(es, glm::dvec3(p), rng);
     const T tp = glm::dot(ray.d, p - ray.o);
@@ -106,7 +121,7 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
   stats.limited += lc.limited;
   stats.stillLimited += stillLimited;
   const T modelSize = static_cast<T>(es.model.size);
-  std::size_t firstBad = n;
+  std::size_t firstBad = n, firstMiss = n;
   for (std::size_t i = 0; i < n; ++i) {
     if (limitHit(i)) continue;
     const std::size_t before = differingValues(agree);
@@ -122,8 +137,10 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
       opt.faces = m == 0 ? FaceMethod::RootIso : FaceMethod::Heuristic;
       RayCounters counters;
       FaceHits<T> hits;
-      NoTrace trace;
+      FaceMissCount trace;
       findFaceHits(cv, f, ray, tIn, tOut, stIn, stOut, opt, counters, trace, surface, hits);
+      stats.missesShown += trace.misses;
+      if (trace.misses > 0 && firstMiss == n) firstMiss = i;
       stats.hits[m] += hits.count;
       stats.withHit[m] += hits.count > 0;
       stats.evaluations[m] += counters.pointEvaluations;
@@ -167,10 +184,10 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
     agree.compare(kFhBounds, gb[1], t1, std::max(std::abs(t1), modelSize), whatBounds);
     if (firstBad == n && differingValues(agree) > before) firstBad = i;
   }
-  // The trace variant on the first case and on the first that differs (if any): the
-  // events of both methods equal the C++'s event for event, or the first step where
-  // they part is printed.
-  for (std::size_t i : {std::size_t(0), firstBad}) {
+  // The trace variant on the first case, on the first that the face's net ended and on
+  // the first that differs (if any): the events of both methods equal the C++'s event
+  // for event, or the first step where they part is printed.
+  for (std::size_t i : {std::size_t(0), firstMiss, firstBad}) {
     if (i >= n || limitHit(i)) continue;
     const uint32_t c = static_cast<uint32_t>(caseInt[3 * i]);
     CellView<T> cv = ks.cell(c);
@@ -190,14 +207,14 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
 }
 
 // At least 10,000 (cell, face, ray, interval) cases over every scene: a random point on
-// a random face (parameters in [-0.05, 1.05]^2), a ray through it from one of the
-// scene's cameras or from a random point nearby (rayThrough), the interval the face's
-// control-point box (rayFaceBounds, 60 %), a box padded by 0.05 to 1.05 cell sizes
-// around the point (25 %) or a flat one of under 0.6 footprints (15 %), rounded to float
-// as the front ends hand it over; the guesses stIn, stOut within 0.15 of the point's
-// parameters, in float. Each case by rootiso and by heuristic with the default
-// options. Compared: the hit count and every RayCounters field (equal); every hit's t
-// in ulp of max(|t|, model size), st in ulp of max(|st|, 1), the tangents in ulp of
+// a random face (parameters in [-0.05, 1.05]^2, in every eighth case [-0.5, 1.5]^2), a
+// ray through it from one of the scene's cameras or from a random point nearby
+// (rayThrough), the interval the face's control-point box (rayFaceBounds, 60 %), a box
+// padded by 0.05 to 1.05 cell sizes around the point (25 %) or a flat one of under 0.6
+// footprints (15 %), rounded to float as the front ends hand it over; the guesses stIn,
+// stOut within 0.15 of the point's parameters, in float. Each case by rootiso and by
+// heuristic with the default options. Compared: the hit count and every RayCounters field (equal);
+// every hit's t in ulp of max(|t|, model size), st in ulp of max(|st|, 1), the tangents in ulp of
 // their largest component; rayFaceBounds (pad 0) t0, t1 in ulp of max(|t|, model size).
 template <class T>
 void checkFaceHits(Context& ctx, const char* shader, const char* traceShader) {
@@ -233,6 +250,12 @@ void checkFaceHits(Context& ctx, const char* shader, const char* traceShader) {
         "most %zu in one case\n",
         m == 0 ? "rootiso" : "heuristic", stats.hits[m], stats.withHit[m], agree.cases,
         stats.evaluations[m], stats.mostEvaluations[m]);
+  std::printf("  rootiso (CPU): %zu cases ended by the face's net (face_miss.h)\n",
+              stats.missesShown);
+  // The miss test's twin is compared too: it is asked where a sample fails to invert
+  // (most rays beyond the face leave its box, and findFaceHits before it). Measured:
+  // 38 cases in float and in double, one of them traced.
+  EXPECT_GE(stats.missesShown, 20u);
   EXPECT_GT(stats.withHit[0], agree.cases / 2);  // hits exist in most cases
   EXPECT_GT(stats.withHit[1], agree.cases / 2);
 }

@@ -61,8 +61,8 @@ std::string formatTraceRecord(const TraceRecord& r) {
         case kAnomalyMissedEntry:
         case kAnomalyLeftUnnoticed:
           return fmt::format(
-              "anomaly      cell {}  t {:.12g} (segment from {:.12g}) resolved by adjacency", i,
-              a, b);
+              "anomaly      cell {}  t {:.12g} (segment from {:.12g}) resolved by adjacency", i, a,
+              b);
         case kAnomalyEnteredTwice:
           return fmt::format(
               "anomaly      cell {}  t {:.12g} entered again (first entry {:.12g}): the later kept",
@@ -91,6 +91,10 @@ std::string formatTraceRecord(const TraceRecord& r) {
       return fmt::format("anomaly      kind {}  t {:.12g}", j, a);
     case TraceEvent::Terminate:
       return fmt::format("terminate    opacity {:.4f}", a);
+    case TraceEvent::FaceMiss:
+      return fmt::format(
+          "  face-miss    surface {}  t [{:.9g}, {:.9g}]  (the face's net shows the ray misses it)",
+          i, a, b);
   }
   return "?";
 }

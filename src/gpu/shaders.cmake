@@ -40,13 +40,14 @@ set(IGACAST_EMBED_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/embed_spv.cmake)
 # keeps the source's operations; the driver's compiler optimizes it anyway.
 set(IGACAST_GLSLC_FLAGS --target-env=vulkan1.3 -std=460 -O0 -Werror)
 # The kernel's limits have one definition each, in src/kernel/; every shader gets them
-# as macros (types.glsl, options.glsl, face_hits.glsl, walk.glsl), and a change there
+# as macros (types.glsl, options.glsl, face_hits.glsl, face_miss.glsl, walk.glsl), and a change there
 # reconfigures. Each entry: header, constant, macro.
 set(_kernel_constants
   types.h kMaxDegree IGACAST_MAX_DEGREE
   options.h kMaxIsovalues IGACAST_MAX_ISOVALUES
   face_hits.h kMaxFaceHits IGACAST_MAX_FACE_HITS
   face_hits.h kFacePolishSteps IGACAST_FACE_POLISH_STEPS
+  face_miss.h kFaceMissLevels IGACAST_FACE_MISS_LEVELS
   walk.h kMaxPendingHits IGACAST_MAX_PENDING_HITS
   walk.h kMaxOpenCells IGACAST_MAX_OPEN_CELLS)
 while(_kernel_constants)

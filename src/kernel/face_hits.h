@@ -5,6 +5,7 @@
 #pragma once
 
 #include "kernel/face.h"
+#include "kernel/face_miss.h"
 #include "kernel/hermite.h"
 #include "kernel/invert.h"
 #include "kernel/ray.h"
@@ -240,6 +241,16 @@ inline void refineBracket(const CellView<T>& cell, int f, const Ray<T>& ray, Roo
   }
 }
 
+// Whether the face's net shows that the ray misses face f by more than the Newton
+// tolerance at the interval's end (no point that Newton would accept is on the face).
+template <class T, class Trace>
+inline bool faceMissed(const CellView<T>& cell, int f, const Ray<T>& ray, T tIn, T tOut,
+                       const KernelOptions<T>& opt, Trace& trace, int surface) {
+  if (!rayMissesFace(cell, f, ray, newtonTolerance(ray, tOut, opt.epsPx))) return false;
+  if constexpr (Trace::enabled) trace(TraceEvent::FaceMiss, tIn, tOut, surface, 0, Vec3<T>(T(0)));
+  return true;
+}
+
 }  // namespace detail
 
 // All hits of the ray with face f of the cell inside the hull interval [tIn, tOut],
@@ -301,6 +312,17 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   detail::RootSample<T> prev =
       detail::rootSample(cell, f, ray, tIn, faceToCell(f, stIn), opt, counters, trace, surface);
   int samples = 1;
+  // Where a sample fails to invert, the ray may pass outside the cell, and each further
+  // failed inversion or transition Newton costs up to maxNewton evaluations: at the
+  // first one (while no hit is found) the face's net is asked whether the ray misses
+  // the face by more than the Newton tolerance (face_miss.h). Asked of every interval,
+  // the test costs more than it saves where rays hit (turbine wake); asked here, it
+  // cuts the evaluations of tricubic grazing from 10.6M to 3.2M.
+  bool missTested = false;
+  if (!prev.ok) {
+    missTested = true;
+    if (detail::faceMissed(cell, f, ray, tIn, tOut, opt, trace, surface)) return;
+  }
   // prev is the last sample that inverted (while none has, the last sample: prev.ok
   // tells whether any has); at and lastOk are the last sample's depth and whether it
   // inverted.
@@ -332,6 +354,10 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
         prev.ok ? detail::extrapolateParameters(prev.u, prev.du, t - prev.t) : faceToCell(f, stOut);
     const detail::RootSample<T> cur =
         detail::rootSample(cell, f, ray, t, guess, opt, counters, trace, surface);
+    if (!cur.ok && !missTested && hits.count == 0) {
+      missTested = true;
+      if (detail::faceMissed(cell, f, ray, tIn, tOut, opt, trace, surface)) return;
+    }
     if (prev.ok && cur.ok) {
       if ((prev.g < T(0)) != (cur.g < T(0))) {
         detail::refineBracket(cell, f, ray, prev, cur, tIn, tOut, slackT, dupT, opt, counters,

@@ -19,6 +19,8 @@ enum class TraceEvent : int {
   BoundaryHit,  // a boundary hit composited: a = t, i = cell
   Anomaly,      // an inconsistency (RayCounters::anomalies): j = its kind (below), a = t
   Terminate,    // early ray termination: a = accumulated opacity
+  FaceMiss,     // the face's net shows the ray misses it (face_miss.h): a = tIn, b = tOut,
+                // i = surface
 };
 
 // The kinds of TraceEvent::Anomaly (j), one per place that counts an anomaly; b, i and v

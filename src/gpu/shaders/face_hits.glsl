@@ -20,6 +20,7 @@
 
 #include "evaluate.glsl"
 #include "face.glsl"
+#include "face_miss.glsl"
 #include "glm.glsl"
 #include "hermite.glsl"
 #include "invert.glsl"
@@ -222,6 +223,14 @@ FaceNewtonResult faceNewton(CellView cell, int f, Ray ray, SCALAR2 st, SCALAR tI
                           counters);
 }
 
+// detail::faceMissed
+bool faceMissed(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, KernelOptions opt,
+                int surface) {
+  if (!rayMissesFace(cell, f, ray, newtonTolerance(ray, tOut, opt.epsPx))) return false;
+  IGACAST_TRACE_EVENT(TraceEvent_FaceMiss, tIn, tOut, surface, 0, SCALAR3(SCALAR(0)));
+  return true;
+}
+
 // findFaceHits below is the C++'s findFaceHits with detail::refineBracket written as
 // states of one loop: Mesa inlines every call, so each call site of faceNewton (a
 // Newton loop of face evaluations) or rootSample (an inversion) is a copy of it, and
@@ -292,6 +301,7 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
   // inverted.
   SCALAR at = SCALAR(0);
   bool lastOk = false;
+  bool missTested = false;
   SCALAR w = SCALAR(0);
   for (;;) {
     wantNewton = false;
@@ -433,6 +443,14 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
     // The one call of each.
     if (wantNewton) newton = faceNewton(cell, f, ray, reqSt, tIn, opt, counters);
     if (wantSample) sampled = rootSample(cell, f, ray, reqT, reqGuess, opt, counters, surface);
+    // At the first sample that fails to invert, the first or a next one, while no hit is
+    // found: the face's net asked whether the ray misses the face (the C++ asks after
+    // its first sample and after each next one).
+    if (wantSample && (state == kFhFirstSample || state == kFhNextSample) && !sampled.ok &&
+        !missTested && hits.count == 0) {
+      missTested = true;
+      if (faceMissed(cell, f, ray, tIn, tOut, opt, surface)) return;
+    }
 
     // Where each request's result goes.
     if (state == kFhHeuristicIn) {

@@ -1,0 +1,142 @@
+// Proving that a ray misses a face before any evaluation: the face's control net
+// projected on the ray's two planes (paper eq. 2), halved as in Bezier clipping
+// (Nishita, Sederberg and Kakimoto 1990) until every piece lies wholly on one side of a
+// line through the ray.
+//
+// A point C(s, t) of the face is at signed distance n_k . (C - o) from plane k. With
+// C = sum B_ij q_ij / sum B_ij w_ij (homogeneous control points q = (w x, w y, w z, w))
+// that is D_k(s, t) / W(s, t), where D_k = sum B_ij c_kij, c_kij = n_k . q_ij.xyz -
+// (n_k . o) w_ij, and W = sum B_ij w_ij > 0. For a line through the ray in the
+// two planes' frame with normal (a, b), the face's distance to it on its positive side
+// is at least m wherever a c_1ij + b c_2ij >= m (|a| + |b|) w_ij for every ij (the
+// Bernstein polynomials are a partition of unity, the weights positive, and
+// |(a, b)| <= |a| + |b|): then no point of that piece is within m of the ray. Halving
+// a piece's nets (de Casteljau at 1/2 in s and in t) gives the nets of its quarters,
+// which lie closer to the face, so a ray that passes the face at a distance is proven
+// to miss after a few levels.
+//
+// The lines tried per piece: the two planes (a, b) = (+-1, 0), (0, +-1), and the one
+// across the piece's mean projected direction, (a, b) = (sum c_1, sum c_2).
+// Everything here is additions, halvings and products in a fixed order, no division
+// or square root, so the GLSL twin (face_miss.glsl) makes the same decisions bit for
+// bit.
+#pragma once
+
+#include "kernel/cell.h"
+#include "kernel/face.h"
+#include "kernel/ray.h"
+
+namespace igacast {
+
+// Levels of halving: a piece at level l is 2^-l of the face along s and along t.
+inline constexpr int kFaceMissLevels = 3;
+
+template <class T>
+struct FaceMissNet {
+  T c1[kMaxOrder * kMaxOrder];  // n_1 . q.xyz - (n_1 . o) w, index a + b (ns + 1)
+  T c2[kMaxOrder * kMaxOrder];  // the same for n_2
+  T w[kMaxOrder * kMaxOrder];   // the weights
+};
+
+// Halve the n+1 Bernstein coefficients c[0], c[stride], ... in place: the half on
+// [0, 1/2] (side 0) or on [1/2, 1] (side 1), by de Casteljau at 1/2. (The downward
+// loop counts up, i = n - k: the GLSL twin's form, docs/gpu.md.)
+template <class T>
+inline void halveBernstein(T* c, int n, int stride, int side) {
+  if (side == 0) {
+    for (int r = 1; r <= n; ++r)
+      for (int k = 0; k <= n - r; ++k) {
+        const int i = n - k;
+        c[i * stride] = (c[(i - 1) * stride] + c[i * stride]) * T(0.5);
+      }
+  } else {
+    for (int r = 1; r <= n; ++r)
+      for (int i = 0; i <= n - r; ++i)
+        c[i * stride] = (c[i * stride] + c[(i + 1) * stride]) * T(0.5);
+  }
+}
+
+// The quarter `child` (bit 0: the half along s, bit 1: along t) of one net in place.
+template <class T>
+inline void quarterNet(T* c, int ns, int nt, int child) {
+  for (int b = 0; b <= nt; ++b) halveBernstein(c + b * (ns + 1), ns, 1, child & 1);
+  for (int a = 0; a <= ns; ++a) halveBernstein(c + a, nt, ns + 1, child >> 1);
+}
+
+// Whether the piece's nets lie wholly beyond distance m of the ray on one side of one
+// of the lines tried (above).
+template <class T>
+inline bool netMissesRay(const FaceMissNet<T>& net, int count, T m) {
+  T sum1 = net.c1[0], sum2 = net.c2[0];
+  for (int i = 1; i < count; ++i) {
+    sum1 += net.c1[i];
+    sum2 += net.c2[i];
+  }
+  const T mMean = m * (std::abs(sum1) + std::abs(sum2));
+  bool pos1 = true, neg1 = true, pos2 = true, neg2 = true, mean = true;
+  for (int i = 0; i < count; ++i) {
+    const T mw = m * net.w[i];
+    pos1 = pos1 && net.c1[i] > mw;
+    neg1 = neg1 && net.c1[i] < -mw;
+    pos2 = pos2 && net.c2[i] > mw;
+    neg2 = neg2 && net.c2[i] < -mw;
+    mean = mean && sum1 * net.c1[i] + sum2 * net.c2[i] > mMean * net.w[i];
+  }
+  return pos1 || neg1 || pos2 || neg2 || mean;
+}
+
+// Whether the ray provably passes face f of the cell at more than distance m (world
+// units) from every point of it: every piece of the face's net, halved up to
+// kFaceMissLevels times where it does not yet show it, lies beyond m on one side of a
+// line through the ray. False where that is not shown (the ray may meet the face).
+template <class T>
+inline bool rayMissesFace(const CellView<T>& cell, int f, const Ray<T>& ray, T m) {
+  const int ns = cell.degree[faceAxisS(f)], nt = cell.degree[faceAxisT(f)];
+  const int count = (ns + 1) * (nt + 1);
+  // nets[l]: the piece at level l being looked at; child[l]: the quarter of it that
+  // nets[l + 1] holds.
+  FaceMissNet<T> nets[kFaceMissLevels + 1];
+  int child[kFaceMissLevels];
+  const T o1 = ray.n1.x * ray.o.x + ray.n1.y * ray.o.y + ray.n1.z * ray.o.z;
+  const T o2 = ray.n2.x * ray.o.x + ray.n2.y * ray.o.y + ray.n2.z * ray.o.z;
+  for (int b = 0; b <= nt; ++b)
+    for (int a = 0; a <= ns; ++a) {
+      int ijk[3];
+      faceControlPoint(cell.degree, f, a, b, ijk);
+      const T* q = cell.ctrl + 4 * controlIndex(cell, ijk[0], ijk[1], ijk[2]);
+      const int i = a + b * (ns + 1);
+      nets[0].c1[i] = ray.n1.x * q[0] + ray.n1.y * q[1] + ray.n1.z * q[2] - o1 * q[3];
+      nets[0].c2[i] = ray.n2.x * q[0] + ray.n2.y * q[1] + ray.n2.z * q[2] - o2 * q[3];
+      nets[0].w[i] = q[3];
+    }
+  if (netMissesRay(nets[0], count, m)) return true;
+  // Depth-first over the quarters: level l's next quarter is child[l].
+  int l = 0;
+  child[0] = 0;
+  for (;;) {
+    if (child[l] == 4) {  // every quarter of level l's piece shown: up a level
+      if (l == 0) return true;
+      --l;
+      ++child[l];
+      continue;
+    }
+    FaceMissNet<T>& piece = nets[l + 1];
+    for (int i = 0; i < count; ++i) {
+      piece.c1[i] = nets[l].c1[i];
+      piece.c2[i] = nets[l].c2[i];
+      piece.w[i] = nets[l].w[i];
+    }
+    quarterNet(piece.c1, ns, nt, child[l]);
+    quarterNet(piece.c2, ns, nt, child[l]);
+    quarterNet(piece.w, ns, nt, child[l]);
+    if (netMissesRay(piece, count, m)) {
+      ++child[l];
+    } else {
+      if (l + 1 == kFaceMissLevels) return false;  // not shown at the finest level
+      ++l;
+      child[l] = 0;
+    }
+  }
+}
+
+}  // namespace igacast

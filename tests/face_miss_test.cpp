@@ -1,0 +1,128 @@
+// The miss test of kernel/face_miss.h: the halving gives the quarters' nets; no ray that
+// meets a face, or passes within the margin of it, is called a miss; rays that pass a
+// face at a distance are shown to miss it. Over every model of the suite.
+#include <cmath>
+#include <random>
+
+#include "kernel/bernstein.h"
+#include "kernel/evaluate.h"
+#include "kernel/face_miss.h"
+#include "model/model.h"
+#include "test_util.h"
+
+namespace igacast {
+namespace {
+
+// The tensor-product Bernstein polynomial of net c ((ns+1) x (nt+1), index a + b (ns+1))
+// at (s, t).
+double bernstein2(const double* c, int ns, int nt, double s, double t) {
+  double bs[kMaxOrder], bt[kMaxOrder];
+  bernsteinValues(ns, s, bs);
+  bernsteinValues(nt, t, bt);
+  double sum = 0;
+  for (int b = 0; b <= nt; ++b)
+    for (int a = 0; a <= ns; ++a) sum += bs[a] * bt[b] * c[a + b * (ns + 1)];
+  return sum;
+}
+
+// Quarter k of a net is the polynomial on that quarter of the square, reparametrized:
+// q(s, t) = p((s + k&1) / 2, (t + k>>1) / 2). Tolerance 1e-14: the coefficients are
+// O(1), each halving level adds half an ulp per step, the evaluations a few ulp.
+TEST(FaceMiss, HalvingGivesTheNetsOfTheQuarters) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> sym(-1, 1), unit(0, 1);
+  for (int ns = 0; ns <= kMaxDegree; ++ns)
+    for (int nt : {0, 1, 2, 3, kMaxDegree}) {
+      double net[kMaxOrder * kMaxOrder];
+      for (int i = 0; i < (ns + 1) * (nt + 1); ++i) net[i] = sym(rng);
+      for (int child = 0; child < 4; ++child) {
+        double q[kMaxOrder * kMaxOrder];
+        std::copy(net, net + (ns + 1) * (nt + 1), q);
+        quarterNet(q, ns, nt, child);
+        for (int k = 0; k < 20; ++k) {
+          const double s = unit(rng), t = unit(rng);
+          const double want =
+              bernstein2(net, ns, nt, 0.5 * (s + (child & 1)), 0.5 * (t + (child >> 1)));
+          EXPECT_NEAR(bernstein2(q, ns, nt, s, t), want, 1e-14)
+              << "degrees " << ns << " x " << nt << " quarter " << child;
+        }
+      }
+    }
+}
+
+class FaceMissModels : public ::testing::TestWithParam<test::NamedModel> {};
+
+// The face's net, projected on the ray's planes, of random faces of the model and rays
+// from random directions:
+// - through a point of the face (s, t in [0, 1]): never a miss, with a margin of 1e-9
+//   model sizes;
+// - through a point offset from the face by up to 0.4 of its control-point box's
+//   diagonal (faces collapsed to a point left out), perpendicular to the ray: the ray's least
+//   distance to 33 x 33 points of the face (at least the true distance) is `dmin`. With the margin
+//   m = 0.05 diagonals, a miss must have dmin > m (the test claims every face point is further than
+//   m); with the margin of 1e-9 sizes, rays with dmin over 0.2 diagonals are shown to miss in at
+//   least 90% of the cases of each model (measured: all of them in every model, 11 to 26 rays each;
+//   a ray nearly in the plane of a curved face can need finer pieces than 2^-3 of it).
+TEST_P(FaceMissModels, NoHitIsCalledAMissAndDistantRaysAre) {
+  const Model m = preprocess(GetParam().load());
+  std::mt19937_64 rng(20261223);
+  std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
+  std::uniform_int_distribution<size_t> pickCell(0, m.cells.count() - 1);
+  std::uniform_int_distribution<int> pickFace(0, kFacesPerCell - 1);
+  const double tiny = 1e-9 * m.size;
+  int far = 0, farShown = 0, near = 0;
+  for (int k = 0; k < 120; ++k) {
+    const CellView<double> v = m.cells.view(pickCell(rng));
+    const int f = pickFace(rng);
+    glm::dvec3 d(sym(rng), sym(rng), sym(rng));
+    if (glm::length(d) < 1e-3) continue;
+    d = glm::normalize(d);
+    const glm::dvec3 p = evaluateFace(v, f, glm::dvec2(unit(rng), unit(rng))).x;
+    const Ray<double> hit = makeRay(p - 2.0 * m.size * d, d, 1e-3, 1e-6);
+    EXPECT_FALSE(rayMissesFace(v, f, hit, tiny)) << "a ray through a face point, face " << f;
+    // The face's box diagonal, and a ray beside the point.
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (int b = 0; b <= v.degree[faceAxisT(f)]; ++b)
+      for (int a = 0; a <= v.degree[faceAxisS(f)]; ++a) {
+        int ijk[3];
+        faceControlPoint(v.degree, f, a, b, ijk);
+        const double* q = v.ctrl + 4 * controlIndex(v, ijk[0], ijk[1], ijk[2]);
+        const glm::dvec3 x = glm::dvec3(q[0], q[1], q[2]) / q[3];
+        lo = glm::min(lo, x);
+        hi = glm::max(hi, x);
+      }
+    const double diag = glm::length(hi - lo);
+    if (diag < 1e-6 * m.size) continue;  // a face collapsed to a point: no "beside"
+    const double angle = 2 * M_PI * unit(rng), offset = 0.4 * unit(rng) * diag;
+    const glm::dvec3 o = hit.o + offset * (std::cos(angle) * hit.n1 + std::sin(angle) * hit.n2);
+    const Ray<double> beside = makeRay(o, d, 1e-3, 1e-6);
+    double dmin = 1e300;
+    for (int b = 0; b <= 32; ++b)
+      for (int a = 0; a <= 32; ++a) {
+        const glm::dvec3 x = evaluateFace(v, f, glm::dvec2(a / 32.0, b / 32.0)).x - beside.o;
+        dmin = std::min(dmin, glm::length(x - glm::dot(x, beside.d) * beside.d));
+      }
+    const double margin = 0.05 * diag;
+    if (rayMissesFace(v, f, beside, margin)) {
+      EXPECT_GT(dmin, margin) << "called a miss at margin 0.05 diagonals, face " << f;
+    } else if (dmin <= margin) {
+      ++near;
+    }
+    if (dmin > 0.2 * diag) {
+      ++far;
+      farShown += rayMissesFace(v, f, beside, tiny);
+    }
+  }
+  std::printf(
+      "  %s: %d of %d rays passing over 0.2 diagonals from the face shown to miss; %d "
+      "within 0.05 not\n",
+      GetParam().name.c_str(), farShown, far, near);
+  EXPECT_GE(farShown, 0.9 * far);
+  EXPECT_GT(far, 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, FaceMissModels, ::testing::ValuesIn(test::allModels()),
+                         test::ModelTestName());
+
+}  // namespace
+}  // namespace igacast
