@@ -326,6 +326,11 @@ TEST(Cli, TruthDiffAndTrace) {
                            "--max-depth-p99-px 0.1 --fail-on-nan");
   EXPECT_EQ(ok.code, 0) << ok.out;
   EXPECT_NE(ok.out.find("kind mismatch"), std::string::npos);
+  // The header strings where the two files differ, in the order of their keys.
+  EXPECT_NE(ok.out.find("header          a | b differ in accel (lists | truth), kernel ("),
+            std::string::npos)
+      << ok.out;
+  EXPECT_NE(ok.out.find("producer (render | truth)"), std::string::npos) << ok.out;
   // Past a tolerance: exit 1 (the boundary left out changes the kind of most pixels).
   const std::string off = test::tempPath("cli_ring_off.exr");
   ASSERT_EQ(run("render -q " + scene + " --size 40x40 --boundary off -o " + off).code, 0);
@@ -342,6 +347,13 @@ TEST(Cli, TruthDiffAndTrace) {
   ASSERT_EQ(tb.code, 0) << tb.out;
   for (const char* step : {"root-sample", "boundary-hit", "result: kind 1"})
     EXPECT_NE(tb.out.find(step), std::string::npos) << step;
+  // A ray past the wavy tricubic cell, through its top face's box: the first sample that
+  // fails to invert asks the face's net, which shows the miss (kernel/face_miss.h).
+  const CliResult tm = run("trace " + test::sourcePath("scenes/tricubic.json") +
+                           " --view grazing --size 512x512 --pixel 100,100");
+  ASSERT_EQ(tm.code, 0) << tm.out;
+  for (const char* step : {"(inversion failed)", "face-miss", "result: kind 0"})
+    EXPECT_NE(tm.out.find(step), std::string::npos) << step << "\n" << tm.out;
 }
 
 // A header attribute that declares more bytes than the file holds is refused before

@@ -33,11 +33,12 @@ std::string cpuInfo(const std::string& field) {
   std::ifstream f("/proc/cpuinfo");
   std::string line;
   while (std::getline(f, line)) {
+    // "name<tabs or spaces>: value"
     const size_t c = line.find(':');
     if (c == std::string::npos) continue;
-    const size_t end = line.find_last_not_of(" \t", c == 0 ? 0 : c - 1);
-    if (end == std::string::npos || line.compare(0, end + 1, field) != 0 || end + 1 != field.size())
-      continue;
+    std::string name = line.substr(0, c);
+    name.erase(name.find_last_not_of(" \t") + 1);  // npos + 1 = 0: all blanks
+    if (name != field) continue;
     return c + 2 > line.size() ? "" : line.substr(c + 2);
   }
   return "";
@@ -57,9 +58,9 @@ json machine(int cores) {
   const std::string family = cpuInfo("cpu family"), model = cpuInfo("model"),
                     stepping = cpuInfo("stepping");
   return {{"cpu", cpuModel()},
-          {"cpu_id", family.empty() ? std::string("unknown")
-                                    : fmt::format("family {} model {} stepping {}", family, model,
-                                                  stepping)},
+          {"cpu_id", family.empty()
+                         ? std::string("unknown")
+                         : fmt::format("family {} model {} stepping {}", family, model, stepping)},
           {"simd", simd::targetName()},
           {"cores", cores}};
 }

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "cli/commands.h"
 #include "model/error.h"
 #include "render/compare.h"
@@ -16,13 +18,33 @@ int runDiff(const DiffOptions& o) {
   const std::optional<Camera> cam = b.camera ? b.camera : a.camera;
   if (!cam) throw ModelError(o.b, -1, "header", "neither image carries the igacast camera");
   const DiffReport r = compareImages(a, b, *cam, o.silhouettePx);
-  const nlohmann::json j = r.json();
+  nlohmann::json j = r.json();
+  // What each file says it is (the igacast.* header strings: producer, device, kernel,
+  // precision, front end, ...), where they differ: a diff of a GPU render against the
+  // CPU's, or of float against double, says so in its first lines.
+  nlohmann::json differs = nlohmann::json::object();
+  std::string differsText;
+  for (const auto* info : {&a.info, &b.info})
+    for (const auto& kv : *info) {
+      const std::string& key = kv.first;
+      if (differs.contains(key)) continue;
+      const auto ia = a.info.find(key), ib = b.info.find(key);
+      const std::string va = ia == a.info.end() ? "-" : ia->second;
+      const std::string vb = ib == b.info.end() ? "-" : ib->second;
+      if (va == vb) continue;
+      differs[key] = {va, vb};
+      differsText += fmt::format("{}{} ({} | {})", differsText.empty() ? "" : ", ", key, va, vb);
+    }
+  j["header_differences"] = differs;
   if (!o.json.empty()) {
     std::ofstream f(o.json);
     if (!f) throw ModelError(o.json, -1, "--json", "cannot be opened for writing");
     f << j.dump(2) << "\n";
   }
   std::printf("%s vs %s (%dx%d)\n", o.a.c_str(), o.b.c_str(), r.width, r.height);
+  std::printf("header          %s\n", differsText.empty()
+                                          ? "the same igacast attributes"
+                                          : ("a | b differ in " + differsText).c_str());
   std::printf("kind mismatch   %zu pixels (%.4f%%): %zu at silhouettes, %zu away from them\n",
               r.kindMismatch, 100.0 * r.kindMismatch / std::max<size_t>(1, r.pixels),
               r.kindMismatchSilhouette, r.kindMismatchInterior);

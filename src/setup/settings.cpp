@@ -321,7 +321,11 @@ std::map<std::string, std::string> exrInfo(const std::string& scene, const Resol
           {"attribute", r.attributeName},
           {"isovalues", isoValuesText(r.settings)},
           {"precision", truth ? "double" : precisionName(r.settings.precision)},
-          {"kernel", truth ? "truth" : cpuKernelName(r.settings.cpuKernel)}};
+          {"device", truth ? "cpu" : deviceName(r.settings.device)},
+          // The GPU twin mirrors the scalar kernel, whatever --kernel says (the CPU's).
+          {"kernel", truth                                 ? "truth"
+                     : r.settings.device == Device::Vulkan ? "glsl"
+                                                           : cpuKernelName(r.settings.cpuKernel)}};
 }
 
 struct ThreadLimit::Impl {
