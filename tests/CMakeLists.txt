@@ -23,6 +23,7 @@ set(igacast_test_sources
   render_test.cpp
   kernel_test.cpp
   face_miss_test.cpp
+  face_stop_test.cpp
   consistency_test.cpp
   frontends_test.cpp
   vtu_test.cpp

@@ -354,6 +354,14 @@ TEST(Cli, TruthDiffAndTrace) {
   ASSERT_EQ(tm.code, 0) << tm.out;
   for (const char* step : {"(inversion failed)", "face-miss", "result: kind 0"})
     EXPECT_NE(tm.out.find(step), std::string::npos) << step << "\n" << tm.out;
+  // A ray into the top face of the same cell: the opaque boundary's first hit ends the
+  // ray, and the root isolation of that face stops there (kernel/face_hits.h).
+  const CliResult ts = run("trace " + test::sourcePath("scenes/tricubic.json") +
+                           " --view grazing --size 512x512 --pixel 256,180");
+  ASSERT_EQ(ts.code, 0) << ts.out;
+  for (const char* step : {"face-root", "face-stop", "boundary-hit", "result: kind 1"})
+    EXPECT_NE(ts.out.find(step), std::string::npos) << step << "\n" << ts.out;
+  EXPECT_LT(ts.out.find("face-stop"), ts.out.find("boundary-hit")) << ts.out;
 }
 
 // A header attribute that declares more bytes than the file holds is refused before

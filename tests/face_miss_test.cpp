@@ -6,6 +6,7 @@
 
 #include "kernel/bernstein.h"
 #include "kernel/evaluate.h"
+#include "kernel/face_hits.h"
 #include "kernel/face_miss.h"
 #include "model/model.h"
 #include "test_util.h"
@@ -81,16 +82,8 @@ TEST_P(FaceMissModels, NoHitIsCalledAMissAndDistantRaysAre) {
     const Ray<double> hit = makeRay(p - 2.0 * m.size * d, d, 1e-3, 1e-6);
     EXPECT_FALSE(rayMissesFace(v, f, hit, tiny)) << "a ray through a face point, face " << f;
     // The face's box diagonal, and a ray beside the point.
-    glm::dvec3 lo(1e300), hi(-1e300);
-    for (int b = 0; b <= v.degree[faceAxisT(f)]; ++b)
-      for (int a = 0; a <= v.degree[faceAxisS(f)]; ++a) {
-        int ijk[3];
-        faceControlPoint(v.degree, f, a, b, ijk);
-        const double* q = v.ctrl + 4 * controlIndex(v, ijk[0], ijk[1], ijk[2]);
-        const glm::dvec3 x = glm::dvec3(q[0], q[1], q[2]) / q[3];
-        lo = glm::min(lo, x);
-        hi = glm::max(hi, x);
-      }
+    glm::dvec3 lo, hi;
+    faceControlBox(v, f, lo, hi);
     const double diag = glm::length(hi - lo);
     if (diag < 1e-6 * m.size) continue;  // a face collapsed to a point: no "beside"
     const double angle = 2 * M_PI * unit(rng), offset = 0.4 * unit(rng) * diag;

@@ -26,7 +26,7 @@ enum FaceHitsGroup {
   kFhGroups
 };
 
-constexpr int kFhIn = 20, kFhPerMethod = 6 * kMaxFaceHits, kFhOut = 2 * kFhPerMethod + 2,
+constexpr int kFhIn = 22, kFhPerMethod = 6 * kMaxFaceHits, kFhOut = 2 * kFhPerMethod + 2,
               kFhInts = 19;
 
 struct FaceHitsStats {
@@ -34,6 +34,7 @@ struct FaceHitsStats {
   std::size_t evaluations[2] = {}, mostEvaluations[2] = {};
   std::size_t limited = 0, stillLimited = 0;  // lavapipe's loop limiter: cases, and alone
   std::size_t missesShown = 0;                // rootiso cases the face's net ended (CPU)
+  std::size_t stopped = 0;  // rootiso cases whose sampling ended where the ray does (CPU)
 };
 
 // A trace policy that counts the face-miss events (findFaceHits' arithmetic does not
@@ -99,6 +100,12 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
     caseIn.push_back(tIn);
     caseIn.push_back(tOut);
     for (int k = 0; k < 4; ++k) caseIn.push_back(T(float(st0[k % 2] + 0.15 * sym(rng))));
+    // Where the ray ends: nowhere (a third of the cases), at the face's first hit, or
+    // also at a pending hit somewhere in the interval.
+    const int stopMode = static_cast<int>(i % 3);
+    caseIn.push_back(stopMode == 2 ? T(tIn + T(unit(rng)) * (tOut - tIn))
+                                   : std::numeric_limits<T>::infinity());
+    caseIn.push_back(T(stopMode == 0 ? 0 : 1));
     rays.push_back(ray);
   }
   Buffer bOpt = optionsBuffer(ctx, opt);
@@ -121,7 +128,7 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
   stats.limited += lc.limited;
   stats.stillLimited += stillLimited;
   const T modelSize = static_cast<T>(es.model.size);
-  std::size_t firstBad = n, firstMiss = n;
+  std::size_t firstBad = n, firstMiss = n, firstStopped = n;
   for (std::size_t i = 0; i < n; ++i) {
     if (limitHit(i)) continue;
     const std::size_t before = differingValues(agree);
@@ -133,14 +140,28 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
     const T* in = caseIn.data() + kFhIn * i;
     const T tIn = in[14], tOut = in[15];
     const Vec2<T> stIn(in[16], in[17]), stOut(in[18], in[19]);
+    const T tStop = in[20];
+    const bool hitsEndRay = in[21] != T(0);
     for (int m = 0; m < 2; ++m) {
       opt.faces = m == 0 ? FaceMethod::RootIso : FaceMethod::Heuristic;
       RayCounters counters;
       FaceHits<T> hits;
       FaceMissCount trace;
-      findFaceHits(cv, f, ray, tIn, tOut, stIn, stOut, opt, counters, trace, surface, hits);
+      findFaceHits(cv, f, ray, tIn, tOut, stIn, stOut, opt, tStop, hitsEndRay, counters, trace,
+                   surface, hits);
       stats.missesShown += trace.misses;
       if (trace.misses > 0 && firstMiss == n) firstMiss = i;
+      if (m == 0 && (hitsEndRay || tStop < tOut)) {
+        RayCounters whole;
+        FaceHits<T> all;
+        NoTrace none;
+        findFaceHits(cv, f, ray, tIn, tOut, stIn, stOut, opt, std::numeric_limits<T>::infinity(),
+                     false, whole, none, surface, all);
+        if (whole.pointEvaluations > counters.pointEvaluations) {
+          ++stats.stopped;
+          if (firstStopped == n) firstStopped = i;
+        }
+      }
       stats.hits[m] += hits.count;
       stats.withHit[m] += hits.count > 0;
       stats.evaluations[m] += counters.pointEvaluations;
@@ -184,10 +205,11 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
     agree.compare(kFhBounds, gb[1], t1, std::max(std::abs(t1), modelSize), whatBounds);
     if (firstBad == n && differingValues(agree) > before) firstBad = i;
   }
-  // The trace variant on the first case, on the first that the face's net ended and on
-  // the first that differs (if any): the events of both methods equal the C++'s event
-  // for event, or the first step where they part is printed.
-  for (std::size_t i : {std::size_t(0), firstMiss, firstBad}) {
+  // The trace variant on the first case, on the first that the face's net ended, on the
+  // first whose sampling stopped where the ray ends and on the first that differs (if
+  // any): the events of both methods equal the C++'s event for event, or the first step
+  // where they part is printed.
+  for (std::size_t i : {std::size_t(0), firstMiss, firstStopped, firstBad}) {
     if (i >= n || limitHit(i)) continue;
     const uint32_t c = static_cast<uint32_t>(caseInt[3 * i]);
     CellView<T> cv = ks.cell(c);
@@ -199,7 +221,8 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
       RayCounters counters;
       FaceHits<T> hits;
       findFaceHits(cv, caseInt[3 * i + 1], rays[i], in[14], in[15], Vec2<T>(in[16], in[17]),
-                   Vec2<T>(in[18], in[19]), opt, counters, cpu, caseInt[3 * i + 2], hits);
+                   Vec2<T>(in[18], in[19]), opt, in[20], in[21] != T(0), counters, cpu,
+                   caseInt[3 * i + 2], hits);
     }
     compareGpuTrace<T>(ctx, traceShader, bind, i, cpu.events, es.name, kFhTrace, agree);
   }
@@ -212,10 +235,12 @@ void runFaceHits(Context& ctx, ComputePipeline& shader, ComputePipeline& traceSh
 // (rayThrough), the interval the face's control-point box (rayFaceBounds, 60 %), a box
 // padded by 0.05 to 1.05 cell sizes around the point (25 %) or a flat one of under 0.6
 // footprints (15 %), rounded to float as the front ends hand it over; the guesses stIn,
-// stOut within 0.15 of the point's parameters, in float. Each case by rootiso and by
-// heuristic with the default options. Compared: the hit count and every RayCounters field (equal);
-// every hit's t in ulp of max(|t|, model size), st in ulp of max(|st|, 1), the tangents in ulp of
-// their largest component; rayFaceBounds (pad 0) t0, t1 in ulp of max(|t|, model size).
+// stOut within 0.15 of the point's parameters, in float; where the ray ends, by case
+// number: nowhere, at the face's first hit, or also at a random depth of the interval
+// (tStop, hitsEndRay). Each case by rootiso and by heuristic with the default options. Compared:
+// the hit count and every RayCounters field (equal); every hit's t in ulp of max(|t|, model size),
+// st in ulp of max(|st|, 1), the tangents in ulp of their largest component; rayFaceBounds (pad 0)
+// t0, t1 in ulp of max(|t|, model size).
 template <class T>
 void checkFaceHits(Context& ctx, const char* shader, const char* traceShader) {
   const std::vector<EvalScene>& scenes = evalScenes();
@@ -252,9 +277,15 @@ void checkFaceHits(Context& ctx, const char* shader, const char* traceShader) {
         stats.evaluations[m], stats.mostEvaluations[m]);
   std::printf("  rootiso (CPU): %zu cases ended by the face's net (face_miss.h)\n",
               stats.missesShown);
+  std::printf("  rootiso (CPU): %zu cases whose sampling stopped where the ray ends\n",
+              stats.stopped);
+  // Two thirds of the cases stop somewhere; the sampling is cut short wherever a hit (or
+  // the pending one) comes well before the interval's end. Measured: 1954 (float) and
+  // 1938 (double) of 10,010 cases, one of them traced.
+  EXPECT_GE(stats.stopped, agree.cases / 10);
   // The miss test's twin is compared too: it is asked where a sample fails to invert
   // (most rays beyond the face leave its box, and findFaceHits before it). Measured:
-  // 38 cases in float and in double, one of them traced.
+  // 27 cases in float and in double, one of them traced.
   EXPECT_GE(stats.missesShown, 20u);
   EXPECT_GT(stats.withHit[0], agree.cases / 2);  // hits exist in most cases
   EXPECT_GT(stats.withHit[1], agree.cases / 2);

@@ -93,7 +93,8 @@ FaceQuery queryFace(const CellView<double>& v, int f, const Ray<double>& ray, do
                     const KernelOptions<double>& opt) {
   FaceQuery q;
   NoTrace trace;
-  findFaceHits(v, f, ray, tIn, tOut, stIn, stOut, opt, q.n, trace, 0, q.hits);
+  findFaceHits(v, f, ray, tIn, tOut, stIn, stOut, opt, std::numeric_limits<double>::infinity(),
+               false, q.n, trace, 0, q.hits);
   return q;
 }
 

@@ -146,8 +146,8 @@ void BM_FaceHits(benchmark::State& state) {
   size_t i = 0, found = 0;
   for (auto _ : state) {
     const Case& k = cases[i];
-    findFaceHits(v, 5, k.ray, k.tIn, k.tOut, k.st + T(0.05), k.st - T(0.05), opt, counters, trace,
-                 0, hits);
+    findFaceHits(v, 5, k.ray, k.tIn, k.tOut, k.st + T(0.05), k.st - T(0.05), opt,
+                 std::numeric_limits<T>::infinity(), false, counters, trace, 0, hits);
     found += hits.count;
     i = (i + 1) & 255;
   }

@@ -95,6 +95,10 @@ std::string formatTraceRecord(const TraceRecord& r) {
       return fmt::format(
           "  face-miss    surface {}  t [{:.9g}, {:.9g}]  (the face's net shows the ray misses it)",
           i, a, b);
+    case TraceEvent::FaceStop:
+      return fmt::format(
+          "  face-stop    surface {}  sampled to t {:.9g}, past where the ray ends ({:.12g})", i, a,
+          b);
   }
   return "?";
 }

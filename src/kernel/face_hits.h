@@ -94,13 +94,13 @@ inline FaceNewtonResult<T> intersectRayFace(const CellView<T>& cell, int f, cons
   }
 }
 
-// The ray's interval inside the bounding box of face f's control points, which holds
-// the face (convex-hull property), grown by `pad` (world units) and by a little more
-// than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
+// The bounding box [lo, hi] of face f's control points (cartesian), which holds the
+// face (convex-hull property).
 template <class T>
-inline void rayFaceBounds(const CellView<T>& cell, int f, const Ray<T>& ray, T pad, T& t0, T& t1) {
+inline void faceControlBox(const CellView<T>& cell, int f, Vec3<T>& lo, Vec3<T>& hi) {
   const int a = faceAxisS(f), b = faceAxisT(f);
-  Vec3<T> lo(std::numeric_limits<T>::max()), hi(-std::numeric_limits<T>::max());
+  lo = Vec3<T>(std::numeric_limits<T>::max());
+  hi = Vec3<T>(-std::numeric_limits<T>::max());
   for (int j = 0; j <= cell.degree[b]; ++j)
     for (int i = 0; i <= cell.degree[a]; ++i) {
       int ijk[3];
@@ -110,6 +110,14 @@ inline void rayFaceBounds(const CellView<T>& cell, int f, const Ray<T>& ray, T p
       lo = glm::min(lo, p);
       hi = glm::max(hi, p);
     }
+}
+
+// The ray's interval inside face f's control-point box, grown by `pad` (world units)
+// and by a little more than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
+template <class T>
+inline void rayFaceBounds(const CellView<T>& cell, int f, const Ray<T>& ray, T pad, T& t0, T& t1) {
+  Vec3<T> lo, hi;
+  faceControlBox(cell, f, lo, hi);
   pad += T(64) * std::numeric_limits<T>::epsilon() *
          (glm::length(hi - lo) + glm::length(glm::abs(lo) + glm::abs(hi)));
   lo -= Vec3<T>(pad);
@@ -251,14 +259,27 @@ inline bool faceMissed(const CellView<T>& cell, int f, const Ray<T>& ray, T tIn,
   return true;
 }
 
+// Where the ray ends, as far as findFaceHits knows: at tStop (an opaque boundary hit
+// already pending), or at the face's nearest hit so far where its hits end the ray
+// (hitsEndRay).
+template <class T>
+inline T rayEndSoFar(const FaceHits<T>& hits, bool hitsEndRay, T tStop) {
+  if (hitsEndRay)
+    for (int k = 0; k < hits.count; ++k) tStop = std::min(tStop, hits.hit[k].t);
+  return tStop;
+}
+
 }  // namespace detail
 
 // All hits of the ray with face f of the cell inside the hull interval [tIn, tOut],
-// whose hull fragments carry the face-parameter guesses stIn and stOut.
+// whose hull fragments carry the face-parameter guesses stIn and stOut, up to where the
+// ray ends: the sampling stops once past tStop (infinity: nowhere) or, where a hit of
+// this face ends the ray (hitsEndRay: an opaque boundary), past its first hit.
 template <class T, class Trace>
 inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tIn, T tOut,
-                         Vec2<T> stIn, Vec2<T> stOut, const KernelOptions<T>& opt,
-                         RayCounters& counters, Trace& trace, int surface, FaceHits<T>& hits) {
+                         Vec2<T> stIn, Vec2<T> stOut, const KernelOptions<T>& opt, T tStop,
+                         bool hitsEndRay, RayCounters& counters, Trace& trace, int surface,
+                         FaceHits<T>& hits) {
   hits.count = 0;
   // Only where the ray is inside the face's control-point box can it meet the face: the
   // candidate interval is clipped to it (a loose proxy's interval, a grid's box, would
@@ -328,7 +349,22 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   // inverted.
   T at = prev.t;
   bool lastOk = prev.ok;
+  // The sampling stops where the ray ends (early ray termination inside root
+  // isolation). Every later hit is found in a bracket, or by a transition Newton, that
+  // starts at the last sample that inverted (before any has, anywhere from tIn), its
+  // ends widened by at most refineBracket's pad, which stopMargin bounds: once that
+  // sample is past the ray's end by stopMargin no later hit can change the pixel, and
+  // the image stays the same to the bit (tests/face_stop_test.cpp).
+  const T stopMargin = T(1e-3) * (tOut - tIn) + T(1e-3) * footprint(ray, tOut) + dupT;
   while (at < tOut) {
+    {
+      const T end = detail::rayEndSoFar(hits, hitsEndRay, tStop);
+      const T from = prev.ok ? prev.t : tIn;
+      if (from - stopMargin > end) {
+        if constexpr (Trace::enabled) trace(TraceEvent::FaceStop, from, end, surface, 0, prev.u);
+        break;
+      }
+    }
     if (++samples > opt.maxSamples) {
       ++counters.anomalies;
       if constexpr (Trace::enabled)

@@ -97,16 +97,16 @@ inline bool rayMissesFace(const CellView<T>& cell, int f, const Ray<T>& ray, T m
   // nets[l + 1] holds.
   FaceMissNet<T> nets[kFaceMissLevels + 1];
   int child[kFaceMissLevels];
-  const T o1 = ray.n1.x * ray.o.x + ray.n1.y * ray.o.y + ray.n1.z * ray.o.z;
-  const T o2 = ray.n2.x * ray.o.x + ray.n2.y * ray.o.y + ray.n2.z * ray.o.z;
+  const T o1 = glm::dot(ray.n1, ray.o), o2 = glm::dot(ray.n2, ray.o);
   for (int b = 0; b <= nt; ++b)
     for (int a = 0; a <= ns; ++a) {
       int ijk[3];
       faceControlPoint(cell.degree, f, a, b, ijk);
       const T* q = cell.ctrl + 4 * controlIndex(cell, ijk[0], ijk[1], ijk[2]);
       const int i = a + b * (ns + 1);
-      nets[0].c1[i] = ray.n1.x * q[0] + ray.n1.y * q[1] + ray.n1.z * q[2] - o1 * q[3];
-      nets[0].c2[i] = ray.n2.x * q[0] + ray.n2.y * q[1] + ray.n2.z * q[2] - o2 * q[3];
+      const Vec3<T> x(q[0], q[1], q[2]);
+      nets[0].c1[i] = glm::dot(ray.n1, x) - o1 * q[3];
+      nets[0].c2[i] = glm::dot(ray.n2, x) - o2 * q[3];
       nets[0].w[i] = q[3];
     }
   if (netMissesRay(nets[0], count, m)) return true;

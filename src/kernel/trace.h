@@ -21,6 +21,8 @@ enum class TraceEvent : int {
   Terminate,    // early ray termination: a = accumulated opacity
   FaceMiss,     // the face's net shows the ray misses it (face_miss.h): a = tIn, b = tOut,
                 // i = surface
+  FaceStop,     // root isolation stops where the ray ends (face_hits.h): a = the last
+                // sample that inverted, b = the ray's end, i = surface
 };
 
 // The kinds of TraceEvent::Anomaly (j), one per place that counts an anomaly; b, i and v

@@ -313,10 +313,23 @@ inline void walkAdd(RayState<T>& st, const KernelScene<T>& sc, const KernelOptio
   const uint32_t F = sc.surfaceFace[iv.surface];
   const T tIn = std::max(T(iv.tIn), st.ray.tNear);
   const T tOut = std::max(T(iv.tOut), tIn);
+  // Where the ray ends: an opaque boundary hit composites opacity 1 (the pixel's
+  // opacity becomes 1 exactly, (1 - a) + a, so it reaches any cutoff up to 1), and
+  // nothing behind the nearest pending one, or behind this face's first hit if it is a
+  // boundary, can change the pixel.
+  const bool boundaryEndsRay = opt.boundary == BoundaryMode::Opaque && opt.opacityCutoff <= T(1);
+  T tStop = std::numeric_limits<T>::infinity();
+  if (boundaryEndsRay)
+    for (int k = 0; k < st.pendingCount; ++k)
+      if (sc.faceKind[sc.surfaceFace[st.pending[k].surface]] == kKindOuter) {
+        tStop = st.pending[k].t;  // the pending hits are in depth order
+        break;
+      }
   FaceHits<T> hits;
   findFaceHits(sc.cell(F / kFacesPerCell), static_cast<int>(F % kFacesPerCell), st.ray, tIn, tOut,
                Vec2<T>(T(iv.stIn[0]), T(iv.stIn[1])), Vec2<T>(T(iv.stOut[0]), T(iv.stOut[1])), opt,
-               st.counters, trace, static_cast<int>(iv.surface), hits);
+               tStop, boundaryEndsRay && sc.faceKind[F] == kKindOuter, st.counters, trace,
+               static_cast<int>(iv.surface), hits);
   for (int k = 0; k < hits.count; ++k) {
     if (st.pendingCount == kMaxPendingHits) {
       ++st.counters.anomalies;  // too many overlapping hulls: finalize the nearest hit

@@ -124,12 +124,11 @@ FaceNewtonResult intersectRayFace(CellView cell, int f, Ray ray, SCALAR2 st, SCA
   return r;  // not reached
 }
 
-// The ray's interval inside the bounding box of face f's control points, which holds
-// the face (convex-hull property), grown by `pad` (world units) and by a little more
-// than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
-void rayFaceBounds(CellView cell, int f, Ray ray, SCALAR pad, out SCALAR t0, out SCALAR t1) {
+// The bounding box [lo, hi] of face f's control points (cartesian).
+void faceControlBox(CellView cell, int f, out SCALAR3 lo, out SCALAR3 hi) {
   const int a = faceAxisS(f), b = faceAxisT(f);
-  SCALAR3 lo = SCALAR3(kScalarMax), hi = SCALAR3(-kScalarMax);
+  lo = SCALAR3(kScalarMax);
+  hi = SCALAR3(-kScalarMax);
   for (int j = 0; j <= cell.degree[b]; ++j)
     for (int i = 0; i <= cell.degree[a]; ++i) {
       int ijk[3];
@@ -142,6 +141,13 @@ void rayFaceBounds(CellView cell, int f, Ray ray, SCALAR pad, out SCALAR t0, out
         hi[k] = hi[k] < p[k] ? p[k] : hi[k];  // glm::max(hi, p)
       }
     }
+}
+
+// The ray's interval inside face f's control-point box, grown by `pad` and by a little
+// more than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
+void rayFaceBounds(CellView cell, int f, Ray ray, SCALAR pad, out SCALAR t0, out SCALAR t1) {
+  SCALAR3 lo, hi;
+  faceControlBox(cell, f, lo, hi);
   pad += SCALAR(64) * kScalarEpsilon * (glmLength(hi - lo) + glmLength(abs(lo) + abs(hi)));
   lo -= SCALAR3(pad);
   hi += SCALAR3(pad);
@@ -231,6 +237,14 @@ bool faceMissed(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, KernelOp
   return true;
 }
 
+// detail::rayEndSoFar
+SCALAR rayEndSoFar(FaceHits hits, bool hitsEndRay, SCALAR tStop) {
+  if (hitsEndRay)
+    for (int k = 0; k < hits.count; ++k)
+      tStop = hits.hit[k].t < tStop ? hits.hit[k].t : tStop;  // std::min
+  return tStop;
+}
+
 // findFaceHits below is the C++'s findFaceHits with detail::refineBracket written as
 // states of one loop: Mesa inlines every call, so each call site of faceNewton (a
 // Newton loop of face evaluations) or rootSample (an inversion) is a copy of it, and
@@ -243,10 +257,11 @@ const int kFhHeuristicIn = 0, kFhHeuristicOut = 1, kFhFlat = 2, kFhFirstSample =
           kFhRefineSecond = 11, kFhEntryNewton = 12, kFhDone = 13, kFhTransition = 14;
 
 // All hits of the ray with face f of the cell inside the hull interval [tIn, tOut],
-// whose hull fragments carry the face-parameter guesses stIn and stOut.
+// whose hull fragments carry the face-parameter guesses stIn and stOut, up to where the
+// ray ends: past tStop or, where hitsEndRay, past the face's first hit.
 void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR2 stIn,
-                  SCALAR2 stOut, KernelOptions opt, inout RayCounters counters, int surface,
-                  out FaceHits hits) {
+                  SCALAR2 stOut, KernelOptions opt, SCALAR tStop, bool hitsEndRay,
+                  inout RayCounters counters, int surface, out FaceHits hits) {
   hits.count = 0;
   // The candidate interval clipped to the face's control-point box, the guesses
   // interpolated to the new ends for the sampling.
@@ -281,6 +296,8 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
   const int n0 = ns < nt ? nt : ns;
   const int n = n0 < 1 ? 1 : n0;
   const SCALAR maxStep = (tOut - tIn) / SCALAR(n);  // section 8: S / n
+  const SCALAR stopMargin = SCALAR(1e-3LF) * (tOut - tIn) +
+                            exactMul(SCALAR(1e-3LF), footprint(ray, tOut)) + dupT;
 
   int state = opt.faces == FaceMethod_Heuristic ? kFhHeuristicIn
               : tOut - tIn < fpIn               ? kFhFlat  // flat-hull shortcut
@@ -325,6 +342,14 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       wantSample = true;
     } else if (state == kFhNextSample) {
       if (!(at < tOut)) {
+        state = kFhDone;
+        continue;
+      }
+      // Where the ray ends (the C++'s stopMargin explains the margin).
+      const SCALAR end = rayEndSoFar(hits, hitsEndRay, tStop);
+      const SCALAR from = prev.ok ? prev.t : tIn;
+      if (from - stopMargin > end) {
+        IGACAST_TRACE_EVENT(TraceEvent_FaceStop, from, end, surface, 0, prev.u);
         state = kFhDone;
         continue;
       }

@@ -2,8 +2,9 @@
 // The bit-level check of face_hits.glsl (tests/gpu_face_hits_twin_test.cpp
 // Gpu.FaceHits*): per case i, face caseInt[3i + 1] of cell caseInt[3i] (surface id
 // caseInt[3i + 2], for the trace), the ray caseIn[kIn i ..] = o, d, n1, n2 (3 each),
-// pixelPerT, tNear, then tIn, tOut, stIn (2), stOut (2); findFaceHits by rootiso and by
-// heuristic with the options buffer's other fields, and rayFaceBounds with pad 0.
+// pixelPerT, tNear, then tIn, tOut, stIn (2), stOut (2), tStop, hitsEndRay (0 or 1);
+// findFaceHits by rootiso and by heuristic with the options buffer's other fields, and
+// rayFaceBounds with pad 0.
 // outValues[kOut i ..]: per method m (at m kPerMethod), per hit h < kMaxFaceHits (at 6 h)
 // t, st (2), tangents (3); then rayFaceBounds' t0, t1. outInts[kInts i ..]: per method
 // (at 9 m) the hit count and the 8 RayCounters fields; last (18), 1 if lavapipe's loop
@@ -33,7 +34,7 @@ layout(push_constant) uniform Push {
   uint first;
 };
 
-const uint kIn = 20u;
+const uint kIn = 22u;
 const uint kPerMethod = uint(6 * kMaxFaceHits);
 const uint kOut = 2u * kPerMethod + 2u;
 const uint kInts = 19u;  // + whether the loop limiter was hit
@@ -59,12 +60,14 @@ void main() {
   const SCALAR tIn = caseIn[b + 14u], tOut = caseIn[b + 15u];
   const SCALAR2 stIn = SCALAR2(caseIn[b + 16u], caseIn[b + 17u]);
   const SCALAR2 stOut = SCALAR2(caseIn[b + 18u], caseIn[b + 19u]);
+  const SCALAR tStop = caseIn[b + 20u];
+  const bool hitsEndRay = caseIn[b + 21u] != SCALAR(0);
   KernelOptions opt = loadKernelOptions();
   for (int m = 0; m < 2; ++m) {
     opt.faces = m == 0 ? FaceMethod_RootIso : FaceMethod_Heuristic;
     RayCounters c = RayCounters(0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     FaceHits hits;
-    findFaceHits(cell, f, ray, tIn, tOut, stIn, stOut, opt, c, surface, hits);
+    findFaceHits(cell, f, ray, tIn, tOut, stIn, stOut, opt, tStop, hitsEndRay, c, surface, hits);
     const uint o = kOut * i + uint(m) * kPerMethod;
     for (int h = 0; h < kMaxFaceHits; ++h) {
       const uint q = o + uint(6 * h);

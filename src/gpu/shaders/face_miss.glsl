@@ -86,20 +86,17 @@ bool rayMissesFace(CellView cell, int f, Ray ray, SCALAR m) {
   const int ns = cell.degree[faceAxisS(f)], nt = cell.degree[faceAxisT(f)];
   const int count = (ns + 1) * (nt + 1);
   int child[kFaceMissLevels];
-  const SCALAR o1 = ray.n1.x * ray.o.x + ray.n1.y * ray.o.y + ray.n1.z * ray.o.z;
-  const SCALAR o2 = ray.n2.x * ray.o.x + ray.n2.y * ray.o.y + ray.n2.z * ray.o.z;
+  const SCALAR o1 = glmDot(ray.n1, ray.o), o2 = glmDot(ray.n2, ray.o);
   for (int b = 0; b <= nt; ++b)
     for (int a = 0; a <= ns; ++a) {
       int ijk[3];
       faceControlPoint(cell.degree, f, a, b, ijk);
       const uint q = cell.ctrl + 4u * uint(controlIndex(cell, ijk[0], ijk[1], ijk[2]));
-      const SCALAR q0 = sceneCtrl[q], q1 = sceneCtrl[q + 1u], q2 = sceneCtrl[q + 2u],
-                   q3 = sceneCtrl[q + 3u];
+      const SCALAR3 x = SCALAR3(sceneCtrl[q], sceneCtrl[q + 1u], sceneCtrl[q + 2u]);
+      const SCALAR q3 = sceneCtrl[q + 3u];
       const int i = a + b * (ns + 1);
-      gFaceMissNets[faceMissBase(0, 0) + i] =
-          ray.n1.x * q0 + ray.n1.y * q1 + ray.n1.z * q2 - o1 * q3;
-      gFaceMissNets[faceMissBase(0, 1) + i] =
-          ray.n2.x * q0 + ray.n2.y * q1 + ray.n2.z * q2 - o2 * q3;
+      gFaceMissNets[faceMissBase(0, 0) + i] = glmDot(ray.n1, x) - o1 * q3;
+      gFaceMissNets[faceMissBase(0, 1) + i] = glmDot(ray.n2, x) - o2 * q3;
       gFaceMissNets[faceMissBase(0, 2) + i] = q3;
     }
   if (netMissesRay(0, count, m)) return true;

@@ -363,10 +363,22 @@ void walkAddHits(KernelOptions opt, Interval iv, out FaceHits hits) {
   const uint F = sceneSurfaceFace[iv.surface];
   const SCALAR tIn = SCALAR(iv.tIn) < st.ray.tNear ? st.ray.tNear : SCALAR(iv.tIn);  // std::max
   const SCALAR tOut = SCALAR(iv.tOut) < tIn ? tIn : SCALAR(iv.tOut);                  // std::max
+  // Where the ray ends: the nearest pending opaque boundary hit, and this face's first
+  // hit if it is a boundary.
+  const bool boundaryEndsRay =
+      opt.boundary == BoundaryMode_Opaque && opt.opacityCutoff <= SCALAR(1);
+  SCALAR tStop = scalarInfinity();
+  if (boundaryEndsRay)
+    for (int k = 0; k < st.pendingCount; ++k)
+      if (sceneFaceKind(sceneSurfaceFace[st.pending[k].surface]) == kKindOuter) {
+        tStop = st.pending[k].t;
+        break;
+      }
   findFaceHits(sceneCell(F / uint(kFacesPerCell), gSceneHasAttr), int(F % uint(kFacesPerCell)),
                st.ray, tIn, tOut, SCALAR2(SCALAR(iv.stIn[0]), SCALAR(iv.stIn[1])),
-               SCALAR2(SCALAR(iv.stOut[0]), SCALAR(iv.stOut[1])), opt, st.counters,
-               int(iv.surface), hits);
+               SCALAR2(SCALAR(iv.stOut[0]), SCALAR(iv.stOut[1])), opt, tStop,
+               boundaryEndsRay && sceneFaceKind(F) == kKindOuter, st.counters, int(iv.surface),
+               hits);
 }
 
 // The interval i of the pixel being walked; the including shader defines it.
