@@ -399,6 +399,69 @@ TEST(IsoSearch, AdaptiveAndEquidistantFindTheSameRoots) {
   EXPECT_LT(evalsAdaptive, evalsFine);
 }
 
+// The bracketing of one crossing (kernel/iso.h bisectIsoCrossing, Illinois' false
+// position) on the attributes of the tricubic (f), turbine (displacement), bridge
+// (strain) and ring (u) models: two samples 0.05 to 0.5 cell sizes apart on a ray
+// through a random point of a random cell, the isovalue at a random fraction between
+// their values. The crossing found must be a root: |Psi(t) - rho| at most 1e-9 of
+// |Psi(b) - Psi(a)| (the polish ends at the scalar's resolution, about 1e-13 here),
+// inside the bracket (to a footprint, the polish's reach); and the bracketing must take
+// at most half the steps that bisection takes to the same bracket of bisectPx
+// footprints (counted by halving the width; measured: 5.6 to 7.0 steps a crossing
+// against 21.7 to 21.8, these brackets being wider than the renders' adaptive samples
+// leave).
+TEST(IsoSearch, BracketingFindsTheRootInFewSteps) {
+  for (const auto& [name, attribute] : std::vector<std::pair<std::string, std::string>>{
+           {"tricubic", "f"}, {"turbine", "displacement"}, {"bridge", "strain"}, {"ring", "u"}}) {
+    const Model m = preprocess(generateModel(name, nlohmann::json::object()));
+    const int attr = m.nurbs.attributeIndex(attribute);
+    ASSERT_GE(attr, 0) << name;
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    KernelOptions<double> opt;
+    opt.isoCount = 1;
+    NoTrace trace;
+    RayCounters n;
+    int crossings = 0;
+    uint64_t halvings = 0;  // what bisection would take
+    for (int k = 0; k < 400; ++k) {
+      const uint32_t c = static_cast<uint32_t>(U(rng) * m.cells.count()) % m.cells.count();
+      const CellView<double> v = m.cells.view(c, attr);
+      const double size = m.cells.size[c];
+      const glm::dvec3 u0(U(rng), U(rng), U(rng));
+      const glm::dvec3 x0 = evaluateCell(v, u0).x;
+      const glm::dvec3 dir = glm::normalize(glm::dvec3(U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5));
+      const Ray<double> ray = makeRay(x0 - size * dir, dir, 1e-3, 1e-6);
+      const double len = size * (0.05 + 0.45 * U(rng));
+      RayCounters scratch;
+      const IsoSample<double> a = isoSample(v, ray, size, u0, opt, scratch, trace, 0);
+      if (!a.ok) continue;
+      const IsoSample<double> b =
+          isoSample(v, ray, size + len, detail::extrapolateParameters(a.u, a.du, len), opt, scratch,
+                    trace, 0);
+      if (!b.ok || a.s.a == b.s.a) continue;
+      const double rho = a.s.a + (0.05 + 0.9 * U(rng)) * (b.s.a - a.s.a);
+      opt.iso[0].value = rho;
+      const IsoSample<double> r = detail::bisectIsoCrossing(v, ray, a, b, 0, opt, n, trace, 0);
+      ++crossings;
+      for (double w = b.t - a.t; w > opt.bisectPx * footprint(ray, a.t); w *= 0.5) ++halvings;
+      EXPECT_TRUE(r.ok) << name << " case " << k;
+      EXPECT_LE(std::abs(r.s.a - rho), 1e-9 * std::abs(b.s.a - a.s.a)) << name << " case " << k;
+      const double fp = footprint(ray, a.t);
+      EXPECT_GE(r.t, a.t - fp) << name << " case " << k;
+      EXPECT_LE(r.t, b.t + fp) << name << " case " << k;
+    }
+    const double perCrossing = double(n.bisectionSteps) / std::max(crossings, 1);
+    std::printf(
+        "  %s: %d crossings, %.2f bracketing steps each (bisection: %.2f), %.2f point "
+        "evaluations each\n",
+        name.c_str(), crossings, perCrossing, double(halvings) / std::max(crossings, 1),
+        double(n.pointEvaluations) / std::max(crossings, 1));
+    EXPECT_GT(crossings, 200) << name;
+    EXPECT_LE(2 * n.bisectionSteps, halvings) << name;
+  }
+}
+
 // Singular parametrizations (issue 11 item 1): disc_pipe maps the square onto a disc
 // with its corners on the circle, so det J = 0 on the cells' corner lines there. Near
 // such a corner the polynomial map folds over itself: a point of the cell has a second

@@ -109,25 +109,52 @@ inline bool isoSampleInCell(const IsoSample<T>& x, const Ray<T>& ray, T cellSize
   return excess <= T(1e-3) || excess * cellSize <= T(0.1) * footprint(ray, x.t);
 }
 
-// The crossing of isovalue i between samples a and b: bisection (6.5) to a bracket
-// of bisectPx footprints, then the linear interpolation inside it, then a Newton
-// polish. Bisection samples are traced as steps, not as samples.
+// The crossing of isovalue i between samples a and b: bracketing steps (6.5's
+// bisection, by Illinois' false position) to a bracket of bisectPx footprints, then
+// the linear interpolation inside it, then a Newton polish. Bracketing samples are
+// traced as steps (`bisection`), not as samples.
 template <class T, class Trace>
 inline IsoSample<T> bisectIsoCrossing(const CellView<T>& cell, const Ray<T>& ray, IsoSample<T> a,
                                       IsoSample<T> b, int i, const KernelOptions<T>& opt,
                                       RayCounters& counters, Trace& trace, int cellId) {
   NoTrace silent;
   const T rho = opt.iso[i].value;
+  // The bracketing steps are Illinois' (Dowell and Jarratt 1971) rather than plain
+  // bisection's midpoints: the zero of the secant through the bracket's values, where
+  // the value of an end kept twice in a row is halved, so that both ends close in on
+  // the root superlinearly. The same bracket of bisectPx footprints in about 3 steps a
+  // crossing where bisection took 14 to 15 (turbine wake 512x512: 685,527 -> 155,805
+  // steps for 47,583 hits; the images stay the same, as the polish ends at the
+  // scalar's resolution).
+  // A sample exactly on the isovalue, or one the rounding puts on an end (no
+  // progress), ends them.
+  T ga = a.s.a - rho, gb = b.s.a - rho;
+  int kept = 0;  // +1: b was kept by the last step, -1: a
   for (int k = 0; k < opt.maxBisection && b.t - a.t > opt.bisectPx * footprint(ray, a.t); ++k) {
     ++counters.bisectionSteps;
     if constexpr (Trace::enabled) trace(TraceEvent::Bisection, a.t, b.t, cellId, i, a.u);
-    const T tm = T(0.5) * (a.t + b.t);
+    const T w = ga / (ga - gb);
+    const T tm = a.t + w * (b.t - a.t);
     const IsoSample<T> m =
-        isoSample(cell, ray, tm, T(0.5) * (a.u + b.u), opt, counters, silent, cellId);
-    if ((m.s.a < rho) == (a.s.a < rho))
+        isoSample(cell, ray, tm, a.u + w * (b.u - a.u), opt, counters, silent, cellId);
+    const T gm = m.s.a - rho;
+    const bool stop = gm == T(0) || !(tm > a.t && tm < b.t);
+    if ((m.s.a < rho) == (a.s.a < rho)) {
       a = m;
-    else
+      if (!stop) {
+        ga = gm;
+        if (kept == 1) gb *= T(0.5);
+        kept = 1;
+      }
+    } else {
       b = m;
+      if (!stop) {
+        gb = gm;
+        if (kept == -1) ga *= T(0.5);
+        kept = -1;
+      }
+    }
+    if (stop) break;
   }
   const T fa = a.s.a - rho, fb = b.s.a - rho;
   const T w = (fa != fb) ? fa / (fa - fb) : T(0.5);

@@ -109,25 +109,32 @@ bool isoSampleInCell(IsoSample x, Ray ray, SCALAR cellSize) {
 }
 
 // detail::bisectIsoCrossing: the crossing of isovalue i between samples a and b,
-// bisection to a bracket of bisectPx footprints, the linear interpolation inside it,
-// then a Newton polish. Bisection samples are not traced (the C++'s NoTrace).
+// bracketing steps (Illinois) to a bracket of bisectPx footprints, the linear
+// interpolation inside it, then a Newton polish. Bracketing samples are not traced
+// (the C++'s NoTrace).
 // The C++'s three loops' samples (bisection, interpolation, polish) are one loop here
 // around the one isoSample call, in the same order with the same arguments: Mesa
 // inlines every call, and each call site of an inversion is a copy of it.
 IsoSample bisectIsoCrossing(CellView cell, Ray ray, IsoSample a, IsoSample b, int i,
                             KernelOptions opt, inout RayCounters counters, int cellId) {
   const SCALAR rho = opt.iso[i].value;
-  int phase = 0;  // 0 bisection, 1 the interpolated sample, 2 the polish
-  int k = 0;      // bisection steps, then polish steps
+  int phase = 0;  // 0 bracketing, 1 the interpolated sample, 2 the polish
+  int k = 0;      // bracketing steps, then polish steps
   IsoSample m;
+  // The bracket's values (Illinois), which end was kept last, and the C++'s break.
+  SCALAR ga = a.s.a - rho, gb = b.s.a - rho;
+  int kept = 0;
+  bool stop = false;
   for (;;) {
     SCALAR t, eps;
     SCALAR3 guess;
-    if (phase == 0 && k < opt.maxBisection && b.t - a.t > opt.bisectPx * footprint(ray, a.t)) {
+    if (phase == 0 && !stop && k < opt.maxBisection &&
+        b.t - a.t > opt.bisectPx * footprint(ray, a.t)) {
       ++counters.bisectionSteps;
       IGACAST_TRACE_EVENT(TraceEvent_Bisection, a.t, b.t, cellId, i, a.u);
-      t = SCALAR(0.5LF) * (a.t + b.t);
-      guess = SCALAR(0.5LF) * (a.u + b.u);
+      const SCALAR w = ga / (ga - gb);
+      t = exactLerp(a.t, b.t, w);  // a.t + w (b.t - a.t), a.u + w (b.u - a.u)
+      guess = exactLerp(a.u, b.u, w);
       eps = SCALAR(-1);
     } else if (phase == 0) {
       phase = 1;
@@ -151,10 +158,23 @@ IsoSample bisectIsoCrossing(CellView cell, Ray ray, IsoSample a, IsoSample b, in
     }
     const IsoSample x = isoSample(cell, ray, t, guess, opt, counters, cellId, eps, false);
     if (phase == 0) {
-      if ((x.s.a < rho) == (a.s.a < rho))
+      const SCALAR gx = x.s.a - rho;
+      stop = gx == SCALAR(0) || !(t > a.t && t < b.t);
+      if ((x.s.a < rho) == (a.s.a < rho)) {
         a = x;
-      else
+        if (!stop) {
+          ga = gx;
+          if (kept == 1) gb *= SCALAR(0.5LF);
+          kept = 1;
+        }
+      } else {
         b = x;
+        if (!stop) {
+          gb = gx;
+          if (kept == -1) ga *= SCALAR(0.5LF);
+          kept = -1;
+        }
+      }
       ++k;
     } else if (phase == 1) {
       m = x;
