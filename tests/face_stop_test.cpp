@@ -31,16 +31,19 @@ StopQuery query(const CellView<double>& v, int f, const Ray<double>& ray, double
 class FaceStopModels : public ::testing::TestWithParam<test::NamedModel> {};
 
 // Random faces of the model, rays from random directions through a point of the face
-// (parameters in [-0.05, 1.05]^2; some of them meet a curved face twice), the interval the face's
-// control-point box, the guesses the point's parameters. Each case queried whole (no stop) and with
-// three stops: at the face's first hit (hitsEndRay), at a pending hit at a random depth of the
-// interval (tStop), and both. The stopped query's hits must be the first ones of the whole query,
-// equal in every bit (the sampling is the same up to the stop), and every hit of the whole query at
-// or before the ray's end (the nearer of tStop and, with hitsEndRay, the nearest hit) must be among
-// them: the pixel cannot change. At least half of the stopped queries that sample (not the
-// flat-hull shortcut, which axis-aligned planar faces take: the block, thin, fichera, cube and beam
-// models have none) and find a hit or stop at tStop must spend fewer evaluations than the whole
-// (measured: 73 % in gismo/cube.xml to 95 % in mfem/ball-nurbs.mesh).
+// (parameters in [-0.05, 1.05]^2; some of them meet a curved face twice), the interval
+// the face's control-point box, the guesses the point's parameters. Each case queried
+// whole (no stop) and with stops: at the face's first hit (hitsEndRay), at a pending
+// hit at a random depth of the interval (tStop), both, and a pending hit exactly at
+// each hit of the whole query (tStop: the sharpest case for the margin, that hit must
+// still be found). The stopped query's hits must be the first ones of the whole query,
+// equal in every bit (the sampling is the same up to the stop), and every hit of the
+// whole query at or before the ray's end (the nearer of tStop and, with hitsEndRay,
+// the nearest hit) must be among them: the pixel cannot change. At least half of the
+// stopped queries of the first three kinds that sample (not the flat-hull shortcut,
+// which axis-aligned planar faces take: the block, thin, fichera, cube and beam models
+// have none) and find a hit or stop at tStop must spend fewer evaluations than the
+// whole (measured: 73 % in gismo/cube.xml to 95 % in mfem/ball-nurbs.mesh).
 TEST_P(FaceStopModels, StoppedQueriesLoseNoHitBeforeTheRaysEnd) {
   const Model m = preprocess(GetParam().load());
   std::mt19937_64 rng(20261224);
@@ -65,9 +68,9 @@ TEST_P(FaceStopModels, StoppedQueriesLoseNoHitBeforeTheRaysEnd) {
     double nearest = inf;
     for (int h = 0; h < whole.hits.count; ++h) nearest = std::min(nearest, whole.hits.hit[h].t);
     const double pendingAt = t0 + unit(rng) * (t1 - t0);
-    for (int mode = 0; mode < 3; ++mode) {
-      const bool hitsEndRay = mode != 1;
-      const double tStop = mode == 0 ? inf : pendingAt;
+    for (int mode = 0; mode < 3 + whole.hits.count; ++mode) {
+      const bool hitsEndRay = mode == 0 || mode == 2;
+      const double tStop = mode == 0 ? inf : (mode < 3 ? pendingAt : whole.hits.hit[mode - 3].t);
       const StopQuery q = query(v, f, ray, t0, t1, st, st, tStop, hitsEndRay);
       const double end = std::min(tStop, hitsEndRay ? nearest : inf);
       const auto where = [&] {
@@ -83,7 +86,7 @@ TEST_P(FaceStopModels, StoppedQueriesLoseNoHitBeforeTheRaysEnd) {
       for (int h = q.hits.count; h < whole.hits.count; ++h)
         EXPECT_GT(whole.hits.hit[h].t, end) << "a hit before the ray's end was lost, " << where();
       EXPECT_LE(q.n.pointEvaluations, whole.n.pointEvaluations) << where();
-      if (whole.n.samples > 1 && (whole.hits.count > 0 || mode == 1)) {
+      if (mode < 3 && whole.n.samples > 1 && (whole.hits.count > 0 || mode == 1)) {
         ++stops;
         cut += q.n.pointEvaluations < whole.n.pointEvaluations;
       }

@@ -405,11 +405,14 @@ TEST(IsoSearch, AdaptiveAndEquidistantFindTheSameRoots) {
 // through a random point of a random cell, the isovalue at a random fraction between
 // their values. The crossing found must be a root: |Psi(t) - rho| at most 1e-9 of
 // |Psi(b) - Psi(a)| (the polish ends at the scalar's resolution, about 1e-13 here),
-// inside the bracket (to a footprint, the polish's reach); and the bracketing must take
+// inside the bracket to a footprint at its start (the polish may step beyond the final
+// bracket by up to a footprint there; none did further); and the bracketing must take
 // at most half the steps that bisection takes to the same bracket of bisectPx
-// footprints (counted by halving the width; measured: 5.6 to 7.0 steps a crossing
-// against 21.7 to 21.8, these brackets being wider than the renders' adaptive samples
-// leave).
+// footprints in all, and fewer in every single crossing (counted by halving the width;
+// measured: 5.6 to 7.0 steps a crossing against 21.7 to 21.8, at most 11, and at
+// least 10 fewer than bisection in each; these brackets are wider than the renders'
+// adaptive samples leave). Illinois has no fall-back to bisection: a crossing that
+// needed one would fail here.
 TEST(IsoSearch, BracketingFindsTheRootInFewSteps) {
   for (const auto& [name, attribute] : std::vector<std::pair<std::string, std::string>>{
            {"tricubic", "f"}, {"turbine", "displacement"}, {"bridge", "strain"}, {"ring", "u"}}) {
@@ -423,7 +426,8 @@ TEST(IsoSearch, BracketingFindsTheRootInFewSteps) {
     NoTrace trace;
     RayCounters n;
     int crossings = 0;
-    uint64_t halvings = 0;  // what bisection would take
+    uint64_t halvings = 0;                      // what bisection would take
+    int worst = 0, worstOverBisection = -1000;  // per crossing: steps, and steps - halvings
     for (int k = 0; k < 400; ++k) {
       const uint32_t c = static_cast<uint32_t>(U(rng) * m.cells.count()) % m.cells.count();
       const CellView<double> v = m.cells.view(c, attr);
@@ -442,9 +446,15 @@ TEST(IsoSearch, BracketingFindsTheRootInFewSteps) {
       if (!b.ok || a.s.a == b.s.a) continue;
       const double rho = a.s.a + (0.05 + 0.9 * U(rng)) * (b.s.a - a.s.a);
       opt.iso[0].value = rho;
+      const uint64_t before = n.bisectionSteps;
       const IsoSample<double> r = detail::bisectIsoCrossing(v, ray, a, b, 0, opt, n, trace, 0);
       ++crossings;
-      for (double w = b.t - a.t; w > opt.bisectPx * footprint(ray, a.t); w *= 0.5) ++halvings;
+      int halved = 0;
+      for (double w = b.t - a.t; w > opt.bisectPx * footprint(ray, a.t); w *= 0.5) ++halved;
+      halvings += halved;
+      const int steps = static_cast<int>(n.bisectionSteps - before);
+      worst = std::max(worst, steps);
+      worstOverBisection = std::max(worstOverBisection, steps - halved);
       EXPECT_TRUE(r.ok) << name << " case " << k;
       EXPECT_LE(std::abs(r.s.a - rho), 1e-9 * std::abs(b.s.a - a.s.a)) << name << " case " << k;
       const double fp = footprint(ray, a.t);
@@ -453,12 +463,13 @@ TEST(IsoSearch, BracketingFindsTheRootInFewSteps) {
     }
     const double perCrossing = double(n.bisectionSteps) / std::max(crossings, 1);
     std::printf(
-        "  %s: %d crossings, %.2f bracketing steps each (bisection: %.2f), %.2f point "
-        "evaluations each\n",
-        name.c_str(), crossings, perCrossing, double(halvings) / std::max(crossings, 1),
-        double(n.pointEvaluations) / std::max(crossings, 1));
+        "  %s: %d crossings, %.2f bracketing steps each (bisection: %.2f), at most %d (%+d "
+        "against bisection), %.2f point evaluations each\n",
+        name.c_str(), crossings, perCrossing, double(halvings) / std::max(crossings, 1), worst,
+        worstOverBisection, double(n.pointEvaluations) / std::max(crossings, 1));
     EXPECT_GT(crossings, 200) << name;
     EXPECT_LE(2 * n.bisectionSteps, halvings) << name;
+    EXPECT_LT(worstOverBisection, 0) << name;
   }
 }
 

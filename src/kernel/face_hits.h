@@ -353,8 +353,10 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   // isolation). Every later hit is found in a bracket, or by a transition Newton, that
   // starts at the last sample that inverted (before any has, anywhere from tIn), its
   // ends widened by at most refineBracket's pad, which stopMargin bounds: once that
-  // sample is past the ray's end by stopMargin no later hit can change the pixel, and
-  // the image stays the same to the bit (tests/face_stop_test.cpp).
+  // sample is past the ray's end by stopMargin no later hit can change the pixel: every
+  // channel but the evaluation count stays the same to the bit (tests/face_stop_test.cpp;
+  // where the pending hits overflow, an anomaly, fewer hits can change when the nearest
+  // is forced out).
   const T stopMargin = T(1e-3) * (tOut - tIn) + T(1e-3) * footprint(ray, tOut) + dupT;
   while (at < tOut) {
     {

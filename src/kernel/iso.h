@@ -1,7 +1,8 @@
 // Isosurface search inside one cell segment (paper section 6.5, eq. 6-13): samples
 // along the ray placed by the distance estimate of a first-order extrapolation
-// (adaptive) or at fixed steps (equidistant), bisection on every sign change of
-// Psi - rho_0, and the thin-feature check of a cubic interpolation between samples.
+// (adaptive) or at fixed steps (equidistant), a bracketing search (the paper's
+// bisection, by Illinois' false position) on every sign change of Psi - rho_0, and the
+// thin-feature check of a cubic interpolation between samples.
 #pragma once
 
 #include "kernel/hermite.h"

@@ -37,7 +37,7 @@ struct KernelOptions {
   T tmaxScale = T(1);       // t_max = tmaxScale * S / n (section 6.5)
   T stepPx = T(1);          // equidistant step, in pixel footprints
   T epsPx = T(1e-3);        // Newton: stop at |f| <= epsPx footprints (eq. 3-5)
-  T bisectPx = T(1e-4);     // bisection: stop at a bracket of bisectPx footprints
+  T bisectPx = T(1e-4);     // bracketing: stop at a bracket of bisectPx footprints
   T domainSlack = T(1e-6);  // a face hit may lie this far outside [0,1]^2
   int maxNewton = 24;
   int maxBisection = 64;

@@ -14,7 +14,7 @@ enum class TraceEvent : int {
   FaceReject,   // a Newton result rejected: a = t, b = residual, v.xy = face params
   Classify,     // a hit classified: i = cell, j = 1 entering / 0 leaving, a = t
   Segment,      // a segment inside a cell: a = tIn, b = tOut, i = cell
-  Bisection,    // one bisection step: a = t0, b = t1
+  Bisection,    // one bracketing step (Illinois, iso.h): a = t0, b = t1
   IsoHit,       // an isosurface hit: a = t, i = isovalue index, v = params
   BoundaryHit,  // a boundary hit composited: a = t, i = cell
   Anomaly,      // an inconsistency (RayCounters::anomalies): j = its kind (below), a = t
@@ -22,7 +22,7 @@ enum class TraceEvent : int {
   FaceMiss,     // the face's net shows the ray misses it (face_miss.h): a = tIn, b = tOut,
                 // i = surface
   FaceStop,     // root isolation stops where the ray ends (face_hits.h): a = the last
-                // sample that inverted, b = the ray's end, i = surface
+                // sample that inverted (tIn if none has), b = the ray's end, i = surface
 };
 
 // The kinds of TraceEvent::Anomaly (j), one per place that counts an anomaly; b, i and v

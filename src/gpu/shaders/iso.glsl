@@ -1,8 +1,8 @@
 // GLSL twin of src/kernel/iso.h: the isosurface search inside one cell segment (paper
 // section 6.5, eq. 6-13): samples along the ray placed by the distance estimate of a
-// first-order extrapolation (adaptive) or at fixed steps (equidistant), bisection on
-// every sign change of Psi - rho_0, and the thin-feature check of a cubic
-// interpolation between samples. The same steps in the same order as the C++; the
+// first-order extrapolation (adaptive) or at fixed steps (equidistant), a bracketing
+// search (Illinois) on every sign change of Psi - rho_0, and the thin-feature check of
+// a cubic interpolation between samples. The same steps in the same order as the C++; the
 // Trace parameter is gone (trace.glsl). IsoSearch holds its CellView by value (the
 // C++ a pointer). SCALAR: scalar.glsl.
 #ifndef IGACAST_ISO_GLSL
@@ -112,9 +112,10 @@ bool isoSampleInCell(IsoSample x, Ray ray, SCALAR cellSize) {
 // bracketing steps (Illinois) to a bracket of bisectPx footprints, the linear
 // interpolation inside it, then a Newton polish. Bracketing samples are not traced
 // (the C++'s NoTrace).
-// The C++'s three loops' samples (bisection, interpolation, polish) are one loop here
+// The C++'s three loops' samples (bracketing, interpolation, polish) are one loop here
 // around the one isoSample call, in the same order with the same arguments: Mesa
-// inlines every call, and each call site of an inversion is a copy of it.
+// inlines every call, and each call site of an inversion is a copy of it. The C++'s
+// break out of the bracketing is the flag `stop`.
 IsoSample bisectIsoCrossing(CellView cell, Ray ray, IsoSample a, IsoSample b, int i,
                             KernelOptions opt, inout RayCounters counters, int cellId) {
   const SCALAR rho = opt.iso[i].value;

@@ -42,7 +42,7 @@ const int kAnomalyMissedEntry = 0, kAnomalyLeftUnnoticed = 1, kAnomalyEnteredTwi
           kAnomalyRootSampleCap = 6, kAnomalyIsoSampleCap = 7;
 const int TraceEvent_Terminate = 12;   // a = accumulated opacity
 const int TraceEvent_FaceMiss = 13;    // a = tIn, b = tOut, i = surface (face_miss.glsl)
-const int TraceEvent_FaceStop = 14;    // a = last inverted sample, b = the ray's end, i = surface
+const int TraceEvent_FaceStop = 14;    // a = last inverted sample (tIn if none), b = ray's end
 
 #ifdef IGACAST_TRACE
 layout(std430, set = IGACAST_SCENE_SET, binding = IGACAST_BINDING_TRACE_INTS) buffer TraceInts {
