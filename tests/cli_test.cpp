@@ -390,6 +390,22 @@ TEST(Cli, DiffRefusesAnExrHeaderThatDeclaresMoreThanTheFile) {
   // The first 60 bytes of the whole file: the walk asks for more (readExr reads more).
   EXPECT_TRUE(walkExrHeader(d, 60, bytes.size()).truncated);
   EXPECT_FALSE(whole.truncated);
+  // OpenEXR reads a v2d's 16 bytes whatever its size says, then takes the next attribute
+  // from there: the fuzz target's file declares igacast.eye 24 bytes long, and OpenEXR read
+  // "doub" of the next attribute as a size of 1.65 GB. The walk names the attribute.
+  const std::string v2d = test::sourcePath("fuzz/regression/exr/v2d_declared_24_bytes.exr");
+  expectError(run("diff " + v2d + " " + t),
+              {v2d + ": cannot read EXR: header attribute 'igacast.eye' (v2d) declares 24 bytes; "
+                     "a v2d has 16"});
+  // A like change to the clean file: igacast writes the eye as a v3d, declared 24 bytes.
+  std::string eye = bytes;
+  const size_t at = eye.find(std::string("igacast.eye\0v3d\0", 16));
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(eye[at + 16], char(24));
+  eye[at + 16] = char(25);
+  const ExrHeaderWalk bent =
+      walkExrHeader(reinterpret_cast<const uint8_t*>(eye.data()), eye.size(), eye.size());
+  EXPECT_EQ(bent.problem, "header attribute 'igacast.eye' (v3d) declares 25 bytes; a v3d has 24");
 }
 
 TEST(Cli, UnknownFrontEndListsTheValidOnes) {

@@ -1,12 +1,31 @@
 #include "render/exr_header.h"
 
 #include <cstring>
+#include <utility>
 
 #include <fmt/format.h>
 
 namespace igacast {
 
 namespace {
+
+// The bytes of a value of a type that OpenEXR 3.1 reads by its type alone (its typed
+// attributes' readValueFrom), or -1 for the types whose size it uses (string,
+// stringvector, floatvector, opaque types) or that end otherwise (chlist, preview).
+int fixedValueBytes(const std::string& type) {
+  static constexpr std::pair<const char*, int> kFixed[] = {
+      {"box2i", 16},      {"box2f", 16},   {"chromaticities", 32},
+      {"compression", 1}, {"double", 8},   {"envmap", 1},
+      {"float", 4},       {"int", 4},      {"keycode", 28},
+      {"lineOrder", 1},   {"m33f", 36},    {"m33d", 72},
+      {"m44f", 64},       {"m44d", 128},   {"rational", 8},
+      {"tiledesc", 9},    {"timecode", 8}, {"v2i", 8},
+      {"v2f", 8},         {"v2d", 16},     {"v3i", 12},
+      {"v3f", 12},        {"v3d", 24},     {"deepImageState", 1}};
+  for (const auto& [name, bytes] : kFixed)
+    if (type == name) return bytes;
+  return -1;
+}
 
 class Walker {
  public:
@@ -78,6 +97,12 @@ class Walker {
       return;
     }
     const size_t end = p_ + static_cast<size_t>(size);
+    // OpenEXR reads a value of these types by its type, whatever the size says, and reads
+    // the next attribute from where that value ends: a v2d declared 24 bytes long made it
+    // take the next attribute's bytes "doub" as a size of 1.65 GB (fuzz/regression/exr).
+    if (const int fixed = fixedValueBytes(type); fixed >= 0 && size != fixed)
+      return fail(fmt::format("header attribute '{}' ({}) declares {} bytes; a {} has {}", name,
+                              type, size, type, fixed));
     if (type == "chlist") {  // OpenEXR reads up to its empty name, whatever the size says
       while (p_ < n_ && d_[p_] != 0) {
         std::string channel;
@@ -93,7 +118,7 @@ class Walker {
       int32_t w = 0, h = 0;
       if (!int32(&w) || !int32(&h)) return;
       const uint64_t bytes = 4ull * static_cast<uint32_t>(w) * static_cast<uint32_t>(h);
-      if (p_ > end || bytes > end - p_)
+      if (p_ > end || bytes != end - p_)  // OpenEXR reads the pixels, not the size
         return fail(
             fmt::format("header attribute '{}' declares a {} x {} preview, {} bytes, "
                         "in an attribute of {} bytes",
@@ -103,7 +128,14 @@ class Walker {
       int32_t box[4];
       for (int32_t& v : box)
         if (!int32(&v)) return;
-      r_.pixels = (double(box[2]) - box[0] + 1) * (double(box[3]) - box[1] + 1);
+      r_.width = double(box[2]) - box[0] + 1;
+      r_.pixels = r_.width * (double(box[3]) - box[1] + 1);
+    }
+    if (name == "tiles" && type == "tiledesc") {
+      int32_t xy[2];
+      for (int32_t& v : xy)
+        if (!int32(&v)) return;
+      r_.tilePixels = double(static_cast<uint32_t>(xy[0])) * static_cast<uint32_t>(xy[1]);
     }
     if (type == "stringvector") {
       for (int32_t len = 0; p_ + 4 <= end && int32(&len);) {

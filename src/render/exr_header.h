@@ -4,7 +4,10 @@
 // height pixels, each string of a string vector. So a 1 kB file made `diff` take 1.9 GB
 // (found by the exr fuzz target, fuzz/regression/exr/string_attribute_1.9GB.exr). The
 // walk follows the layout of Imf::Header::readFrom (OpenEXR's file layout document) and
-// refuses a header whose attributes declare more bytes than the file holds after them.
+// refuses a header whose attributes declare more bytes than the file holds after them, or
+// a size other than their type's where OpenEXR reads the value by its type (it would read
+// the next attribute from the wrong byte: a v2d declared 24 bytes long gave a 1.65 GB
+// size, fuzz/regression/exr/v2d_declared_24_bytes.exr).
 #pragma once
 
 #include <cstddef>
@@ -17,6 +20,8 @@ struct ExrHeaderWalk {
   std::string problem;     // empty: every declared size fits in the file
   bool truncated = false;  // the walk ran past `available` while the file goes on
   double pixels = 0;       // the (last) data window's pixels (double: two 32-bit extents)
+  double width = 0;        // the (last) data window's width
+  double tilePixels = 0;   // the (last) tile description's x size times y size
   int64_t channels = 0;    // the channel lists' entries
 };
 
