@@ -87,7 +87,7 @@ const std::vector<OptionRow> kOptionTable = {
    kInf, nullptr, IGACAST_FIELD(render.kernel.stepPx)},
   {"--eps-px", "eps_px", "Newton tolerance in pixel footprints", OptionType::PositiveReal, 0,
    kInf, nullptr, IGACAST_FIELD(render.kernel.epsPx)},
-  {"--bisect-px", "bisect_px", "bisection tolerance in pixel footprints",
+  {"--bisect-px", "bisect_px", "isosurface crossing bracket width in pixel footprints",
    OptionType::PositiveReal, 0, kInf, nullptr, IGACAST_FIELD(render.kernel.bisectPx)},
   {"--max-newton", "max_newton", "Newton iteration cap", OptionType::Int, 1, 1000, nullptr,
    IGACAST_FIELD(render.kernel.maxNewton)},
