@@ -87,3 +87,13 @@ gtest_discover_tests(igacast_vtk_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} D
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)
 # The repository needs nothing beside it (scripts/check_self_contained.sh).
 add_test(NAME Repository.NamesNothingBesideIt COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_self_contained.sh)
+
+# One precompiled header per test executable: every test file parses test_util.h and
+# GoogleTest, about 7 of the 15 to 20 seconds that a short test file took to compile
+# (g++ 12, -O3, measured on the 2-core CI machine kind). Each executable compiles its
+# own (their flags differ), once.
+set(igacast_test_pch <gtest/gtest.h> <nlohmann/json.hpp> <fstream> <random>
+    "${CMAKE_CURRENT_SOURCE_DIR}/test_util.h" "${PROJECT_SOURCE_DIR}/src/model/model.h")
+foreach(t igacast_tests igacast_gpu_tests igacast_vtk_tests)
+  target_precompile_headers(${t} PRIVATE ${igacast_test_pch})
+endforeach()
