@@ -15,6 +15,27 @@
 
 namespace igacast {
 
+// Memory for the lists, uninitialised, mapped only where touched and in 2 MB pages where
+// the kernel allows them (mmap and madvise; operator new under AddressSanitizer): the
+// lists are allocated for each frame, and the bridge's total view at 1024x1024 touches 8
+// MB of list heads and 10 MB of pages, 4,500 page faults of 4 kB each frame (its generate
+// pass 40 -> 30 ms, medians of 12 frames, 2 cores).
+class LargeBuffer {
+ public:
+  explicit LargeBuffer(size_t bytes);
+  ~LargeBuffer();
+  LargeBuffer(const LargeBuffer&) = delete;
+  LargeBuffer& operator=(const LargeBuffer&) = delete;
+  template <class T>
+  T* as() const {
+    return static_cast<T*>(data_);
+  }
+
+ private:
+  void* data_ = nullptr;
+  size_t bytes_ = 0;
+};
+
 class FragmentLists {
  public:
   // Lists for the pixels of [row0, row0 + height) x [col0, col0 + width).
@@ -58,12 +79,14 @@ class FragmentLists {
 
  private:
   int width_, pageSize_, gx_, gy_, row0_, col0_;
-  size_t pagesPerCounter_;
-  std::vector<uint32_t> head_, headCount_;  // per pixel: newest page, fragments in it
+  size_t pixels_, pagesPerCounter_;
+  LargeBuffer heads_;  // per pixel: newest page (head_), fragments in it (headCount_)
+  uint32_t *head_, *headCount_;
   // The budget, allocated but not initialised: pages are touched only when used.
   size_t poolSize_;
-  std::unique_ptr<Fragment[]> pool_;
-  std::unique_ptr<uint32_t[]> next_;  // per page: the pixel's previous page
+  LargeBuffer poolBuffer_, nextBuffer_;
+  Fragment* pool_;
+  uint32_t* next_;  // per page: the pixel's previous page
   std::unique_ptr<std::atomic<uint32_t>[]> counters_;
 };
 
