@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "kernel/evaluate.h"
+#include "kernel/face_hits.h"
 #include "model/model.h"
 #include "render/compare.h"
 #include "render/names.h"
@@ -258,6 +259,32 @@ TEST(KernelArrays, AreMadeOnceAndEqualTheCells) {
   EXPECT_TRUE(d.attributes[a].attr.empty());
   for (size_t i = 0; i < c.pointCount(); ++i)
     ASSERT_EQ(d.attributes[a].attrW[i], c.ctrl[4 * i + 3] * c.attr[a][i]) << i;
+  // The face boxes, in float from the float copies and in double from the cells: each
+  // faceControlBox's, bit for bit (rayFaceBounds reads them in its place).
+  ASSERT_EQ(f.faceBoxes.size(), size_t(kFaceBoxValues) * c.count());
+  ASSERT_EQ(d.faceBoxes.size(), size_t(kFaceBoxValues) * c.count());
+  for (size_t i = 0; i < c.count(); ++i) {
+    CellView<float> vf{};
+    for (int k = 0; k < 3; ++k) vf.degree[k] = c.degree[i][k];
+    vf.stride[0] = c.stride[i][0];
+    vf.stride[1] = c.stride[i][1];
+    vf.ctrl = f.ctrl.data() + 4 * c.offset[i];
+    const CellView<double> vd = c.view(i);
+    for (int face = 0; face < kFacesPerCell; ++face) {
+      glm::vec3 lo, hi;
+      glm::dvec3 dlo, dhi;
+      faceControlBox(vf, face, lo, hi);
+      faceControlBox(vd, face, dlo, dhi);
+      const size_t at = size_t(kFaceBoxValues) * i + 6 * face;
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(f.faceBoxes[at + k], lo[k]) << i << " " << face;
+        ASSERT_EQ(f.faceBoxes[at + 3 + k], hi[k]) << i << " " << face;
+        ASSERT_EQ(d.faceBoxes[at + k], dlo[k]) << i << " " << face;
+        ASSERT_EQ(d.faceBoxes[at + 3 + k], dhi[k]) << i << " " << face;
+      }
+      ASSERT_LE(dlo.x, dhi.x);  // a box, not the initial +-max
+    }
+  }
   // Asked again: the same arrays, not remade.
   const float* ctrl = f.ctrl.data();
   const float* attrW = fa.attrW.data();
@@ -265,11 +292,13 @@ TEST(KernelArrays, AreMadeOnceAndEqualTheCells) {
   EXPECT_EQ(m.kernelArrays.get<float>(c, a, true).ctrl.data(), ctrl);
   EXPECT_EQ(m.kernelArrays.get<float>(c, a, true).attributes[a].attrW.data(), attrW);
   EXPECT_EQ(m.kernelArrays.get<double>(c, a, true).attributes[a].attrW.data(), attrWd);
+  EXPECT_EQ(m.kernelArrays.get<double>(c, a, true).faceBoxes.data(), d.faceBoxes.data());
   // A copy starts empty and makes its own.
   const Model copy = m;
   const KernelArrays<float>& fc = copy.kernelArrays.get<float>(copy.cells, a, false);
   EXPECT_NE(fc.ctrl.data(), ctrl);
   EXPECT_TRUE(fc.attributes[a].attrW.empty());
+  EXPECT_TRUE(fc.faceBoxes.empty());
   // Two frames (float, simd, the attribute shown): the same image, the second making
   // nothing (its arrays were there; the counter is the time the frame spent on them).
   setup::ResolvedRender r = test::sceneRender(s, m, "", 48, 48);
@@ -277,8 +306,8 @@ TEST(KernelArrays, AreMadeOnceAndEqualTheCells) {
   r.settings.cpuKernel = CpuKernel::Simd;
   Model fresh = preprocess(loadSceneModel(s));
   const RenderOutput first = renderFrame(fresh, r.camera, r.settings);
-  const float* made = fresh.kernelArrays.get<float>(fresh.cells, r.settings.attribute, true)
-                          .ctrl.data();
+  const float* made =
+      fresh.kernelArrays.get<float>(fresh.cells, r.settings.attribute, true).ctrl.data();
   const RenderOutput second = renderFrame(fresh, r.camera, r.settings);
   EXPECT_EQ(fresh.kernelArrays.get<float>(fresh.cells, r.settings.attribute, true).ctrl.data(),
             made);

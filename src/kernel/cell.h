@@ -29,7 +29,15 @@ struct CellView {
   // The attribute's control values times their weights (w a, one per index, as attr),
   // which the vectorised twin loads a row at a time; nullptr: it multiplies per point.
   const T* attrW = nullptr;
+  // The control-point boxes of the cell's six faces (lo, hi: 6 values each), as
+  // faceControlBox makes them, made once with the model's kernel arrays for the
+  // vectorised kernel (KernelArrays::faceBoxes); nullptr: rayFaceBounds makes the box
+  // (the GLSL twin has no such field, and makes it).
+  const T* faceBoxes = nullptr;
 };
+
+// Values of CellView::faceBoxes per cell.
+inline constexpr int kFaceBoxValues = 36;
 
 // The vectorised twin loads 4 of a row's attrW values from the row's first, so an
 // attrW array holds this many (zero) values past its last control point's.

@@ -114,10 +114,18 @@ inline void faceControlBox(const CellView<T>& cell, int f, Vec3<T>& lo, Vec3<T>&
 
 // The ray's interval inside face f's control-point box, grown by `pad` (world units)
 // and by a little more than the rounding of its coordinates: [t0, t1], empty if t0 > t1.
+// The box is the cell's faceBoxes entry where it has them (the same bits as
+// faceControlBox: they were made by it), else made here.
 template <class T>
 inline void rayFaceBounds(const CellView<T>& cell, int f, const Ray<T>& ray, T pad, T& t0, T& t1) {
   Vec3<T> lo, hi;
-  faceControlBox(cell, f, lo, hi);
+  if (cell.faceBoxes) {
+    const T* b = cell.faceBoxes + 6 * f;
+    lo = Vec3<T>(b[0], b[1], b[2]);
+    hi = Vec3<T>(b[3], b[4], b[5]);
+  } else {
+    faceControlBox(cell, f, lo, hi);
+  }
   pad += T(64) * std::numeric_limits<T>::epsilon() *
          (glm::length(hi - lo) + glm::length(glm::abs(lo) + glm::abs(hi)));
   lo -= Vec3<T>(pad);

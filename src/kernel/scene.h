@@ -48,6 +48,7 @@ struct KernelScene {
   const uint8_t* twinOrientation;  // maps our face parameters to the twin's
   bool simd = false;               // evaluate with the vectorised twin (CellView::simd)
   const T* attrW = nullptr;        // w a per control point for it (CellView::attrW)
+  const T* faceBoxes = nullptr;    // kFaceBoxValues per cell (CellView::faceBoxes)
 
   CellView<T> cell(uint32_t c) const {
     CellView<T> v;
@@ -59,6 +60,7 @@ struct KernelScene {
     v.orientation = cellOrientation ? cellOrientation[c] : 0;
     v.simd = simd;
     v.attrW = attrW ? attrW + cellOffset[c] : nullptr;
+    v.faceBoxes = faceBoxes ? faceBoxes + size_t(kFaceBoxValues) * c : nullptr;
     return v;
   }
 };

@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "kernel/cell.h"
+#include "kernel/face_hits.h"
 #include "model/cells.h"
 
 namespace igacast {
@@ -39,6 +40,27 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
         k.hi[3 * i + d] = static_cast<T>(c.hi[i][d]);
       }
     k.converted = true;
+  }
+  if (weighted && k.faceBoxes.empty()) {
+    const T* ctrl;
+    if constexpr (kCopy)
+      ctrl = k.ctrl.data();
+    else
+      ctrl = c.ctrl.data();
+    k.faceBoxes.resize(size_t(kFaceBoxValues) * c.count());
+    for (size_t i = 0; i < c.count(); ++i) {
+      CellView<T> v{};
+      for (int d = 0; d < 3; ++d) v.degree[d] = c.degree[i][d];
+      v.stride[0] = c.stride[i][0];
+      v.stride[1] = c.stride[i][1];
+      v.ctrl = ctrl + 4 * c.offset[i];
+      for (int f = 0; f < kFacesPerCell; ++f) {
+        Vec3<T> lo, hi;
+        faceControlBox(v, f, lo, hi);
+        T* b = &k.faceBoxes[size_t(kFaceBoxValues) * i + 6 * f];
+        for (int d = 0; d < 3; ++d) b[d] = lo[d], b[3 + d] = hi[d];
+      }
+    }
   }
   if (attribute >= 0) {
     AttributeArrays<T>& a = k.attributes[attribute];

@@ -1,9 +1,10 @@
 // The arrays the kernel reads that the cells do not hold as they are: the float copies
-// (the double kernel points into CellSet itself) and w a per control point for the
-// vectorised kernel (CellView::attrW). They are derived from the cells on first use and
-// kept with the model, so that every frame after the first only points into them (as the
-// hulls, ensureHulls): on turbine_full, w a alone took 56 ms per frame, outside the
-// frame's timed total, before it was kept here (the float copies were not measured).
+// (the double kernel points into CellSet itself), and w a per control point and the
+// faces' control-point boxes for the vectorised kernel (CellView::attrW, faceBoxes). They are
+// derived from the cells on first use and kept with the model, so that every frame after the first
+// only points into them (as the hulls, ensureHulls): on turbine_full, w a alone took 56 ms per
+// frame, outside the frame's timed total, before it was kept here (the float copies were not
+// measured).
 //
 // A model's cells do not change after preprocess(); a copy of a model starts with an
 // empty cache (it may be changed), and get() is safe to call from several threads on
@@ -28,10 +29,13 @@ struct AttributeArrays {
 
 template <class T>
 struct KernelArrays {
-  BigVector<T> ctrl;                       // empty for double (CellSet::ctrl)
-  std::vector<T> size, lo, hi;             // per cell, lo and hi 3 values each
+  BigVector<T> ctrl;                           // empty for double (CellSet::ctrl)
+  std::vector<T> size, lo, hi;                 // per cell, lo and hi 3 values each
   std::vector<AttributeArrays<T>> attributes;  // per attribute of the cells
-  bool converted = false;                  // ctrl, size, lo, hi filled (float)
+  // kFaceBoxValues per cell: its faces' control-point boxes in T (faceControlBox), for
+  // the vectorised kernel (CellView::faceBoxes); empty until asked.
+  std::vector<T> faceBoxes;
+  bool converted = false;  // ctrl, size, lo, hi filled (float)
 };
 
 class KernelArraysCache {
@@ -41,8 +45,9 @@ class KernelArraysCache {
   KernelArraysCache& operator=(const KernelArraysCache&);
 
   // The arrays of `cells` in T with what a frame of `attribute` (< 0: none) needs, w a
-  // when `weighted`; made where missing. `ms` (if given) gets the time spent making them
-  // (0 when every one was there). The reference stays valid for the model's life.
+  // and the face boxes when `weighted` (the vectorised kernel's); made where missing. `ms` (if
+  // given) gets the time spent making them (0 when every one was there). The reference stays valid
+  // for the model's life.
   template <class T>
   const KernelArrays<T>& get(const CellSet& cells, int attribute, bool weighted,
                              double* ms = nullptr);

@@ -48,16 +48,17 @@ void makeKernelData(const Model& m, int attribute, KernelData<T>& out) {
   s.twinOrientation = m.faces.twinOrientation.data();
 }
 
-// The scene for the vectorised kernel (--kernel simd): its flag, and the attribute's
-// control values times their weights (the model's, made on first use), rounded once as
-// the scalar kernel rounds them.
+// The scene for the vectorised kernel (--kernel simd): its flag, the attribute's
+// control values times their weights, rounded once as the scalar kernel rounds them,
+// and the faces' control-point boxes (the model's, made on first use).
 template <class T>
 void useSimdKernel(const Model& m, int attribute, KernelData<T>& out) {
   KernelScene<T>& s = out.scene;
   s.simd = true;
-  if (attribute < 0) return;
   double ms = 0.0;
-  s.attrW = m.kernelArrays.get<T>(m.cells, attribute, true, &ms).attributes[attribute].attrW.data();
+  const KernelArrays<T>& k = m.kernelArrays.get<T>(m.cells, attribute, true, &ms);
+  s.faceBoxes = k.faceBoxes.data();
+  if (attribute >= 0) s.attrW = k.attributes[attribute].attrW.data();
   out.arraysMs += ms;
 }
 
