@@ -406,6 +406,33 @@ TEST(Cli, DiffRefusesAnExrHeaderThatDeclaresMoreThanTheFile) {
   const ExrHeaderWalk bent =
       walkExrHeader(reinterpret_cast<const uint8_t*>(eye.data()), eye.size(), eye.size());
   EXPECT_EQ(bent.problem, "header attribute 'igacast.eye' (v3d) declares 25 bytes; a v3d has 24");
+  // Headers made here: a floatvector of 5 bytes (OpenEXR reads one float and takes the
+  // fifth byte for the next attribute's), an idmanifest (OpenEXR 3.1 reads 4 bytes more
+  // than it declares), and a tile description, whose y size the walk reports (the fuzz
+  // target bounds a row of tiles by it).
+  const auto header = [](const std::string& name, const std::string& type,
+                         const std::string& value) {
+    std::string h("\x76\x2f\x31\x01\x02\x00\x00\x00", 8);
+    h += name + '\0' + type + '\0';
+    const uint32_t n = static_cast<uint32_t>(value.size());
+    h += std::string(reinterpret_cast<const char*>(&n), 4) + value + '\0';
+    return h;
+  };
+  const auto walkOf = [](const std::string& h) {
+    return walkExrHeader(reinterpret_cast<const uint8_t*>(h.data()), h.size(), h.size() + 100);
+  };
+  EXPECT_EQ(walkOf(header("fv", "floatvector", std::string(5, '\0'))).problem,
+            "header attribute 'fv' (floatvector) declares 5 bytes, not a whole number of floats");
+  EXPECT_EQ(walkOf(header("fv", "floatvector", std::string(8, '\0'))).problem, "");
+  EXPECT_EQ(walkOf(header("m", "idmanifest", std::string(12, '\0'))).problem,
+            "header attribute 'm' (idmanifest): OpenEXR 3.1 reads 4 bytes more than such an "
+            "attribute declares");
+  const uint32_t tile[2] = {1, 131072};
+  const ExrHeaderWalk tiled = walkOf(
+      header("tiles", "tiledesc", std::string(reinterpret_cast<const char*>(tile), 8) + '\0'));
+  EXPECT_EQ(tiled.problem, "");
+  EXPECT_EQ(tiled.tileHeight, 131072.0);
+  EXPECT_EQ(tiled.tilePixels, 131072.0);
 }
 
 TEST(Cli, UnknownFrontEndListsTheValidOnes) {

@@ -1,5 +1,6 @@
 #include "render/exr_header.h"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -103,6 +104,17 @@ class Walker {
     if (const int fixed = fixedValueBytes(type); fixed >= 0 && size != fixed)
       return fail(fmt::format("header attribute '{}' ({}) declares {} bytes; a {} has {}", name,
                               type, size, type, fixed));
+    // Two types that OpenEXR 3.1 reads to another end than the size says: a floatvector's
+    // size / 4 floats, an idmanifest's size + 4 bytes (OpenEXR 3.2 mends the latter).
+    if (type == "floatvector" && size % 4 != 0)
+      return fail(fmt::format(
+          "header attribute '{}' (floatvector) declares {} bytes, not a whole number of floats",
+          name, size));
+    if (type == "idmanifest")
+      return fail(
+          fmt::format("header attribute '{}' (idmanifest): OpenEXR 3.1 reads 4 bytes "
+                      "more than such an attribute declares",
+                      name));
     if (type == "chlist") {  // OpenEXR reads up to its empty name, whatever the size says
       while (p_ < n_ && d_[p_] != 0) {
         std::string channel;
@@ -118,7 +130,7 @@ class Walker {
       int32_t w = 0, h = 0;
       if (!int32(&w) || !int32(&h)) return;
       const uint64_t bytes = 4ull * static_cast<uint32_t>(w) * static_cast<uint32_t>(h);
-      if (p_ > end || bytes != end - p_)  // OpenEXR reads the pixels, not the size
+      if (p_ > end || bytes != end - p_)  // (OpenEXR 3.1.5 refuses such a preview too)
         return fail(
             fmt::format("header attribute '{}' declares a {} x {} preview, {} bytes, "
                         "in an attribute of {} bytes",
@@ -128,14 +140,17 @@ class Walker {
       int32_t box[4];
       for (int32_t& v : box)
         if (!int32(&v)) return;
-      r_.width = double(box[2]) - box[0] + 1;
-      r_.pixels = r_.width * (double(box[3]) - box[1] + 1);
+      const double width = double(box[2]) - box[0] + 1;
+      r_.width = std::max(r_.width, width);
+      r_.pixels = std::max(r_.pixels, width * (double(box[3]) - box[1] + 1));
     }
     if (name == "tiles" && type == "tiledesc") {
       int32_t xy[2];
       for (int32_t& v : xy)
         if (!int32(&v)) return;
-      r_.tilePixels = double(static_cast<uint32_t>(xy[0])) * static_cast<uint32_t>(xy[1]);
+      const double x = static_cast<uint32_t>(xy[0]), y = static_cast<uint32_t>(xy[1]);
+      r_.tilePixels = std::max(r_.tilePixels, x * y);
+      r_.tileHeight = std::max(r_.tileHeight, y);
     }
     if (type == "stringvector") {
       for (int32_t len = 0; p_ + 4 <= end && int32(&len);) {

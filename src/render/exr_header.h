@@ -19,10 +19,14 @@ namespace igacast {
 struct ExrHeaderWalk {
   std::string problem;     // empty: every declared size fits in the file
   bool truncated = false;  // the walk ran past `available` while the file goes on
-  double pixels = 0;       // the (last) data window's pixels (double: two 32-bit extents)
-  double width = 0;        // the (last) data window's width
-  double tilePixels = 0;   // the (last) tile description's x size times y size
-  int64_t channels = 0;    // the channel lists' entries
+  // The largest over the headers (multipart files have several): data window's pixels
+  // (double: two 32-bit extents) and width, tile description's x size times y size and
+  // y size.
+  double pixels = 0;
+  double width = 0;
+  double tilePixels = 0;
+  double tileHeight = 0;
+  int64_t channels = 0;  // the channel lists' entries
 };
 
 // data: the file's first `available` bytes; fileSize: its whole size (>= available). A
