@@ -9,9 +9,9 @@
 // 65536 pixels, past libFuzzer's 2 GB limit. OpenEXR's decompressors also hold a chunk of
 // up to 256 lines (DWAB) or one tile, and a tiled file's reader a row of tiles across
 // the image, whatever the image's height: a 1-line image 4M pixels wide took a 126 MB
-// buffer (found with -malloc_limit_mb=100). With a bound of 64
-// MB on the pixels alone, a 90-second run (-seed=1) went past 2 GB of resident memory
-// (CI's run of 70bf7aa failed so): what ASan holds freed and its allocator keeps add up.
+// buffer (found with -malloc_limit_mb=100). With a bound of 64 MB on the pixels alone, a
+// 90-second run (-seed=1) went past 2 GB of resident memory (CI's run of 70bf7aa failed
+// so): what ASan holds freed and its allocator keeps add up.
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>

@@ -264,11 +264,7 @@ TEST(KernelArrays, AreMadeOnceAndEqualTheCells) {
   ASSERT_EQ(f.faceBoxes.size(), size_t(kFaceBoxValues) * c.count());
   ASSERT_EQ(d.faceBoxes.size(), size_t(kFaceBoxValues) * c.count());
   for (size_t i = 0; i < c.count(); ++i) {
-    CellView<float> vf{};
-    for (int k = 0; k < 3; ++k) vf.degree[k] = c.degree[i][k];
-    vf.stride[0] = c.stride[i][0];
-    vf.stride[1] = c.stride[i][1];
-    vf.ctrl = f.ctrl.data() + 4 * c.offset[i];
+    const CellView<float> vf = c.viewIn(f.ctrl.data(), i);
     const CellView<double> vd = c.view(i);
     for (int face = 0; face < kFacesPerCell; ++face) {
       glm::vec3 lo, hi;

@@ -37,12 +37,20 @@ struct CellSet {
   int controlCount(size_t c) const {
     return (degree[c][0] + 1) * (degree[c][1] + 1) * (degree[c][2] + 1);
   }
-  CellView<double> view(size_t c, int attribute = -1) const {
-    CellView<double> v;
+  // Cell c's view into `points`, a copy of ctrl in T (the kernel's float copies), without
+  // an attribute or orientation.
+  template <class T>
+  CellView<T> viewIn(const T* points, size_t c) const {
+    CellView<T> v{};
     for (int d = 0; d < 3; ++d) v.degree[d] = degree[c][d];
     v.stride[0] = stride[c][0];
     v.stride[1] = stride[c][1];
-    v.ctrl = ctrl.data() + 4 * offset[c];
+    v.ctrl = points + 4 * offset[c];
+    v.attr = nullptr;
+    return v;
+  }
+  CellView<double> view(size_t c, int attribute = -1) const {
+    CellView<double> v = viewIn(ctrl.data(), c);
     v.attr = attribute >= 0 ? attr[attribute].data() + offset[c] : nullptr;
     v.orientation = c < orientation.size() ? orientation[c] : 0;  // 0 while being computed
     return v;

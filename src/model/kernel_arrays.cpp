@@ -49,11 +49,7 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
       ctrl = c.ctrl.data();
     k.faceBoxes.resize(size_t(kFaceBoxValues) * c.count());
     for (size_t i = 0; i < c.count(); ++i) {
-      CellView<T> v{};
-      for (int d = 0; d < 3; ++d) v.degree[d] = c.degree[i][d];
-      v.stride[0] = c.stride[i][0];
-      v.stride[1] = c.stride[i][1];
-      v.ctrl = ctrl + 4 * c.offset[i];
+      const CellView<T> v = c.viewIn(ctrl, i);
       for (int f = 0; f < kFacesPerCell; ++f) {
         Vec3<T> lo, hi;
         faceControlBox(v, f, lo, hi);
