@@ -31,6 +31,7 @@
 #include "gpu/devices.h"
 #include "gpu/error.h"
 #include "gpu/shader_registry.h"
+#include "gpu_test_util.h"
 #include "kernel/camera.h"
 #include "kernel/evaluate.h"
 #include "kernel/face.h"
@@ -41,11 +42,9 @@
 #include "render/camera.h"
 #include "render/kernel_data.h"
 #include "scene.h"
-#include "gpu_test_util.h"
 
 namespace igacast::gpu {
 namespace {
-
 
 TEST_F(Gpu, ContextComesUpOnLavapipeWithValidationQuiet) {
   {
@@ -135,7 +134,6 @@ struct SelfTestCounts {
   double dispatchMs = 0;
 };
 
-
 template <class T>
 SelfTestCounts<T> runSelfTest(Context& ctx, const char* shader, std::size_t n) {
   std::vector<T> a, b, c;
@@ -197,7 +195,6 @@ TEST_F(Gpu, SelfTestDoubleIsBitIdenticalToTheCpu) {
 }
 
 // ---- evaluate.glsl against kernel/evaluate.h -------------------------------------
-
 
 // eval_test.comp's output: 30 values per case, evaluateCell's then
 // evaluateCellWithAttribute's.
@@ -933,7 +930,6 @@ TEST(GpuDevices, ChoiceFollowsTheDesignOrder) {
   }
 }
 
-
 TEST_F(Gpu, DevicesListsLavapipeWithEveryNeededFeature) {
   const CliResult r = runIgacast(
       std::string("VK_DRIVER_FILES=") + kLavapipeIcd + " VK_ICD_FILENAMES=" + kLavapipeIcd,
@@ -953,9 +949,8 @@ TEST_F(Gpu, DevicesListsLavapipeWithEveryNeededFeature) {
 }
 
 TEST_F(Gpu, NoDeviceIsOneMessageAndExitCodeTwo) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "igacast_gpu_test";
-  std::filesystem::create_directories(dir);
-  const std::string empty = (dir / "empty.json").string(), braces = (dir / "braces.json").string();
+  const std::string empty = test::tempPath("empty_icd.json"),
+                    braces = test::tempPath("braces_icd.json");
   std::ofstream(empty).close();
   std::ofstream(braces) << "{}\n";
   for (const std::string& icd : {empty, braces}) {

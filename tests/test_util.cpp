@@ -1,8 +1,46 @@
 #include "test_util.h"
 
+#include <sys/types.h>
+#include <unistd.h>
+
+#include <system_error>
+
 #include "generators/generators.h"
 
 namespace igacast::test {
+
+namespace {
+
+// The process's temporary folder, made on first use and removed at exit by the process
+// that made it (a child that exits is not its owner).
+class ProcessTempDir {
+ public:
+  ProcessTempDir()
+      : owner_(::getpid()),
+        path_(std::filesystem::path(testing::TempDir()) /
+              ("igacast_test_" + std::to_string(owner_))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~ProcessTempDir() {
+    if (::getpid() != owner_ || std::getenv("IGACAST_KEEP_TEMP")) return;
+    std::error_code ec;  // (nothing to report at exit: a file left is the worst case)
+    std::filesystem::remove_all(path_, ec);
+  }
+  ProcessTempDir(const ProcessTempDir&) = delete;
+  ProcessTempDir& operator=(const ProcessTempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  pid_t owner_;
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+std::string tempPath(const std::string& name) {
+  static const ProcessTempDir dir;
+  return (dir.path() / name).string();
+}
 
 void expectMatchesTheTruth(const DiffReport& d, const RenderSettings& settings) {
   const double budget = 0.001 * d.pixels;

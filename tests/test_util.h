@@ -1,8 +1,6 @@
 // Shared helpers of the test suite: paths to the reference data and the scenes.
 #pragma once
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -27,10 +25,11 @@ inline std::string dataPath(const std::string& rel) {
   return p;
 }
 
-// A temporary file name unique to this test process (ctest runs tests in parallel).
-inline std::string tempPath(const std::string& name) {
-  return testing::TempDir() + "/igacast_" + std::to_string(::getpid()) + "_" + name;
-}
+// A temporary file name unique to this test process (ctest runs tests in parallel): in
+// a folder of the process's own, <TempDir>/igacast_test_<pid>/, which the process
+// removes as it exits (test_util.cpp) unless IGACAST_KEEP_TEMP is set; a crashed test
+// leaves its files there.
+std::string tempPath(const std::string& name);
 
 inline std::string sourcePath(const std::string& rel) {
   return std::string(IGACAST_SOURCE_DIR) + "/" + rel;
