@@ -254,8 +254,8 @@ HWY_INLINE void contractVec(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T>
   contractCell4<T, withAttr, N0, N1, N2>(cell, uvw, H, A);
 }
 
-// The degrees fixed at compile time for the common tri-linear, tri-quadratic and
-// tri-cubic cells; a target without 4 lanes of T runs the scalar reference's steps.
+// The degrees fixed at compile time for the common tri-linear to tri-quartic cells; a target
+// without 4 lanes of T runs the scalar reference's steps.
 template <class T, bool withAttr>
 HWY_INLINE void contract(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[4], T A[4]) {
   if constexpr (4 * sizeof(T) > kVectorBytes) {
@@ -268,6 +268,8 @@ HWY_INLINE void contract(const CellView<T>& cell, const Vec3<T>& uvw, Vec4<T> H[
       contractVec<T, withAttr, 2, 2, 2>(cell, uvw, H, A);
     else if (n[0] == 3 && n[1] == 3 && n[2] == 3)
       contractVec<T, withAttr, 3, 3, 3>(cell, uvw, H, A);
+    else if (n[0] == 4 && n[1] == 4 && n[2] == 4)
+      contractVec<T, withAttr, 4, 4, 4>(cell, uvw, H, A);
     else
       contractVec<T, withAttr, -1, -1, -1>(cell, uvw, H, A);
   }
@@ -320,6 +322,8 @@ HWY_INLINE FacePoint<T> facePoint(const CellView<T>& cell, int f, const Vec2<T>&
       contractFace4<T, 2, 2>(cell, f, st, h, hs, ht);
     else if (na == 3 && nb == 3)
       contractFace4<T, 3, 3>(cell, f, st, h, hs, ht);
+    else if (na == 4 && nb == 4)
+      contractFace4<T, 4, 4>(cell, f, st, h, hs, ht);
     else
       contractFace4<T, -1, -1>(cell, f, st, h, hs, ht);
     return igacast::detail::facePointFrom(h, hs, ht);
