@@ -1,5 +1,5 @@
-// `--device vulkan` against the CPU reference: every scene's views at 256x256 in float
-// and double, pixel by pixel (the GPU twin's passes and the kernel's walk in GLSL,
+// `--device vulkan` against the CPU reference: every scene's views at 256x256 in double
+// and 128x128 in float, pixel by pixel (the GPU twin's passes and the kernel's walk in GLSL,
 // on lavapipe), against the truth at 96x96 within the CPU's own tolerances, a list
 // budget that overflows, determinism, and the trace's first difference.
 //

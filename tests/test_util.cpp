@@ -12,13 +12,17 @@ namespace igacast::test {
 namespace {
 
 // The process's temporary folder, made on first use and removed at exit by the process
-// that made it (a child that exits is not its owner).
+// that made it (a child that exits is not its owner). A folder of the same name left by
+// an earlier process (one that crashed, or ran with IGACAST_KEEP_TEMP) with the same pid
+// is emptied first: no live process can own it, and a test must not start with its files
+// (a truth cache it asserts is cold, say).
 class ProcessTempDir {
  public:
   ProcessTempDir()
       : owner_(::getpid()),
         path_(std::filesystem::path(testing::TempDir()) /
               ("igacast_test_" + std::to_string(owner_))) {
+    std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
   ~ProcessTempDir() {
