@@ -31,8 +31,13 @@ inline std::string dataPath(const std::string& rel) {
 // leaves its files there.
 std::string tempPath(const std::string& name);
 
+// Built by appends: GCC 12's -Warray-bounds misfires on `std::string(literal) + "/"`
+// where the source folder's literal is short.
 inline std::string sourcePath(const std::string& rel) {
-  return std::string(IGACAST_SOURCE_DIR) + "/" + rel;
+  std::string p = IGACAST_SOURCE_DIR;
+  p += '/';
+  p += rel;
+  return p;
 }
 
 // The scene files in scenes/<dir> (dir "", "data/" or "singular/") as names below
