@@ -11,12 +11,14 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfVecAttribute.h>
+#include <tbb/global_control.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -41,7 +43,18 @@ const std::vector<float>* ExrImage::channel(const std::string& name) const {
 
 void writeExr(const std::string& path, const Framebuffer& fb, const Camera& camera,
               const std::map<std::string, std::string>& info) {
-  Imf::setGlobalThreadCount(0);  // OpenEXR's own pool stays out: --threads 1 means one thread
+  // OpenEXR compresses blocks of 16 lines on its own pool of threads, as many as the
+  // render's (--threads, TBB's max_allowed_parallelism), so --threads 1 still means one
+  // thread. A 1024x1024 frame's 15 channels took 908 ms on one thread and 486 ms on two
+  // (2-core Zen 3), as long as the closeup's frame on one; the bytes do not depend on the
+  // count (Cli.ThreadCountDoesNotChangeTheFile). The pool is the process's: one write at
+  // a time sets it.
+  static std::mutex poolMutex;
+  const std::lock_guard<std::mutex> lock(poolMutex);
+  const size_t limit =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  const int threads = limit > 1 ? static_cast<int>(limit) : 0;
+  if (Imf::globalThreadCount() != threads) Imf::setGlobalThreadCount(threads);
   try {
     Imf::Header header(fb.width, fb.height);
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -57,7 +70,7 @@ void writeExr(const std::string& path, const Framebuffer& fb, const Camera& came
       frame.insert(kChannelNames[c],
                    Imf::Slice(Imf::FLOAT, (char*)fb.plane[c].data(), sizeof(float),
                               sizeof(float) * static_cast<size_t>(fb.width)));
-    Imf::OutputFile file(path.c_str(), header);
+    Imf::OutputFile file(path.c_str(), header, threads);
     file.setFrameBuffer(frame);
     file.writePixels(fb.height);
   } catch (const std::exception& e) {
@@ -92,11 +105,10 @@ void checkExrHeader(const std::string& path) {
 }  // namespace
 
 ExrImage readExr(const std::string& path) {
-  Imf::setGlobalThreadCount(0);
   checkExrHeader(path);
   ExrImage img;
   try {
-    Imf::InputFile file(path.c_str());
+    Imf::InputFile file(path.c_str(), 0);  // read on the calling thread
     const Imath::Box2i dw = file.header().dataWindow();
     // igacast's images start at pixel (0, 0), as it writes them; another origin, or a
     // size past 65536, is refused (it would also make the slice's base pointer, data
