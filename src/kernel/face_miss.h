@@ -85,13 +85,15 @@ inline bool netMissesRay(const FaceMissNet<T>& net, int count, T m) {
   return pos1 || neg1 || pos2 || neg2 || mean;
 }
 
-// Whether the ray provably passes face f of the cell at more than distance m (world
-// units) from every point of it: every piece of the face's net, halved up to
-// kFaceMissLevels times where it does not yet show it, lies beyond m on one side of a
-// line through the ray. False where that is not shown (the ray may meet the face).
-template <class T>
-inline bool rayMissesFace(const CellView<T>& cell, int f, const Ray<T>& ray, T m) {
-  const int ns = cell.degree[faceAxisS(f)], nt = cell.degree[faceAxisT(f)];
+namespace detail {
+
+// rayMissesFace with the face's degrees NS, NT fixed at compile time (>= 0), else (-1)
+// read from the cell: the same steps in the same order, so the same bits, with loops
+// the compiler unrolls (tricubic grazing spends a third of its frame here).
+template <class T, int NS, int NT>
+inline bool rayMissesFaceN(const CellView<T>& cell, int f, const Ray<T>& ray, T m) {
+  const int ns = NS >= 0 ? NS : cell.degree[faceAxisS(f)];
+  const int nt = NT >= 0 ? NT : cell.degree[faceAxisT(f)];
   const int count = (ns + 1) * (nt + 1);
   // nets[l]: the piece at level l being looked at; child[l]: the quarter of it that
   // nets[l + 1] holds.
@@ -137,6 +139,25 @@ inline bool rayMissesFace(const CellView<T>& cell, int f, const Ray<T>& ray, T m
       child[l] = 0;
     }
   }
+}
+
+}  // namespace detail
+
+// Whether the ray provably passes face f of the cell at more than distance m (world
+// units) from every point of it: every piece of the face's net, halved up to
+// kFaceMissLevels times where it does not yet show it, lies beyond m on one side of a
+// line through the ray. False where that is not shown (the ray may meet the face).
+template <class T>
+inline bool rayMissesFace(const CellView<T>& cell, int f, const Ray<T>& ray, T m) {
+  const int ns = cell.degree[faceAxisS(f)], nt = cell.degree[faceAxisT(f)];
+  if (ns == nt) switch (ns) {
+      case 1: return detail::rayMissesFaceN<T, 1, 1>(cell, f, ray, m);
+      case 2: return detail::rayMissesFaceN<T, 2, 2>(cell, f, ray, m);
+      case 3: return detail::rayMissesFaceN<T, 3, 3>(cell, f, ray, m);
+      case 4: return detail::rayMissesFaceN<T, 4, 4>(cell, f, ray, m);
+      default: break;
+    }
+  return detail::rayMissesFaceN<T, -1, -1>(cell, f, ray, m);
 }
 
 }  // namespace igacast
