@@ -322,17 +322,14 @@ TEST(FaceHits, CylindricalFacesMatchTheAnalyticIntersectionHeuristic) {
   checkCylindricalFaces(FaceMethod::Heuristic);
 }
 
-// Disabled: root isolation misses hits on 4 of these 200 rays (a kernel bug, reported,
-// not yet fixed; run with --gtest_also_run_disabled_tests). Ray 61 (outer face, chord):
-// the sample just past the first root lies within the bracket's pad (1e-3 of the next
-// bracket's length) of it, Newton from the next bracket's interpolated guess falls back
-// onto the first root, which counts as inside that bracket, and the second root is
-// never looked for. Rays 74, 94, 174 (inner face, met from the hole; 74 traced): the
-// first sample lies near the cell's singular axis (r = 0 at u = -1, inside the
-// inversion's slack), the next guesses extrapolate its huge du/dt, every later
-// inversion fails, and no crossing is bracketed (inversion of the same points from the
-// cell's centre converges).
-TEST(FaceHits, DISABLED_CylindricalFacesMatchTheAnalyticIntersectionRootIso) {
+// Root isolation on the same 200 rays. Ray 61 (outer face, chord) lost its second root
+// until refineBracket counted a root already found as outside its bracket: the sample
+// just past the first root lay within the bracket's pad of it (1e-3 of the next
+// bracket's length), and Newton from the next bracket's interpolated guess fell back
+// onto the first root. (Rays 74, 94 and 174, inner face met from the hole, near the
+// cell's singular axis, which failed with it, have passed since the singular
+// parametrizations' changes to the inversion and the extrapolation: invert.h.)
+TEST(FaceHits, CylindricalFacesMatchTheAnalyticIntersectionRootIso) {
   checkCylindricalFaces(FaceMethod::RootIso);
 }
 

@@ -143,6 +143,17 @@ inline bool acceptFaceHit(const FaceNewtonResult<T>& r, T tIn, T tOut, T slackT,
          r.hit.st.y <= T(1) + s && r.hit.t >= tIn - slackT && r.hit.t <= tOut + slackT;
 }
 
+// Whether r's hit is one of `hits` already (the same root reached twice): within dupT
+// in depth and 1e-4 in the face's parameters.
+template <class T>
+inline bool knownFaceHit(const FaceHits<T>& hits, const FaceNewtonResult<T>& r, T dupT) {
+  for (int k = 0; k < hits.count; ++k)
+    if (std::abs(hits.hit[k].t - r.hit.t) <= dupT &&
+        glm::length(hits.hit[k].st - r.hit.st) <= T(1e-4))
+      return true;
+  return false;
+}
+
 template <class T, class Trace>
 inline void addFaceHit(FaceHits<T>& hits, const FaceNewtonResult<T>& r, T tIn, T tOut, T slackT,
                        T dupT, const KernelOptions<T>& opt, RayCounters& counters, Trace& trace,
@@ -152,10 +163,7 @@ inline void addFaceHit(FaceHits<T>& hits, const FaceNewtonResult<T>& r, T tIn, T
       trace(TraceEvent::FaceReject, r.hit.t, r.residual, surface, 0, Vec3<T>(r.hit.st, T(0)));
     return;
   }
-  for (int k = 0; k < hits.count; ++k)
-    if (std::abs(hits.hit[k].t - r.hit.t) <= dupT &&
-        glm::length(hits.hit[k].st - r.hit.st) <= T(1e-4))
-      return;  // the same root reached twice
+  if (knownFaceHit(hits, r, dupT)) return;
   if (hits.count == kMaxFaceHits) {
     ++counters.anomalies;
     if constexpr (Trace::enabled)
@@ -215,9 +223,12 @@ inline FaceNewtonResult<T> faceNewton(const CellView<T>& cell, int f, const Ray<
 
 // Newton from the linearly interpolated root of a sign change between two samples.
 // The root must lie in the bracket: if Newton lands outside it (it found another
-// root), outside the face, or fails, the bracket is split on g and Newton starts
-// again from the better guess, a few times (near collapsed edges the ray's
-// parameters change fast and the linear guess is poor).
+// root), outside the face, on a root already found, or fails, the bracket is split on
+// g and Newton starts again from the better guess, a few times (near collapsed edges
+// the ray's parameters change fast and the linear guess is poor). A root already found
+// counts as another: a sign change holds a root of its own, and a bracket that begins
+// just past a root (within its pad) draws Newton back onto it (the cylindrical faces'
+// ray 61 in tests/kernel_test.cpp lost its second root so).
 template <class T, class Trace>
 inline void refineBracket(const CellView<T>& cell, int f, const Ray<T>& ray, RootSample<T> a,
                           RootSample<T> b, T tIn, T tOut, T slackT, T dupT,
@@ -233,7 +244,8 @@ inline void refineBracket(const CellView<T>& cell, int f, const Ray<T>& ray, Roo
     // g = +1.9e-6 at the sample, the root 6e-5 before it, 2e-4 footprints).
     const T pad = T(1e-3) * (b.t - a.t) + T(1e-4) * footprint(ray, a.t) + dupT;
     const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
-    if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
+    if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt) && !knownFaceHit(hits, r, dupT)) ||
+        refine == 4) {
       if (inBracket) addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, trace, surface);
       return;
     }

@@ -161,6 +161,16 @@ bool acceptFaceHit(FaceNewtonResult r, SCALAR tIn, SCALAR tOut, SCALAR slackT, K
          r.hit.st.y <= SCALAR(1) + s && r.hit.t >= tIn - slackT && r.hit.t <= tOut + slackT;
 }
 
+// detail::knownFaceHit: whether r's hit is one of hits already (the same root reached
+// twice).
+bool knownFaceHit(FaceHits hits, FaceNewtonResult r, SCALAR dupT) {
+  for (int k = 0; k < hits.count; ++k)
+    if (abs(hits.hit[k].t - r.hit.t) <= dupT &&
+        glmLength(hits.hit[k].st - r.hit.st) <= SCALAR(1e-4LF))
+      return true;
+  return false;
+}
+
 // detail::addFaceHit
 void addFaceHit(inout FaceHits hits, FaceNewtonResult r, SCALAR tIn, SCALAR tOut, SCALAR slackT,
                 SCALAR dupT, KernelOptions opt, inout RayCounters counters, int surface) {
@@ -169,10 +179,7 @@ void addFaceHit(inout FaceHits hits, FaceNewtonResult r, SCALAR tIn, SCALAR tOut
                         SCALAR3(r.hit.st, SCALAR(0)));
     return;
   }
-  for (int k = 0; k < hits.count; ++k)
-    if (abs(hits.hit[k].t - r.hit.t) <= dupT &&
-        glmLength(hits.hit[k].st - r.hit.st) <= SCALAR(1e-4LF))
-      return;  // the same root reached twice
+  if (knownFaceHit(hits, r, dupT)) return;
   if (hits.count == kMaxFaceHits) {
     ++counters.anomalies;
     IGACAST_TRACE_EVENT(TraceEvent_Anomaly, r.hit.t, r.residual, surface, kAnomalyFaceHitsFull,
@@ -434,7 +441,8 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       const SCALAR pad =
           SCALAR(1e-3LF) * (b.t - a.t) + exactMul(SCALAR(1e-4LF), footprint(ray, a.t)) + dupT;
       const bool inBracket = r.hit.t >= a.t - pad && r.hit.t <= b.t + pad;
-      if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt)) || refine == 4) {
+      if ((inBracket && acceptFaceHit(r, tIn, tOut, slackT, opt) && !knownFaceHit(hits, r, dupT)) ||
+          refine == 4) {
         if (inBracket) addFaceHit(hits, r, tIn, tOut, slackT, dupT, opt, counters, surface);
         state = afterRefine;
         continue;
