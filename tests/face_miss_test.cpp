@@ -51,6 +51,30 @@ TEST(FaceMiss, HalvingGivesTheNetsOfTheQuarters) {
     }
 }
 
+// The kernel's nets interleave (c1, c2, w, 0) per control point (FaceMissNet): the
+// quarter of the interleaved net is, lane for lane and bit for bit, the quarter of
+// each lane's net on its own (the GLSL twin's three arrays).
+TEST(FaceMiss, InterleavedLanesHalveAsSeparateNets) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> sym(-1, 1);
+  constexpr int L = kFaceMissLanes;
+  for (int ns = 0; ns <= kMaxDegree; ++ns)
+    for (int nt = 0; nt <= kMaxDegree; ++nt)
+      for (int child = 0; child < 4; ++child) {
+        const int count = (ns + 1) * (nt + 1);
+        double lanes[kMaxOrder * kMaxOrder * L], single[L][kMaxOrder * kMaxOrder];
+        for (int i = 0; i < count; ++i)
+          for (int j = 0; j < L; ++j) single[j][i] = lanes[L * i + j] = sym(rng);
+        quarterNet<L>(lanes, ns, nt, child);
+        for (int j = 0; j < L; ++j) {
+          quarterNet(single[j], ns, nt, child);
+          for (int i = 0; i < count; ++i)
+            ASSERT_EQ(lanes[L * i + j], single[j][i])
+                << "degrees " << ns << " x " << nt << " quarter " << child << " lane " << j;
+        }
+      }
+}
+
 class FaceMissModels : public ::testing::TestWithParam<test::NamedModel> {};
 
 // The face's net, projected on the ray's planes, of random faces of the model and rays

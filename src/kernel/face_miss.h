@@ -31,56 +31,69 @@ namespace igacast {
 // Levels of halving: a piece at level l is 2^-l of the face along s and along t.
 inline constexpr int kFaceMissLevels = 3;
 
+// The nets of one piece, interleaved: control point i holds (c1, c2, w, 0) at
+// v[kFaceMissLanes i + 0..3], where c1 = n_1 . q.xyz - (n_1 . o) w, c2 the same for n_2,
+// w the weight (index i = a + b (ns + 1)). Halving treats the four lanes alike, so
+// the compiler does it in vector registers; each lane's arithmetic is that of a net of
+// its own (the GLSL twin's three arrays), bit for bit.
+inline constexpr int kFaceMissLanes = 4;
+
 template <class T>
 struct FaceMissNet {
-  T c1[kMaxOrder * kMaxOrder];  // n_1 . q.xyz - (n_1 . o) w, index a + b (ns + 1)
-  T c2[kMaxOrder * kMaxOrder];  // the same for n_2
-  T w[kMaxOrder * kMaxOrder];   // the weights
+  T v[kMaxOrder * kMaxOrder * kFaceMissLanes];
+  T c1(int i) const { return v[kFaceMissLanes * i]; }
+  T c2(int i) const { return v[kFaceMissLanes * i + 1]; }
+  T w(int i) const { return v[kFaceMissLanes * i + 2]; }
 };
 
 // Halve the n+1 Bernstein coefficients c[0], c[stride], ... in place: the half on
-// [0, 1/2] (side 0) or on [1/2, 1] (side 1), by de Casteljau at 1/2. (The downward
-// loop counts up, i = n - k: the GLSL twin's form, docs/gpu.md.)
-template <class T>
+// [0, 1/2] (side 0) or on [1/2, 1] (side 1), by de Casteljau at 1/2. A coefficient is
+// L consecutive values (lanes), halved alike. (The downward loop counts up, i = n - k:
+// the GLSL twin's form, docs/gpu.md.)
+template <int L = 1, class T>
 inline void halveBernstein(T* c, int n, int stride, int side) {
   if (side == 0) {
     for (int r = 1; r <= n; ++r)
       for (int k = 0; k <= n - r; ++k) {
         const int i = n - k;
-        c[i * stride] = (c[(i - 1) * stride] + c[i * stride]) * T(0.5);
+        for (int j = 0; j < L; ++j)
+          c[i * stride * L + j] = (c[(i - 1) * stride * L + j] + c[i * stride * L + j]) * T(0.5);
       }
   } else {
     for (int r = 1; r <= n; ++r)
       for (int i = 0; i <= n - r; ++i)
-        c[i * stride] = (c[i * stride] + c[(i + 1) * stride]) * T(0.5);
+        for (int j = 0; j < L; ++j)
+          c[i * stride * L + j] = (c[i * stride * L + j] + c[(i + 1) * stride * L + j]) * T(0.5);
   }
 }
 
-// The quarter `child` (bit 0: the half along s, bit 1: along t) of one net in place.
-template <class T>
+// The quarter `child` (bit 0: the half along s, bit 1: along t) of one net (of L lanes)
+// in place.
+template <int L = 1, class T>
 inline void quarterNet(T* c, int ns, int nt, int child) {
-  for (int b = 0; b <= nt; ++b) halveBernstein(c + b * (ns + 1), ns, 1, child & 1);
-  for (int a = 0; a <= ns; ++a) halveBernstein(c + a, nt, ns + 1, child >> 1);
+  for (int b = 0; b <= nt; ++b) halveBernstein<L>(c + b * (ns + 1) * L, ns, 1, child & 1);
+  for (int a = 0; a <= ns; ++a) halveBernstein<L>(c + a * L, nt, ns + 1, child >> 1);
 }
 
 // Whether the piece's nets lie wholly beyond distance m of the ray on one side of one
 // of the lines tried (above).
 template <class T>
 inline bool netMissesRay(const FaceMissNet<T>& net, int count, T m) {
-  T sum1 = net.c1[0], sum2 = net.c2[0];
+  T sum1 = net.c1(0), sum2 = net.c2(0);
   for (int i = 1; i < count; ++i) {
-    sum1 += net.c1[i];
-    sum2 += net.c2[i];
+    sum1 += net.c1(i);
+    sum2 += net.c2(i);
   }
   const T mMean = m * (std::abs(sum1) + std::abs(sum2));
   bool pos1 = true, neg1 = true, pos2 = true, neg2 = true, mean = true;
   for (int i = 0; i < count; ++i) {
-    const T mw = m * net.w[i];
-    pos1 = pos1 && net.c1[i] > mw;
-    neg1 = neg1 && net.c1[i] < -mw;
-    pos2 = pos2 && net.c2[i] > mw;
-    neg2 = neg2 && net.c2[i] < -mw;
-    mean = mean && sum1 * net.c1[i] + sum2 * net.c2[i] > mMean * net.w[i];
+    const T c1 = net.c1(i), c2 = net.c2(i), w = net.w(i);
+    const T mw = m * w;
+    pos1 = pos1 && c1 > mw;
+    neg1 = neg1 && c1 < -mw;
+    pos2 = pos2 && c2 > mw;
+    neg2 = neg2 && c2 < -mw;
+    mean = mean && sum1 * c1 + sum2 * c2 > mMean * w;
   }
   return pos1 || neg1 || pos2 || neg2 || mean;
 }
@@ -89,7 +102,8 @@ namespace detail {
 
 // rayMissesFace with the face's degrees NS, NT fixed at compile time (>= 0), else (-1)
 // read from the cell: the same steps in the same order, so the same bits, with loops
-// the compiler unrolls (tricubic grazing spends a third of its frame here).
+// the compiler unrolls (tricubic grazing at 512x512 spent 27% of its frame here, 18% with
+// the lanes interleaved).
 template <class T, int NS, int NT>
 inline bool rayMissesFaceN(const CellView<T>& cell, int f, const Ray<T>& ray, T m) {
   const int ns = NS >= 0 ? NS : cell.degree[faceAxisS(f)];
@@ -105,11 +119,12 @@ inline bool rayMissesFaceN(const CellView<T>& cell, int f, const Ray<T>& ray, T 
       int ijk[3];
       faceControlPoint(cell.degree, f, a, b, ijk);
       const T* q = cell.ctrl + 4 * controlIndex(cell, ijk[0], ijk[1], ijk[2]);
-      const int i = a + b * (ns + 1);
+      T* v = nets[0].v + kFaceMissLanes * (a + b * (ns + 1));
       const Vec3<T> x(q[0], q[1], q[2]);
-      nets[0].c1[i] = glm::dot(ray.n1, x) - o1 * q[3];
-      nets[0].c2[i] = glm::dot(ray.n2, x) - o2 * q[3];
-      nets[0].w[i] = q[3];
+      v[0] = glm::dot(ray.n1, x) - o1 * q[3];
+      v[1] = glm::dot(ray.n2, x) - o2 * q[3];
+      v[2] = q[3];
+      v[3] = T(0);
     }
   if (netMissesRay(nets[0], count, m)) return true;
   // Depth-first over the quarters: level l's next quarter is child[l].
@@ -123,14 +138,8 @@ inline bool rayMissesFaceN(const CellView<T>& cell, int f, const Ray<T>& ray, T 
       continue;
     }
     FaceMissNet<T>& piece = nets[l + 1];
-    for (int i = 0; i < count; ++i) {
-      piece.c1[i] = nets[l].c1[i];
-      piece.c2[i] = nets[l].c2[i];
-      piece.w[i] = nets[l].w[i];
-    }
-    quarterNet(piece.c1, ns, nt, child[l]);
-    quarterNet(piece.c2, ns, nt, child[l]);
-    quarterNet(piece.w, ns, nt, child[l]);
+    for (int i = 0; i < kFaceMissLanes * count; ++i) piece.v[i] = nets[l].v[i];
+    quarterNet<kFaceMissLanes>(piece.v, ns, nt, child[l]);
     if (netMissesRay(piece, count, m)) {
       ++child[l];
     } else {
@@ -151,11 +160,16 @@ template <class T>
 inline bool rayMissesFace(const CellView<T>& cell, int f, const Ray<T>& ray, T m) {
   const int ns = cell.degree[faceAxisS(f)], nt = cell.degree[faceAxisT(f)];
   if (ns == nt) switch (ns) {
-      case 1: return detail::rayMissesFaceN<T, 1, 1>(cell, f, ray, m);
-      case 2: return detail::rayMissesFaceN<T, 2, 2>(cell, f, ray, m);
-      case 3: return detail::rayMissesFaceN<T, 3, 3>(cell, f, ray, m);
-      case 4: return detail::rayMissesFaceN<T, 4, 4>(cell, f, ray, m);
-      default: break;
+      case 1:
+        return detail::rayMissesFaceN<T, 1, 1>(cell, f, ray, m);
+      case 2:
+        return detail::rayMissesFaceN<T, 2, 2>(cell, f, ray, m);
+      case 3:
+        return detail::rayMissesFaceN<T, 3, 3>(cell, f, ray, m);
+      case 4:
+        return detail::rayMissesFaceN<T, 4, 4>(cell, f, ray, m);
+      default:
+        break;
     }
   return detail::rayMissesFaceN<T, -1, -1>(cell, f, ray, m);
 }
