@@ -150,7 +150,9 @@ glm::dvec3 centroid(const FaceNet& n) {
   return c / double(n.count());
 }
 
-// Closest point of face f of `cell` to x by Gauss-Newton from the best of a 5x5 grid;
+// Closest point of face f of `cell` to x by Gauss-Newton from the best of a 5x5 grid,
+// on the face's own net (evaluateFace: the bits of evaluateCell on the face, a third of
+// its work for quadratics; the bridge's preprocessing spent a third of its time here);
 // returns the distance and sets st (may lie slightly outside [0,1]^2).
 double projectOnFace(const CellSet& cells, uint32_t cell, int f, const glm::dvec3& x,
                      glm::dvec2& st) {
@@ -160,14 +162,13 @@ double projectOnFace(const CellSet& cells, uint32_t cell, int f, const glm::dvec
   for (int j = 0; j <= 4; ++j)
     for (int i = 0; i <= 4; ++i) {
       const glm::dvec2 s(i / 4.0, j / 4.0);
-      const double d = dist2(evaluateCell(v, faceToCell(f, s)).x, x);
+      const double d = dist2(evaluateFace(v, f, s).x, x);
       if (d < best) best = d, st = s;
     }
-  const int a = faceAxisS(f), b = faceAxisT(f);
   for (int it = 0; it < 30; ++it) {
-    const CellPoint<double> p = evaluateCell(v, faceToCell(f, st));
+    const FacePoint<double> p = evaluateFace(v, f, st);
     const glm::dvec3 r = p.x - x;
-    const glm::dvec3 ja = p.J[a], jb = p.J[b];
+    const glm::dvec3 ja = p.Cs, jb = p.Ct;
     const double m00 = glm::dot(ja, ja), m01 = glm::dot(ja, jb), m11 = glm::dot(jb, jb);
     const double g0 = glm::dot(ja, r), g1 = glm::dot(jb, r);
     const double det = m00 * m11 - m01 * m01;
@@ -177,7 +178,7 @@ double projectOnFace(const CellSet& cells, uint32_t cell, int f, const glm::dvec
     st = glm::clamp(st, glm::dvec2(-0.5), glm::dvec2(1.5));
     if (glm::length(step) < 1e-14) break;
   }
-  return glm::length(evaluateCell(v, faceToCell(f, st)).x - x);
+  return glm::length(evaluateFace(v, f, st).x - x);
 }
 
 }  // namespace
@@ -359,14 +360,15 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
             near.push_back(o);
       for (int q = 0; q < 25; ++q) {
         const glm::dvec2 s(at[q % 5], at[q / 5]);
-        const glm::dvec3 x = evaluateCell(cells.view(cell), faceToCell(f, s)).x;
+        const glm::dvec3 x = evaluateFace(cells.view(cell), f, s).x;
         if (declared[r] >= 0) {
           double best = 1e300;
           for (uint32_t o : near) {
             const uint32_t oid = cand[rest[o]];
             glm::dvec2 st(0.5);
             const double d = projectOnFace(cells, oid / kFacesPerCell, oid % kFacesPerCell, x, st);
-            if (st.x >= -e && st.x <= 1 + e && st.y >= -e && st.y <= 1 + e) best = std::min(best, d);
+            if (st.x >= -e && st.x <= 1 + e && st.y >= -e && st.y <= 1 + e)
+              best = std::min(best, d);
           }
           if (best <= looseTol) ++covered[r], gap[r] = std::max(gap[r], best);
           continue;
