@@ -1,7 +1,8 @@
 // Micro benchmarks of the cell kernel, in float and double: point evaluation of
 // degrees 1-4 (with a FLOP estimate, reported against the FMA peak of micro_peak.cpp),
-// face evaluation, point inversion, ray-face intersection (rootiso vs heuristic) and
-// isosurface search (adaptive vs equidistant) on synthetic rational Bezier cells.
+// face evaluation, point inversion, ray-face intersection (rootiso vs heuristic), the
+// face-miss test and isosurface search (adaptive vs equidistant) on synthetic rational
+// Bezier cells.
 #include <benchmark/benchmark.h>
 
 #include "kernel/face_hits.h"
@@ -158,6 +159,43 @@ void BM_FaceHits(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_FaceHits, float)->Arg(0)->Arg(1)->ArgName("heuristic");
 BENCHMARK_TEMPLATE(BM_FaceHits, double)->Arg(0)->Arg(1)->ArgName("heuristic");
+
+// ---- The face-miss test (face_miss.h) ------------------------------------------
+// Rays from above a tricubic cell's face w = 1 through points of the face's polynomial
+// extension past its edge s = 1 (s in [1.01, 1.1]): they pass the face near its edge,
+// as grazing rays through a curved face's hull do (tricubic grazing asks this of 60%
+// of its candidate intervals), and are shown to miss after a few quarterings. Arg 0:
+// those near misses; 1: rays through the face (the test gives up at its first piece at
+// the finest level that may hold the hit).
+
+template <class T>
+void BM_FaceMiss(benchmark::State& state) {
+  const SyntheticCell<T> c = syntheticCell<T>(3);
+  const CellView<T> v = c.view();
+  const bool through = state.range(0) != 0;
+  std::vector<Ray<T>> rays;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0.05, 0.95), Out(1.01, 1.1), D(-0.3, 0.3);
+  while (rays.size() < 256) {
+    const Vec2<T> st(T(through ? U(rng) : Out(rng)), T(U(rng)));
+    const Vec3<T> x = evaluateFace(v, 5, st).x;
+    const Vec3<T> eye = x + Vec3<T>(T(D(rng)), T(D(rng)), T(1)) * T(3);
+    rays.push_back(makeRay(eye, glm::normalize(x - eye), T(1e-3), T(1e-3)));
+  }
+  const T margin = T(1e-4);
+  size_t i = 0, missed = 0;
+  for (auto _ : state) {
+    const bool m = rayMissesFace(v, 5, rays[i], margin);
+    benchmark::DoNotOptimize(m);
+    missed += m ? 1 : 0;
+    i = (i + 1) & 255;
+  }
+  const double calls = double(state.iterations());
+  state.counters["calls_per_s"] = benchmark::Counter(calls, benchmark::Counter::kIsRate);
+  state.counters["shown_missed"] = double(missed) / calls;
+}
+BENCHMARK_TEMPLATE(BM_FaceMiss, float)->Arg(0)->Arg(1)->ArgName("through");
+BENCHMARK_TEMPLATE(BM_FaceMiss, double)->Arg(0)->Arg(1)->ArgName("through");
 
 // ---- Isosurface search (section 6.5, eq. 6-13) -----------------------------------
 // Random chords through a triquadratic cell with a random attribute, isovalue 0.5.
