@@ -43,12 +43,24 @@ inline constexpr int kFaceBoxValues = 36;
 // attrW array holds this many (zero) values past its last control point's.
 inline constexpr int kAttrWPadding = 3;
 
-// attrW of n control points: out[i] = w_i a_i, rounded once as the scalar kernel
-// rounds the product, then kAttrWPadding zeros (out holds n + kAttrWPadding values).
+// attrW of control points [i0, i1): out[i] = w_i a_i, rounded once as the scalar
+// kernel rounds the product.
+template <class T>
+inline void weightAttributeRange(const T* ctrl, const T* attr, size_t i0, size_t i1, T* out) {
+  for (size_t i = i0; i < i1; ++i) out[i] = ctrl[4 * i + 3] * attr[i];
+}
+
+// The kAttrWPadding zeros past the last of n control points' attrW values.
+template <class T>
+inline void padAttrW(size_t n, T* out) {
+  for (int i = 0; i < kAttrWPadding; ++i) out[n + i] = T(0);
+}
+
+// attrW of n control points, then its padding (out holds n + kAttrWPadding values).
 template <class T>
 inline void weightAttribute(const T* ctrl, const T* attr, size_t n, T* out) {
-  for (size_t i = 0; i < n; ++i) out[i] = ctrl[4 * i + 3] * attr[i];
-  for (int i = 0; i < kAttrWPadding; ++i) out[n + i] = T(0);
+  weightAttributeRange(ctrl, attr, size_t(0), n, out);
+  padAttrW(n, out);
 }
 
 template <class T>

@@ -1,7 +1,10 @@
 #include "model/kernel_arrays.h"
 
+#include <algorithm>
 #include <chrono>
 #include <type_traits>
+
+#include <tbb/parallel_for.h>
 
 #include "kernel/cell.h"
 #include "kernel/face_hits.h"
@@ -34,11 +37,12 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
     k.size.assign(c.size.begin(), c.size.end());
     k.lo.resize(3 * c.count());
     k.hi.resize(3 * c.count());
-    for (size_t i = 0; i < c.count(); ++i)
+    tbb::parallel_for(size_t(0), c.count(), [&](size_t i) {
       for (int d = 0; d < 3; ++d) {
         k.lo[3 * i + d] = static_cast<T>(c.lo[i][d]);
         k.hi[3 * i + d] = static_cast<T>(c.hi[i][d]);
       }
+    });
     k.converted = true;
   }
   if (weighted && k.faceBoxes.empty()) {
@@ -48,7 +52,9 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
     else
       ctrl = c.ctrl.data();
     k.faceBoxes.resize(size_t(kFaceBoxValues) * c.count());
-    for (size_t i = 0; i < c.count(); ++i) {
+    // Per cell on every core (each box its own, so the same bits in any order): the
+    // face boxes were most of the first frame's build of turbine_full.
+    tbb::parallel_for(size_t(0), c.count(), [&](size_t i) {
       const CellView<T> v = c.viewIn(ctrl, i);
       for (int f = 0; f < kFacesPerCell; ++f) {
         Vec3<T> lo, hi;
@@ -56,7 +62,7 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
         T* b = &k.faceBoxes[size_t(kFaceBoxValues) * i + 6 * f];
         for (int d = 0; d < 3; ++d) b[d] = lo[d], b[3 + d] = hi[d];
       }
-    }
+    });
   }
   if (attribute >= 0) {
     AttributeArrays<T>& a = k.attributes[attribute];
@@ -64,10 +70,10 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
     if (kCopy && a.attr.empty() && !values.empty()) {
       a.attr.assign(values.begin(), values.end());
       a.bounds.resize(2 * c.count());
-      for (size_t i = 0; i < c.count(); ++i) {
+      tbb::parallel_for(size_t(0), c.count(), [&](size_t i) {
         a.bounds[2 * i] = static_cast<T>(c.bounds[attribute][i].x);
         a.bounds[2 * i + 1] = static_cast<T>(c.bounds[attribute][i].y);
-      }
+      });
     }
     if (weighted && a.attrW.empty()) {
       const T* ctrl;
@@ -81,7 +87,13 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
       }
       const size_t n = c.pointCount();
       a.attrW.resize(n + kAttrWPadding);
-      weightAttribute(ctrl, attr, n, a.attrW.data());
+      // weightAttribute in blocks on every core: the same values.
+      constexpr size_t kBlock = size_t(1) << 16;
+      T* out = a.attrW.data();
+      tbb::parallel_for(size_t(0), (n + kBlock - 1) / kBlock, [&](size_t b) {
+        weightAttributeRange(ctrl, attr, b * kBlock, std::min(n, (b + 1) * kBlock), out);
+      });
+      padAttrW(n, out);
     }
   }
   if (ms)
