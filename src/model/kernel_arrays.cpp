@@ -5,12 +5,25 @@
 #include <type_traits>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "kernel/cell.h"
 #include "kernel/face_hits.h"
 #include "model/cells.h"
 
 namespace igacast {
+
+namespace {
+
+// A loop of get() on every core, run while get() holds mutex_: isolated, so that a
+// thread waiting in it takes no task from outside it (a task that could call get() and
+// wait on the mutex that thread holds).
+template <class F>
+void parallelFor(size_t n, const F& f) {
+  tbb::this_task_arena::isolate([&] { tbb::parallel_for(size_t(0), n, f); });
+}
+
+}  // namespace
 
 KernelArraysCache& KernelArraysCache::operator=(const KernelArraysCache&) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -37,7 +50,7 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
     k.size.assign(c.size.begin(), c.size.end());
     k.lo.resize(3 * c.count());
     k.hi.resize(3 * c.count());
-    tbb::parallel_for(size_t(0), c.count(), [&](size_t i) {
+    parallelFor(c.count(), [&](size_t i) {
       for (int d = 0; d < 3; ++d) {
         k.lo[3 * i + d] = static_cast<T>(c.lo[i][d]);
         k.hi[3 * i + d] = static_cast<T>(c.hi[i][d]);
@@ -54,7 +67,7 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
     k.faceBoxes.resize(size_t(kFaceBoxValues) * c.count());
     // Per cell on every core (each box its own, so the same bits in any order): the
     // face boxes were most of the first frame's build of turbine_full.
-    tbb::parallel_for(size_t(0), c.count(), [&](size_t i) {
+    parallelFor(c.count(), [&](size_t i) {
       const CellView<T> v = c.viewIn(ctrl, i);
       for (int f = 0; f < kFacesPerCell; ++f) {
         Vec3<T> lo, hi;
@@ -70,7 +83,7 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
     if (kCopy && a.attr.empty() && !values.empty()) {
       a.attr.assign(values.begin(), values.end());
       a.bounds.resize(2 * c.count());
-      tbb::parallel_for(size_t(0), c.count(), [&](size_t i) {
+      parallelFor(c.count(), [&](size_t i) {
         a.bounds[2 * i] = static_cast<T>(c.bounds[attribute][i].x);
         a.bounds[2 * i + 1] = static_cast<T>(c.bounds[attribute][i].y);
       });
@@ -90,7 +103,7 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
       // weightAttribute in blocks on every core: the same values.
       constexpr size_t kBlock = size_t(1) << 16;
       T* out = a.attrW.data();
-      tbb::parallel_for(size_t(0), (n + kBlock - 1) / kBlock, [&](size_t b) {
+      parallelFor((n + kBlock - 1) / kBlock, [&](size_t b) {
         weightAttributeRange(ctrl, attr, b * kBlock, std::min(n, (b + 1) * kBlock), out);
       });
       padAttrW(n, out);
