@@ -25,10 +25,11 @@ TruthResult truthFor(const std::string& sceneName, const Model& m, const Resolve
                      const std::string& sceneText, const std::string& sceneFile,
                      const fs::path& cache) {
   const std::string key = fmt::format(
-      "truth_{}_{:016x}_{}_{}x{}_{}_{}_{}_{}.exr", safe(fs::path(sceneFile).stem().string()),
-      std::hash<std::string>{}(sceneText), safe(view.viewName), view.camera.width,
-      view.camera.height, safe(view.attributeName), safe(setup::isoValuesText(view.settings)),
-      boundaryName(view.settings.kernel.boundary), view.settings.kernel.boundaryOpacity);
+      "truth{}_{}_{:016x}_{}_{}x{}_{}_{}_{}_{}.exr", kTruthRevision,
+      safe(fs::path(sceneFile).stem().string()), std::hash<std::string>{}(sceneText),
+      safe(view.viewName), view.camera.width, view.camera.height, safe(view.attributeName),
+      safe(setup::isoValuesText(view.settings)), boundaryName(view.settings.kernel.boundary),
+      view.settings.kernel.boundaryOpacity);
   TruthResult r;
   r.file = (cache / key).string();
   const std::string f64 = r.file + ".depth.f64";  // Z then Ziso, little-endian doubles

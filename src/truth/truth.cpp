@@ -224,11 +224,15 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
     }
     ++tried[slot][1];
     // Starts: the span's centre, then two more (near opposite corners of the span's
-    // box). A verdict "outside" from the centre is trusted only away from the patch:
-    // close to it, a non-convex patch can trap Newton on the wrong face.
+    // box), all three whatever the first finds: an "outside" verdict is a local minimum
+    // of the distance on the parameter box's boundary, which does not show that the
+    // point is outside, near the patch or far from it (data/pipe at 96x96, pixel 60,19:
+    // from the centre, Newton ran onto the face u = 0, 1.7 from a point inside the patch
+    // near its face v = 1; the truth saw a gap between two patches joined by their
+    // control points, and drew two boundary layers the model does not have). Trusting
+    // a far verdict, as the truth did, halved its time on the test scenes.
     const glm::dvec3 ext = sp.phi - sp.plo;
     const glm::dvec3 starts[3] = {sp.plo + 0.5 * ext, sp.plo + 0.15 * ext, sp.plo + 0.85 * ext};
-    const double near = 0.02 * glm::length(sp.hi - sp.lo);
     for (int k = 0; k < 3; ++k) {
       glm::dvec3 u = starts[k];
       const Inversion inv = invertInPatch(sp.patch, p, u, 30, evals);
@@ -239,7 +243,6 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
         ++evals;
         const double dist = glm::length(evaluatePatchPoint(m_.patches[sp.patch], u, -1).x - p);
         r.distance = std::min(r.distance, dist);
-        if (dist > near) break;
       }
     }
   }

@@ -21,6 +21,11 @@
 
 namespace igacast {
 
+// The truth's revision: raised with every change of what it renders, so that truths
+// cached by it (bench/runner/truth_cache.cpp) are made again. 2: every start of the
+// inversion is tried (locate).
+inline constexpr int kTruthRevision = 2;
+
 struct TruthSettings {
   int attribute = -1;
   std::vector<IsoStyle<double>> iso;
