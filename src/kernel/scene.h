@@ -26,7 +26,12 @@ inline bool intervalBefore(const Interval& a, const Interval& b) {
   return a.tIn < b.tIn || (a.tIn == b.tIn && a.surface < b.surface);
 }
 
-inline constexpr uint8_t kKindOuter = 0, kKindInner = 1, kKindDegenerate = 2;
+// The kernel's face kinds: model/faces.h's FaceKind (the same values), and
+// kKindPartialContact for an outer face partly covered by faces of another patch (a beam
+// under a column's foot): outer boundary except where the ray crosses, at the same point,
+// a transition without a twin of another cell (walk.h coveredContact).
+inline constexpr uint8_t kKindOuter = 0, kKindInner = 1, kKindDegenerate = 2,
+                         kKindPartialContact = 3;
 
 template <class T>
 struct KernelScene {
@@ -42,9 +47,9 @@ struct KernelScene {
   const T* cellLo;                // 3 per cell: bounding box of the control net
   const T* cellHi;
   // Faces (id = 6 cell + local) and surfaces (one per geometric face).
-  const uint32_t* surfaceFace;     // primary face of each surface
-  const uint8_t* faceKind;         // kKindOuter / kKindInner / kKindDegenerate
-  const int32_t* faceTwin;         // the same surface seen from the neighbour, or -1
+  const uint32_t* surfaceFace;  // primary face of each surface
+  const uint8_t* faceKind;      // kKindOuter / kKindInner / kKindDegenerate / kKindPartialContact
+  const int32_t* faceTwin;      // the same surface seen from the neighbour, or -1
   const uint8_t* twinOrientation;  // maps our face parameters to the twin's
   bool simd = false;               // evaluate with the vectorised twin (CellView::simd)
   const T* attrW = nullptr;        // w a per control point for it (CellView::attrW)

@@ -62,6 +62,9 @@ struct RayState {
   OpenCell<T> open[kMaxOpenCells];
   int openCount = 0;
   T lastEventT = T(0);
+  // The last transition without a twin processed (coveredContact): its depth and cell.
+  T lastTransitionT = -std::numeric_limits<T>::infinity();
+  uint32_t lastTransitionCell = 0;
 };
 
 template <class T>
@@ -157,6 +160,32 @@ inline void searchSegment(RayState<T>& st, const KernelScene<T>& sc, const Kerne
     }
 }
 
+// An inner face without a twin: a transition on a non-conforming interface (faces.cpp),
+// whose processing enters or leaves its own cell only.
+template <class T>
+inline bool transitionWithoutTwin(const KernelScene<T>& sc, uint32_t F) {
+  return sc.faceKind[F] == kKindInner && sc.faceTwin[F] < 0;
+}
+
+// Whether the hit h on a partial-contact face of `cell` lies where another patch covers
+// the face: a transition without a twin of another cell, processed or pending, within a
+// pixel footprint of h along the ray (the two faces are one surface there, to the face
+// matcher's tolerance; the image cannot tell layers a footprint apart). The ray is
+// inside the model there, and the face is no boundary (the bridge's deck where a pier
+// stands on it: without this, a transparent boundary showed the pier's foot).
+template <class T>
+inline bool coveredContact(const RayState<T>& st, const KernelScene<T>& sc, uint32_t cell,
+                           const PendingHit<T>& h) {
+  const T near = footprint(st.ray, h.t);
+  if (st.lastTransitionCell != cell && std::abs(st.lastTransitionT - h.t) <= near) return true;
+  for (int k = 0; k < st.pendingCount; ++k) {
+    if (!(std::abs(st.pending[k].t - h.t) <= near)) continue;
+    const uint32_t G = sc.surfaceFace[st.pending[k].surface];
+    if (transitionWithoutTwin(sc, G) && G / kFacesPerCell != cell) return true;
+  }
+  return false;
+}
+
 template <class T>
 inline int findOpen(const RayState<T>& st, uint32_t cell) {
   for (int k = 0; k < st.openCount; ++k)
@@ -178,7 +207,9 @@ inline void processHit(RayState<T>& st, const KernelScene<T>& sc, const KernelOp
   const uint32_t F = sc.surfaceFace[h.surface];
   const uint32_t cellA = F / kFacesPerCell;
   const int fa = static_cast<int>(F % kFacesPerCell);
-  const bool outer = sc.faceKind[F] == kKindOuter;
+  const uint8_t kind = sc.faceKind[F];
+  const bool outer =
+      kind == kKindOuter || (kind == kKindPartialContact && !coveredContact(st, sc, cellA, h));
   // The cells of this surface with their parameters at the hit and direction.
   uint32_t cells[2];
   Vec3<T> uvw[2];
@@ -267,6 +298,10 @@ inline void processHit(RayState<T>& st, const KernelScene<T>& sc, const KernelOp
     }
   }
   st.lastEventT = h.t;
+  if (transitionWithoutTwin(sc, F)) {
+    st.lastTransitionT = h.t;
+    st.lastTransitionCell = cellA;
+  }
 }
 
 }  // namespace detail
@@ -280,6 +315,8 @@ inline void walkBegin(RayState<T>& st, const Ray<T>& ray) {
   st.pendingCount = 0;
   st.openCount = 0;
   st.lastEventT = ray.tNear;
+  st.lastTransitionT = -std::numeric_limits<T>::infinity();
+  st.lastTransitionCell = 0;
 }
 
 namespace detail {
@@ -291,13 +328,26 @@ inline void processNearest(RayState<T>& st, const KernelScene<T>& sc, const Kern
   --st.pendingCount;
   processHit(st, sc, opt, trace, h);
 }
+
+// Whether the nearest pending hit is final before tSafe: no interval still to come
+// starts before it. A partial-contact hit waits for the hits within its footprint
+// (coveredContact), whose intervals start up to a footprint after it, and up to the
+// precision of the front end's float depths later still (findFaceHits grows the face's
+// box by 1e-6 of the depth and 0.01 footprints for it).
+template <class T>
+inline bool nearestFinal(const RayState<T>& st, const KernelScene<T>& sc, T tSafe) {
+  const PendingHit<T>& h = st.pending[0];
+  if (sc.faceKind[sc.surfaceFace[h.surface]] != kKindPartialContact) return h.t < tSafe;
+  return h.t + (T(1.01) * footprint(st.ray, h.t) + T(1e-6) * std::abs(h.t)) < tSafe;
+}
 }  // namespace detail
 
-// Processes every pending hit before tSafe: no interval still to come can start there.
+// Processes every pending hit that is final before tSafe (no interval still to come can
+// start before it).
 template <class T, class Trace>
 inline void walkFlush(RayState<T>& st, const KernelScene<T>& sc, const KernelOptions<T>& opt,
                       Trace& trace, T tSafe) {
-  while (st.pendingCount > 0 && !st.done && st.pending[0].t < tSafe)
+  while (st.pendingCount > 0 && !st.done && detail::nearestFinal(st, sc, tSafe))
     detail::processNearest(st, sc, opt, trace);
 }
 

@@ -9,8 +9,13 @@
 #include <tbb/parallel_for.h>
 
 #include "kernel/evaluate.h"
+#include "kernel/scene.h"
 
 namespace igacast {
+
+static_assert(static_cast<uint8_t>(FaceKind::Outer) == kKindOuter &&
+              static_cast<uint8_t>(FaceKind::Inner) == kKindInner &&
+              static_cast<uint8_t>(FaceKind::Degenerate) == kKindDegenerate);
 
 std::string faceName(int local) {
   static const char* names[6] = {"u=0", "u=1", "v=0", "v=1", "w=0", "w=1"};
@@ -472,6 +477,12 @@ void buildFaces(const NurbsModel& model, const CellSet& cells,
     if (faces.twin[id] >= 0) faces.surfaceOf[faces.twin[id]] = faces.surfaceOf[id];
     faces.surfaces.push_back(static_cast<uint32_t>(id));
   }
+  faces.kernelKind.resize(nf);
+  for (size_t id = 0; id < nf; ++id)
+    faces.kernelKind[id] =
+        faces.kind[id] == FaceKind::Outer && (faces.flags[id] & kFacePartialContact)
+            ? kKindPartialContact
+            : static_cast<uint8_t>(faces.kind[id]);
   faces.outer = outer;
   faces.inner = inner;
   faces.degenerate = deg;

@@ -30,6 +30,9 @@ struct FaceSet {
   std::vector<int32_t> twin;
   std::vector<uint8_t> twinOrientation;
   std::vector<uint8_t> flags;
+  // The kernel's kind of each face (kernel/scene.h): kind, with the outer faces partly in
+  // contact with another patch (kFacePartialContact) as kKindPartialContact.
+  std::vector<uint8_t> kernelKind;
   size_t outer = 0, inner = 0, degenerate = 0, nonConforming = 0;  // unique surfaces
 
   // A surface is one geometric face: an outer face, or a pair of twin inner faces.
@@ -57,7 +60,7 @@ struct FaceNet {
 FaceNet faceNet(const CellSet& cells, uint32_t cell, int local);
 
 struct FaceOptions {
-  double matchTolerance = 1e-7;       // relative to the model size
+  double matchTolerance = 1e-7;  // relative to the model size
   // How far apart (relative to the model size) the two sides of an interface that the
   // file declares (NurbsModel::interfaces) may be and still be joined where their faces
   // do not match (MFEM's test meshes with mirrored knot breaks: c200 7.8e-6, s01

@@ -4,6 +4,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "kernel/scene.h"
+
 namespace igacast {
 
 namespace {
@@ -82,9 +84,22 @@ Model preprocess(NurbsModel nurbs, const PreprocessOptions& opt) {
 std::vector<uint32_t> renderedSurfaces(const Model& m, int attribute,
                                        const std::vector<double>& isovalues, bool withBoundary) {
   std::vector<uint8_t> need(m.faces.surfaces.size(), 0);
+  bool partialContact = false;
   if (withBoundary)
     for (size_t s = 0; s < m.faces.surfaces.size(); ++s)
-      if (m.faces.kind[m.faces.surfaces[s]] == FaceKind::Outer) need[s] = 1;
+      if (m.faces.kind[m.faces.surfaces[s]] == FaceKind::Outer) {
+        need[s] = 1;
+        partialContact =
+            partialContact || m.faces.kernelKind[m.faces.surfaces[s]] == kKindPartialContact;
+      }
+  // A partial-contact face is boundary except where a transition without a twin of
+  // another patch covers it (kernel/walk.h coveredContact): with the boundary shown,
+  // those transitions are candidates too, whatever their cells hold.
+  if (partialContact)
+    for (size_t s = 0; s < m.faces.surfaces.size(); ++s) {
+      const uint32_t f = m.faces.surfaces[s];
+      if (m.faces.kind[f] == FaceKind::Inner && m.faces.twin[f] < 0) need[s] = 1;
+    }
   if (attribute >= 0)
     for (double v : isovalues)
       for (uint32_t c : cellsContaining(m.cells, attribute, m.bins[attribute], v))

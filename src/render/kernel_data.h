@@ -43,7 +43,7 @@ void makeKernelData(const Model& m, int attribute, KernelData<T>& out) {
   s.cellDegree = c.degree.data()->data();
   s.cellOrientation = c.orientation.data();
   s.surfaceFace = m.faces.surfaces.data();
-  s.faceKind = reinterpret_cast<const uint8_t*>(m.faces.kind.data());
+  s.faceKind = m.faces.kernelKind.data();
   s.faceTwin = m.faces.twin.data();
   s.twinOrientation = m.faces.twinOrientation.data();
 }

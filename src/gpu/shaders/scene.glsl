@@ -101,7 +101,7 @@ bool intervalBefore(Interval a, Interval b) {
   return a.tIn < b.tIn || (a.tIn == b.tIn && a.surface < b.surface);
 }
 
-const uint kKindOuter = 0u, kKindInner = 1u, kKindDegenerate = 2u;
+const uint kKindOuter = 0u, kKindInner = 1u, kKindDegenerate = 2u, kKindPartialContact = 3u;
 
 // Where the ray is inside an axis-aligned box: [t0, t1], empty if t0 > t1. The C++
 // takes pointers to the box's corners; here they are the vectors.

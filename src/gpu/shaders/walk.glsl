@@ -89,6 +89,9 @@ struct RayState {
   OpenCell open[kMaxOpenCells];
   int openCount;
   SCALAR lastEventT;
+  // The last transition without a twin processed (coveredContact): its depth and cell.
+  SCALAR lastTransitionT;
+  uint lastTransitionCell;
 };
 
 RayState st;
@@ -174,6 +177,26 @@ void searchSegment(KernelOptions opt, uint cell, SCALAR ta, SCALAR tb, SCALAR3 u
 #endif
 }
 
+// An inner face without a twin: a transition on a non-conforming interface
+// (walk.h transitionWithoutTwin).
+bool transitionWithoutTwin(uint F) {
+  return sceneFaceKind(F) == kKindInner && sceneFaceTwin[F] < 0;
+}
+
+// Whether the hit h on a partial-contact face of `cell` lies where another patch covers
+// the face: a transition without a twin of another cell, processed or pending, within a
+// pixel footprint of h along the ray (walk.h coveredContact).
+bool coveredContact(uint cell, PendingHit h) {
+  const SCALAR near = footprint(st.ray, h.t);
+  if (st.lastTransitionCell != cell && abs(st.lastTransitionT - h.t) <= near) return true;
+  for (int k = 0; k < st.pendingCount; ++k) {
+    if (!(abs(st.pending[k].t - h.t) <= near)) continue;
+    const uint G = sceneSurfaceFace[st.pending[k].surface];
+    if (transitionWithoutTwin(G) && G / uint(kFacesPerCell) != cell) return true;
+  }
+  return false;
+}
+
 int findOpen(uint cell) {
   for (int k = 0; k < st.openCount; ++k)
     if (st.open[k].cell == cell) return k;
@@ -195,7 +218,9 @@ void processHit(KernelOptions opt, PendingHit h) {
   const uint F = sceneSurfaceFace[h.surface];
   const uint cellA = F / uint(kFacesPerCell);
   const int fa = int(F % uint(kFacesPerCell));
-  const bool outer = sceneFaceKind(F) == kKindOuter;
+  const uint kind = sceneFaceKind(F);
+  const bool outer =
+      kind == kKindOuter || (kind == kKindPartialContact && !coveredContact(cellA, h));
   // The cells of this surface with their parameters at the hit and direction.
   uint cells[2];
   SCALAR3 uvw[2];
@@ -317,6 +342,10 @@ void processHit(KernelOptions opt, PendingHit h) {
     if (search) searchSegment(opt, segCell, segA, segB, segU);
   }
   st.lastEventT = h.t;
+  if (transitionWithoutTwin(F)) {
+    st.lastTransitionT = h.t;
+    st.lastTransitionCell = cellA;
+  }
 }
 
 // ---- the walk ----------------------------------------------------------------------
@@ -329,6 +358,8 @@ void walkBegin(Ray ray) {
   st.pendingCount = 0;
   st.openCount = 0;
   st.lastEventT = ray.tNear;
+  st.lastTransitionT = -scalarInfinity();
+  st.lastTransitionCell = 0u;
 }
 
 void processNearest(KernelOptions opt) {  // detail::processNearest
@@ -336,6 +367,15 @@ void processNearest(KernelOptions opt) {  // detail::processNearest
   for (int k = 1; k < st.pendingCount; ++k) st.pending[k - 1] = st.pending[k];
   --st.pendingCount;
   processHit(opt, h);
+}
+
+// Whether the nearest pending hit is final before tSafe (walk.h detail::nearestFinal): a
+// partial-contact hit waits for the hits within its footprint.
+bool nearestFinal(SCALAR tSafe) {
+  const PendingHit h = st.pending[0];
+  if (sceneFaceKind(sceneSurfaceFace[h.surface]) != kKindPartialContact) return h.t < tSafe;
+  return h.t + (exactMul(SCALAR(1.01LF), footprint(st.ray, h.t)) +
+                exactMul(SCALAR(1e-6LF), abs(h.t))) < tSafe;
 }
 
 // walkAdd's insertion of a hit in depth order, ties by surface:
@@ -389,7 +429,7 @@ Interval walkInterval(uint i);
 //   for (i = b; i < e && !st.done; ++i) { walkFlush(tIn_i); walkAdd(interval i); }
 //   walkEnd();
 // with walk.h's
-//   walkFlush(tSafe): while (pending && !done && pending[0].t < tSafe) processNearest;
+//   walkFlush(tSafe): while (pending && !done && nearestFinal(tSafe)) processNearest;
 //   walkAdd(iv): if (done) return; count, trace, findFaceHits; per hit: if the pending
 //                hits are full { ++anomalies; processNearest; if (done) return; }
 //                insert;
@@ -409,7 +449,7 @@ void walkIntervals(KernelOptions opt, uint b, uint e) {
     if (stage == kStageFlush) {
       const bool more = i < e && !st.done;  // castTile's condition; else walkEnd's flush
       const SCALAR tSafe = more ? SCALAR(walkInterval(i).tIn) : scalarInfinity();
-      if (!(st.pendingCount > 0 && !st.done && st.pending[0].t < tSafe)) {
+      if (!(st.pendingCount > 0 && !st.done && nearestFinal(tSafe))) {
         if (!more) return;
         const Interval iv = walkInterval(i);
         ++i;
