@@ -56,6 +56,12 @@ void expectMatchesTheTruth(const DiffReport& d, const RenderSettings& settings) 
   EXPECT_LE(d.depthInteriorPx.max, 1.0);
   EXPECT_LE(d.isoInteriorPx.max, 1.0);
   EXPECT_LE(double(d.isoOnlyA + d.isoOnlyB), budget) << "isosurface hits in one image only";
+  // Colour: away from silhouettes both see the same layers (the bridge's partial-contact
+  // faces showed the piers' feet through its transparent boundary on 329 pixels of the
+  // closeup at 96x96 before walk.h's coveredContact).
+  EXPECT_LE(double(d.colourMismatchInterior), budget)
+      << d.colourMismatchInterior << " pixels differ in colour away from silhouettes ("
+      << d.colourMismatch << " in all)";
   EXPECT_GT(d.depth.count, 300u) << "the view shows too little of the model to test anything";
   if (settings.kernel.isoCount > 0 && settings.kernel.boundary != BoundaryMode::Opaque) {
     EXPECT_GT(d.iso.count, 20u) << "the isosurface is barely visible";

@@ -64,6 +64,8 @@ int runDiff(const DiffOptions& o) {
       r.silhouetteDepthOutliers);
   std::printf("Ziso only in a  %zu, only in b %zu\n", r.isoOnlyA, r.isoOnlyB);
   std::printf("cell mismatch   %zu\n", r.cellMismatch);
+  std::printf("colour mismatch %zu pixels (RGBA by more than %.4g): %zu away from silhouettes\n",
+              r.colourMismatch, kColourTolerance, r.colourMismatchInterior);
   std::printf("max |a - b|    ");
   for (const auto& [k, v] : r.maxAbs) std::printf(" %s %.3g", k.c_str(), v);
   std::printf("\n");
@@ -76,6 +78,11 @@ int runDiff(const DiffOptions& o) {
     const auto& w = r.worst[i];
     std::printf("  %s error at col %d row %d: %.4g pixel footprints\n", w.iso ? "Ziso" : "Z", w.col,
                 w.row, w.px);
+  }
+  for (size_t i = 0; i < r.colourInterior.size() && static_cast<int>(i) < o.list; ++i) {
+    const auto& c = r.colourInterior[i];
+    std::printf("  colour differs at col %d row %d by %.3g (away from silhouettes)\n", c.col, c.row,
+                c.delta);
   }
   bool fail = false;
   const double fraction = r.pixels ? double(r.kindMismatch) / double(r.pixels) : 0.0;

@@ -55,6 +55,8 @@ nlohmann::json DiffReport::json() const {
   j["iso_only_a"] = isoOnlyA;
   j["iso_only_b"] = isoOnlyB;
   j["cell_mismatch"] = cellMismatch;
+  j["colour_mismatch"] = colourMismatch;
+  j["colour_mismatch_interior"] = colourMismatchInterior;
   j["max_abs"] = maxAbs;
   return j;
 }
@@ -111,12 +113,27 @@ DiffReport compareImages(const ExrImage& a, const ExrImage& b, const Camera& cam
   std::vector<double> dz, dzPx, di, diPx, dzIn, diIn;
   const char* others[] = {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "u", "v", "w"};
   for (const char* n : others) r.maxAbs[n] = 0.0;
+  const std::vector<float>*rgbaA[4], *rgbaB[4];
+  for (int q = 0; q < 4; ++q) rgbaA[q] = a.channel(others[q]), rgbaB[q] = b.channel(others[q]);
   for (int row = 0; row < a.height; ++row)
     for (int col = 0; col < a.width; ++col) {
       const size_t p = static_cast<size_t>(row) * a.width + col;
       bool nan = false;
       for (const auto& [name, ch] : a.channels) nan = nan || std::isnan(ch[p]);
       r.nanPixels += nan;
+      double colour = 0.0;
+      for (int q = 0; q < 4; ++q)
+        if (rgbaA[q] && rgbaB[q])
+          colour = std::max(colour, double(std::abs((*rgbaA[q])[p] - (*rgbaB[q])[p])));
+      if (colour > kColourTolerance) {
+        ++r.colourMismatch;
+        // (nearJump compares with a finite depth: inf - inf is no jump but NaN.)
+        if (!nearChange(row, col) && !(std::isfinite(zb[p]) && nearJump(zb, row, col)) &&
+            !(std::isfinite(ib[p]) && nearJump(ib, row, col))) {
+          ++r.colourMismatchInterior;
+          if (r.colourInterior.size() < 1000) r.colourInterior.push_back({row, col, colour});
+        }
+      }
       if (ka[p] != kb[p]) {
         ++r.kindMismatch;
         const bool silhouette = nearChange(row, col);

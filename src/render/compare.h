@@ -19,6 +19,9 @@ struct ErrorStats {
   double median = 0, p99 = 0, max = 0;
 };
 
+// 8 levels of an 8-bit channel: far above rounding, far below a transparent layer.
+inline constexpr double kColourTolerance = 1.0 / 32.0;
+
 struct DiffReport {
   int width = 0, height = 0;
   size_t pixels = 0;
@@ -31,9 +34,15 @@ struct DiffReport {
   // The same, away from silhouettes: no change of kind and no depth jump of more than
   // 4 footprints in b within silhouettePx (corner slivers and grazing edges excluded).
   ErrorStats depthInteriorPx, isoInteriorPx;
-  size_t silhouetteDepthOutliers = 0;    // silhouette pixels with a depth error > 1 footprint
-  size_t isoOnlyA = 0, isoOnlyB = 0;     // an isosurface hit in one image only
-  size_t cellMismatch = 0;               // same kind, different cell
+  size_t silhouetteDepthOutliers = 0;  // silhouette pixels with a depth error > 1 footprint
+  size_t isoOnlyA = 0, isoOnlyB = 0;   // an isosurface hit in one image only
+  size_t cellMismatch = 0;             // same kind, different cell
+  // Pixels whose colour (R, G, B or A) differs by more than kColourTolerance, and those
+  // of them away from silhouettes (as for the depths: no change of kind, no jump of Z or
+  // Ziso in b within silhouettePx). Where both see the same layers, shading from the
+  // same parameters differs by rounding; a layer one image lacks (a boundary shown where
+  // the other sees the model's inside) changes the colour by a layer's opacity.
+  size_t colourMismatch = 0, colourMismatchInterior = 0;
   std::map<std::string, double> maxAbs;  // other channels where both hit, same kind
   struct Pixel {
     int row, col;
@@ -47,6 +56,12 @@ struct DiffReport {
     bool iso;   // Ziso (else Z)
   };
   std::vector<DepthError> worst;  // the 20 largest depth errors, largest first
+  struct ColourError {
+    int row, col;
+    double delta;  // the largest |a - b| of R, G, B, A
+  };
+  std::vector<ColourError>
+      colourInterior;  // the first 1000 colour mismatches away from silhouettes
 
   nlohmann::json json() const;
 };
