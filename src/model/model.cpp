@@ -93,7 +93,7 @@ std::vector<uint32_t> renderedSurfaces(const Model& m, int attribute,
             partialContact || m.faces.kernelKind[m.faces.surfaces[s]] == kKindPartialContact;
       }
   // A partial-contact face is boundary except where a transition without a twin of
-  // another patch covers it (kernel/walk.h coveredContact): with the boundary shown,
+  // another cell covers it (kernel/walk.h coveredContact): with the boundary shown,
   // those transitions are candidates too, whatever their cells hold.
   if (partialContact)
     for (size_t s = 0; s < m.faces.surfaces.size(); ++s) {

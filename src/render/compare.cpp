@@ -113,8 +113,9 @@ DiffReport compareImages(const ExrImage& a, const ExrImage& b, const Camera& cam
   std::vector<double> dz, dzPx, di, diPx, dzIn, diIn;
   const char* others[] = {"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "u", "v", "w"};
   for (const char* n : others) r.maxAbs[n] = 0.0;
+  const char* rgba[4] = {"R", "G", "B", "A"};
   const std::vector<float>*rgbaA[4], *rgbaB[4];
-  for (int q = 0; q < 4; ++q) rgbaA[q] = a.channel(others[q]), rgbaB[q] = b.channel(others[q]);
+  for (int q = 0; q < 4; ++q) rgbaA[q] = a.channel(rgba[q]), rgbaB[q] = b.channel(rgba[q]);
   for (int row = 0; row < a.height; ++row)
     for (int col = 0; col < a.width; ++col) {
       const size_t p = static_cast<size_t>(row) * a.width + col;
