@@ -1,10 +1,13 @@
 // The brute-force truth against the shared reference render of the quarter ring.
 #include <cmath>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
+#include "model/deboor.h"
 #include "model/io/model_io.h"
 #include "model/model.h"
+#include "scene.h"
 #include "test_util.h"
 #include "truth/truth.h"
 #include "render/camera.h"
@@ -70,6 +73,43 @@ TEST(Truth, MatchesTheSharedQuarterRingReference) {
   EXPECT_EQ(boundaryHits, ref["boundary_hits"].get<int>());
   EXPECT_EQ(isoHits, ref["iso_hits"].get<int>());
   RecordProperty("max_depth_error", std::to_string(worst));
+}
+
+// The spans' hull half-spaces, which let the truth skip a point's inversion and clip
+// its rays, are sound: every point of a patch is inside (bound exactly 0; the planes
+// carry a pad of 1e-9 x the model size, far above rounding), a point next to the model
+// is no farther from it by the bound than from the patch point it was moved off, and
+// the bound is not vacuous: of points moved by 5% of the model's size in a random
+// direction from a patch point (half of them into the model), it puts 18% to 21% at a
+// positive distance on these scenes; the test asks 10%.
+TEST(Truth, HullBoundsHoldEveryPointOfThePatches) {
+  for (const char* name : {"scenes/twisted.json", "scenes/degenerate.json",
+                           "scenes/tricubic.json", "scenes/singular/disc_torus.json"}) {
+    SCOPED_TRACE(name);
+    const Model m = preprocess(loadSceneModel(loadScene(test::sourcePath(name))));
+    const TruthRenderer truth(m.nurbs, TruthSettings());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int seen = 0, tries = 0;
+    for (const NurbsPatch& P : m.nurbs.patches)
+      for (int i = 0; i < 200; ++i) {
+        glm::dvec3 u;
+        for (int d = 0; d < 3; ++d) {
+          const double lo = P.knots[d][P.degree[d]], hi = P.knots[d][P.size[d]];
+          u[d] = lo + (hi - lo) * unit(rng);
+        }
+        if (i % 4 == 0) u[i / 4 % 3] = P.knots[i / 4 % 3][P.degree[i / 4 % 3]];  // on a face
+        const glm::dvec3 x = evaluatePatchPoint(P, u, -1).x;
+        ASSERT_EQ(truth.distanceBound(x), 0.0) << "a patch point outside its span's hull";
+        const glm::dvec3 dir = glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)) - 0.5);
+        const glm::dvec3 off = x + 0.05 * m.size * dir;
+        const double bound = truth.distanceBound(off);
+        ASSERT_LE(bound, 0.05 * m.size * (1 + 1e-12)) << "the bound exceeds a distance";
+        seen += bound > 0.0;
+        ++tries;
+      }
+    EXPECT_GT(seen, tries / 10) << "the hull bound excludes almost nothing";
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "kernel/shade.h"
 #include "model/deboor.h"
+#include "model/hull.h"
 #include "render/camera.h"
 
 namespace igacast {
@@ -36,6 +37,23 @@ bool rayBox(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo, cons
   return true;
 }
 
+// Clips the ray's range [t0, t1] by the half-spaces n . x <= w: false if empty.
+bool clipByPlanes(const glm::dvec3& o, const glm::dvec3& d, const std::vector<glm::dvec4>& planes,
+                  double& t0, double& t1) {
+  for (const glm::dvec4& h : planes) {
+    const glm::dvec3 n(h);
+    const double num = h.w - glm::dot(n, o), den = glm::dot(n, d);
+    if (den > 0.0)
+      t1 = std::min(t1, num / den);
+    else if (den < 0.0)
+      t0 = std::max(t0, num / den);
+    else if (num < 0.0)
+      return false;
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 // Least-squares Newton step J x = r with damping for singular J.
 glm::dvec3 newtonStep(const glm::dmat3& J, const glm::dvec3& r) {
   const double det = glm::determinant(J);
@@ -52,6 +70,7 @@ TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& setti
     : m_(model), s_(settings) {
   glm::dvec3 lo(kInf), hi(-kInf);
   uint32_t cell = 0;
+  std::vector<std::vector<glm::dvec3>> spanPoints;
   for (size_t pi = 0; pi < m_.patches.size(); ++pi) {
     const NurbsPatch& P = m_.patches[pi];
     std::array<std::vector<int>, 3> spanKnot;
@@ -84,13 +103,21 @@ TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& setti
           }
           sp.lo = glm::dvec3(kInf);
           sp.hi = glm::dvec3(-kInf);
+          std::vector<glm::dvec3> points;
+          bool positive = true;
           for (int c = s[2] - P.degree[2]; c <= s[2]; ++c)
             for (int b = s[1] - P.degree[1]; b <= s[1]; ++b)
               for (int a = s[0] - P.degree[0]; a <= s[0]; ++a) {
-                const glm::dvec3 x(P.control[P.index(a, b, c)]);
+                const glm::dvec4& cp = P.control[P.index(a, b, c)];
+                const glm::dvec3 x(cp);
                 sp.lo = glm::min(sp.lo, x);
                 sp.hi = glm::max(sp.hi, x);
+                points.push_back(x);
+                positive = positive && cp.w > 0.0;
               }
+          // The hull property needs positive weights (the box too; the reader asks them).
+          if (!positive) points.clear();
+          spanPoints.push_back(std::move(points));
           lo = glm::min(lo, sp.lo);
           hi = glm::max(hi, sp.hi);
           spans_.push_back(sp);
@@ -99,6 +126,44 @@ TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& setti
   size_ = glm::length(hi - lo);
   const glm::dvec3 pad(1e-9 * size_);
   for (Span& sp : spans_) sp.lo -= pad, sp.hi += pad;
+  // Each span's convex hull (CGAL, model/hull.h) as half-spaces: a unit normal per
+  // facet, offset by the largest n . x of the span's own control points plus the pad.
+  // The offsets, not the hull's vertices, make them hold every control point: the
+  // bound is sound whatever the hull's facets are.
+  tbb::parallel_for(size_t(0), spans_.size(), [&](size_t i) {
+    const std::vector<glm::dvec3>& x = spanPoints[i];
+    if (x.size() < 4) return;
+    const double extent = glm::length(spans_[i].hi - spans_[i].lo);
+    const HullResult h = convexHull(x.data(), static_cast<int>(x.size()), 1e-9 * extent);
+    if (!h.valid) return;
+    std::vector<glm::dvec3> normals;
+    for (const auto& t : h.triangles) {
+      const glm::dvec3 a = x[h.vertices[t[0]]], b = x[h.vertices[t[1]]], c = x[h.vertices[t[2]]];
+      const glm::dvec3 n = glm::cross(b - a, c - a);
+      const double len = glm::length(n);
+      if (!(len > 0.0)) continue;
+      normals.push_back(n / len);
+      if (h.flat) normals.push_back(-n / len);  // a polygon: both sides of its plane
+    }
+    for (const glm::dvec3& n : normals) {
+      double w = -kInf;
+      for (const glm::dvec3& q : x) w = std::max(w, glm::dot(n, q));
+      spans_[i].planes.push_back(glm::dvec4(n, w + pad.x));
+    }
+  });
+}
+
+double TruthRenderer::spanGap(const Span& sp, const glm::dvec3& p) const {
+  const glm::dvec3 gap = glm::max(glm::max(sp.lo - p, p - sp.hi), glm::dvec3(0.0));
+  double g = glm::length(gap);
+  for (const glm::dvec4& h : sp.planes) g = std::max(g, glm::dot(glm::dvec3(h), p) - h.w);
+  return g;
+}
+
+double TruthRenderer::distanceBound(const glm::dvec3& p) const {
+  double g = kInf;
+  for (const Span& sp : spans_) g = std::min(g, spanGap(sp, p));
+  return g;
 }
 
 // Bound-constrained Gauss-Newton on |x(u) - p| over the patch's parameter box, from u:
@@ -198,10 +263,10 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
   int nc = 0;
   for (int c : cands) {
     const Span& sp = spans_[c];
-    // Outside the box: its distance is a lower bound of the distance to this span.
-    const glm::dvec3 gap = glm::max(glm::max(sp.lo - p, p - sp.hi), glm::dvec3(0.0));
-    if (gap.x > 0 || gap.y > 0 || gap.z > 0) {
-      r.distance = std::min(r.distance, glm::length(gap));
+    // Outside the span's hull: a lower bound of the distance to the span.
+    const double gap = spanGap(sp, p);
+    if (gap > 0.0) {
+      r.distance = std::min(r.distance, gap);
       continue;
     }
     const glm::dvec3 ext = glm::max(sp.hi - sp.lo, glm::dvec3(1e-300));
@@ -325,7 +390,8 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
   std::vector<Hit> hits;
   for (size_t i = 0; i < spans_.size(); ++i) {
     double t0, t1;
-    if (rayBox(o, d, spans_[i].lo, spans_[i].hi, t0, t1))
+    if (rayBox(o, d, spans_[i].lo, spans_[i].hi, t0, t1) &&
+        clipByPlanes(o, d, spans_[i].planes, t0, t1))
       hits.push_back({t0, t1, static_cast<int>(i)});
   }
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t0 < b.t0; });

@@ -1,6 +1,7 @@
 // The brute-force reference renderer, independent of the kernel's code: it works on
 // the NURBS patches themselves (de Boor evaluation), samples every ray densely in
-// world space (a step well below the pixel footprint), inverts each sample by a
+// world space (a step well below the pixel footprint) where it crosses the convex hull
+// of a knot span's control points, inverts each sample inside such a hull by a
 // projected Newton with continuation from the previous sample and several starts,
 // refines inside/outside changes by bisection and polishes them on the patch face,
 // and refines attribute sign changes by bisection to ~1e-12 of the model size.
@@ -23,8 +24,9 @@ namespace igacast {
 
 // The truth's revision: raised with every change of what it renders, so that truths
 // cached by it (bench/runner/truth_cache.cpp) are made again. 2: every start of the
-// inversion is tried (locate).
-inline constexpr int kTruthRevision = 2;
+// inversion is tried (locate). 3: spans are bounded by the convex hulls of their
+// control points (rays clipped to them, points outside them are outside the span).
+inline constexpr int kTruthRevision = 3;
 
 struct TruthSettings {
   int attribute = -1;
@@ -60,13 +62,23 @@ class TruthRenderer {
 
   Framebuffer render(const Camera& camera) const;
 
+  // A lower bound of the distance from p to the model: the least distance to the
+  // convex hulls of the knot spans' control points (0 where p is in one of them).
+  double distanceBound(const glm::dvec3& p) const;
+
  private:
   struct Span {
     int patch;
     uint32_t cell;
     glm::dvec3 plo, phi;  // parameter range of the span
     glm::dvec3 lo, hi;    // world box of its control points (convex-hull property)
+    // Half-spaces n . x <= w holding its control points (unit n: the facets' normals
+    // of their convex hull, each offset by the points' own support, so that a wrong
+    // facet can only loosen the bound); empty where the hull is flat or degenerate.
+    std::vector<glm::dvec4> planes;
   };
+  // A lower bound of the distance from p to the span (0: p may be in it).
+  double spanGap(const Span& sp, const glm::dvec3& p) const;
   struct Inside {
     bool inside = false;
     int patch = -1;
