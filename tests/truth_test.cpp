@@ -1,4 +1,5 @@
 // The brute-force truth against the shared reference render of the quarter ring.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -75,12 +76,57 @@ TEST(Truth, MatchesTheSharedQuarterRingReference) {
   RecordProperty("max_depth_error", std::to_string(worst));
 }
 
-// The spans' hull half-spaces, which let the truth skip a point's inversion and clip
+// The truth's pieces are Bezier curves made by blossoms (truth/spans.h): on random
+// clamped knot vectors with interior knots of every multiplicity below the degree, the
+// Bernstein sum of the blossom matrix's control points equals de Boor's evaluation of
+// the spline at the same parameter, to 1e-13 (values of order 1; a wrong level
+// argument or knot index is off by 1e-2 and more).
+TEST(Truth, BlossomPiecesAreTheSplinesPieces) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int p = 1; p <= 4; ++p)
+    for (int trial = 0; trial < 20; ++trial) {
+      std::vector<double> U(p + 1, 0.0);
+      for (double k : {0.2, 0.45, 0.7}) {
+        const int mult = 1 + static_cast<int>(unit(rng) * p);  // 1 .. p
+        for (int m = 0; m < mult; ++m) U.push_back(k + 0.1 * unit(rng) * (m == 0));
+      }
+      std::sort(U.begin(), U.end());
+      for (int m = 0; m <= p; ++m) U.push_back(1.0);
+      const int n = static_cast<int>(U.size()) - p - 1;
+      std::vector<double> c(n);
+      for (double& v : c) v = unit(rng) - 0.5;
+      for (int s = p; s < n; ++s) {
+        if (!(U[s + 1] > U[s])) continue;
+        const double a = U[s] + (U[s + 1] - U[s]) * 0.3 * unit(rng);
+        const double b = U[s + 1] - (U[s + 1] - U[s]) * 0.3 * unit(rng);
+        std::vector<double> M((p + 1) * (p + 1));
+        blossomMatrix(U, p, s, a, b, M.data());
+        for (double x : {0.0, 0.25, 0.6, 1.0}) {
+          double bez = 0.0;
+          for (int i = 0; i <= p; ++i) {
+            double ci = 0.0;
+            for (int j = 0; j <= p; ++j) ci += M[i * (p + 1) + j] * c[s - p + j];
+            bez += ci * std::tgamma(p + 1) / (std::tgamma(i + 1) * std::tgamma(p - i + 1)) *
+                   std::pow(x, i) * std::pow(1 - x, p - i);
+          }
+          const double u = a + (b - a) * x;
+          double N[8], dN[8];
+          basisFunctionsWithDerivative(U, p, s, u, N, dN);
+          double ref = 0.0;
+          for (int j = 0; j <= p; ++j) ref += N[j] * c[s - p + j];
+          ASSERT_NEAR(bez, ref, 1e-13) << "degree " << p << " span " << s << " x " << x;
+        }
+      }
+    }
+}
+
+// The pieces' hull half-spaces, which let the truth skip a point's inversion and clip
 // its rays, are sound: every point of a patch is inside (bound exactly 0; the planes
 // carry a pad of 1e-9 x the model size, far above rounding), a point next to the model
 // is no farther from it by the bound than from the patch point it was moved off, and
 // the bound is not vacuous: of points moved by 5% of the model's size in a random
-// direction from a patch point (half of them into the model), it puts 18% to 21% at a
+// direction from a patch point (half of them into the model), it puts 19% to 44% at a
 // positive distance on these scenes; the test asks 10%.
 TEST(Truth, HullBoundsHoldEveryPointOfThePatches) {
   for (const char* name : {"scenes/twisted.json", "scenes/degenerate.json",

@@ -9,7 +9,6 @@
 
 #include "kernel/shade.h"
 #include "model/deboor.h"
-#include "model/hull.h"
 #include "render/camera.h"
 
 namespace igacast {
@@ -17,42 +16,6 @@ namespace igacast {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Ray vs axis-aligned box: the parameter range inside, or false.
-bool rayBox(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi,
-            double& t0, double& t1) {
-  t0 = 0.0;
-  t1 = kInf;
-  for (int k = 0; k < 3; ++k) {
-    if (d[k] == 0.0) {
-      if (o[k] < lo[k] || o[k] > hi[k]) return false;
-      continue;
-    }
-    double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
-    if (a > b) std::swap(a, b);
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-// Clips the ray's range [t0, t1] by the half-spaces n . x <= w: false if empty.
-bool clipByPlanes(const glm::dvec3& o, const glm::dvec3& d, const std::vector<glm::dvec4>& planes,
-                  double& t0, double& t1) {
-  for (const glm::dvec4& h : planes) {
-    const glm::dvec3 n(h);
-    const double num = h.w - glm::dot(n, o), den = glm::dot(n, d);
-    if (den > 0.0)
-      t1 = std::min(t1, num / den);
-    else if (den < 0.0)
-      t0 = std::max(t0, num / den);
-    else if (num < 0.0)
-      return false;
-    if (t0 > t1) return false;
-  }
-  return true;
-}
 
 // Least-squares Newton step J x = r with damping for singular J.
 glm::dvec3 newtonStep(const glm::dmat3& J, const glm::dvec3& r) {
@@ -68,101 +31,34 @@ glm::dvec3 newtonStep(const glm::dmat3& J, const glm::dvec3& r) {
 
 TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& settings)
     : m_(model), s_(settings) {
-  glm::dvec3 lo(kInf), hi(-kInf);
   uint32_t cell = 0;
-  std::vector<std::vector<glm::dvec3>> spanPoints;
-  for (size_t pi = 0; pi < m_.patches.size(); ++pi) {
-    const NurbsPatch& P = m_.patches[pi];
-    std::array<std::vector<int>, 3> spanKnot;
+  for (const NurbsPatch& P : m_.patches) {
     std::array<std::vector<double>, 3> br;
     glm::dvec3 plo, phi;
+    size_t cells = 1;
     for (int d = 0; d < 3; ++d) {
       const auto& U = P.knots[d];
-      for (int s = P.degree[d]; s < P.size[d]; ++s)
-        if (U[s + 1] > U[s]) spanKnot[d].push_back(s);
       br[d].push_back(U[P.degree[d]]);
-      for (int s : spanKnot[d]) br[d].push_back(U[s + 1]);
+      for (int s = P.degree[d]; s < P.size[d]; ++s)
+        if (U[s + 1] > U[s]) br[d].push_back(U[s + 1]);
       plo[d] = U[P.degree[d]];
       phi[d] = U[P.size[d]];
+      cells *= br[d].size() - 1;
     }
     patchLo_.push_back(plo);
     patchHi_.push_back(phi);
     patchFirstCell_.push_back(cell);
     breaks_.push_back(br);
-    // One box per knot span, from the control points that span depends on.
-    for (size_t k = 0; k < spanKnot[2].size(); ++k)
-      for (size_t j = 0; j < spanKnot[1].size(); ++j)
-        for (size_t i = 0; i < spanKnot[0].size(); ++i, ++cell) {
-          Span sp;
-          sp.patch = static_cast<int>(pi);
-          sp.cell = cell;
-          const int s[3] = {spanKnot[0][i], spanKnot[1][j], spanKnot[2][k]};
-          for (int d = 0; d < 3; ++d) {
-            sp.plo[d] = P.knots[d][s[d]];
-            sp.phi[d] = P.knots[d][s[d] + 1];
-          }
-          sp.lo = glm::dvec3(kInf);
-          sp.hi = glm::dvec3(-kInf);
-          std::vector<glm::dvec3> points;
-          bool positive = true;
-          for (int c = s[2] - P.degree[2]; c <= s[2]; ++c)
-            for (int b = s[1] - P.degree[1]; b <= s[1]; ++b)
-              for (int a = s[0] - P.degree[0]; a <= s[0]; ++a) {
-                const glm::dvec4& cp = P.control[P.index(a, b, c)];
-                const glm::dvec3 x(cp);
-                sp.lo = glm::min(sp.lo, x);
-                sp.hi = glm::max(sp.hi, x);
-                points.push_back(x);
-                positive = positive && cp.w > 0.0;
-              }
-          // The hull property needs positive weights (the box too; the reader asks them).
-          if (!positive) points.clear();
-          spanPoints.push_back(std::move(points));
-          lo = glm::min(lo, sp.lo);
-          hi = glm::max(hi, sp.hi);
-          spans_.push_back(sp);
-        }
+    cell += static_cast<uint32_t>(cells);
   }
-  size_ = glm::length(hi - lo);
-  const glm::dvec3 pad(1e-9 * size_);
-  for (Span& sp : spans_) sp.lo -= pad, sp.hi += pad;
-  // Each span's convex hull (CGAL, model/hull.h) as half-spaces: a unit normal per
-  // facet, offset by the largest n . x of the span's own control points plus the pad.
-  // The offsets, not the hull's vertices, make them hold every control point: the
-  // bound is sound whatever the hull's facets are.
-  tbb::parallel_for(size_t(0), spans_.size(), [&](size_t i) {
-    const std::vector<glm::dvec3>& x = spanPoints[i];
-    if (x.size() < 4) return;
-    const double extent = glm::length(spans_[i].hi - spans_[i].lo);
-    const HullResult h = convexHull(x.data(), static_cast<int>(x.size()), 1e-9 * extent);
-    if (!h.valid) return;
-    std::vector<glm::dvec3> normals;
-    for (const auto& t : h.triangles) {
-      const glm::dvec3 a = x[h.vertices[t[0]]], b = x[h.vertices[t[1]]], c = x[h.vertices[t[2]]];
-      const glm::dvec3 n = glm::cross(b - a, c - a);
-      const double len = glm::length(n);
-      if (!(len > 0.0)) continue;
-      normals.push_back(n / len);
-      if (h.flat) normals.push_back(-n / len);  // a polygon: both sides of its plane
-    }
-    for (const glm::dvec3& n : normals) {
-      double w = -kInf;
-      for (const glm::dvec3& q : x) w = std::max(w, glm::dot(n, q));
-      spans_[i].planes.push_back(glm::dvec4(n, w + pad.x));
-    }
-  });
-}
-
-double TruthRenderer::spanGap(const Span& sp, const glm::dvec3& p) const {
-  const glm::dvec3 gap = glm::max(glm::max(sp.lo - p, p - sp.hi), glm::dvec3(0.0));
-  double g = glm::length(gap);
-  for (const glm::dvec4& h : sp.planes) g = std::max(g, glm::dot(glm::dvec3(h), p) - h.w);
-  return g;
+  TruthSpans spans = buildTruthSpans(m_, kTruthPieces);
+  spans_ = std::move(spans.spans);
+  size_ = spans.size;
 }
 
 double TruthRenderer::distanceBound(const glm::dvec3& p) const {
   double g = kInf;
-  for (const Span& sp : spans_) g = std::min(g, spanGap(sp, p));
+  for (const TruthSpan& sp : spans_) g = std::min(g, spanGap(sp, p));
   return g;
 }
 
@@ -252,8 +148,8 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
     if (inv == Inversion::Inside) return {true, prev.patch, u, 0.0};
     r.u = u;
   }
-  // Then the spans whose parallelepipeds hold p, deepest inside its box first, at most three per
-  // patch: where many parallelepipeds overlap (collapsed corners, apexes) more spans of one patch
+  // Then the pieces whose bounds hold p, deepest inside its box first, at most three per
+  // patch: where many bounds overlap (collapsed corners, apexes) more pieces of one patch
   // find nothing new.
   struct Cand {
     int span;
@@ -262,7 +158,7 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
   Cand order[64];
   int nc = 0;
   for (int c : cands) {
-    const Span& sp = spans_[c];
+    const TruthSpan& sp = spans_[c];
     // Outside the span's hull: a lower bound of the distance to the span.
     const double gap = spanGap(sp, p);
     if (gap > 0.0) {
@@ -276,7 +172,7 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
   std::sort(order, order + nc, [](const Cand& a, const Cand& b) { return a.depth > b.depth; });
   int tried[4][2] = {{-1, 0}, {-1, 0}, {-1, 0}, {-1, 0}};  // patch, spans tried (small cache)
   for (int q = 0; q < nc; ++q) {
-    const Span& sp = spans_[order[q].span];
+    const TruthSpan& sp = spans_[order[q].span];
     int slot = -1;
     for (int k = 0; k < 4; ++k)
       if (tried[k][0] == sp.patch) slot = k;
@@ -382,7 +278,7 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
                                                 uint64_t* evalCount) const {
   uint64_t evals = 0;
   std::vector<TruthEvent> events;
-  // Spans whose parallelepipeds the ray crosses, by entry depth, merged into ranges to march.
+  // Pieces whose bounds the ray crosses, by entry depth, merged into ranges to march.
   struct Hit {
     double t0, t1;
     int span;
@@ -390,8 +286,7 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
   std::vector<Hit> hits;
   for (size_t i = 0; i < spans_.size(); ++i) {
     double t0, t1;
-    if (rayBox(o, d, spans_[i].lo, spans_[i].hi, t0, t1) &&
-        clipByPlanes(o, d, spans_[i].planes, t0, t1))
+    if (clipRayToSpan(spans_[i], o, d, t0, t1))
       hits.push_back({t0, t1, static_cast<int>(i)});
   }
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t0 < b.t0; });
@@ -438,7 +333,7 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
     events.insert(events.end(), found.begin(), found.end());
   };
   while (next < hits.size() && !stop) {
-    // A range of overlapping parallelepipeds.
+    // A range of overlapping bounds.
     double a = hits[next].t0, b = hits[next].t1;
     size_t j = next;
     while (j < hits.size() && hits[j].t0 <= b) b = std::max(b, hits[j].t1), ++j;

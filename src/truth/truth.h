@@ -1,7 +1,7 @@
 // The brute-force reference renderer, independent of the kernel's code: it works on
 // the NURBS patches themselves (de Boor evaluation), samples every ray densely in
-// world space (a step well below the pixel footprint) where it crosses the convex hull
-// of a knot span's control points, inverts each sample inside such a hull by a
+// world space (a step well below the pixel footprint) where it crosses the bound of a
+// piece of a knot span (truth/spans.h), inverts each sample inside such a bound by a
 // projected Newton with continuation from the previous sample and several starts,
 // refines inside/outside changes by bisection and polishes them on the patch face,
 // and refines attribute sign changes by bisection to ~1e-12 of the model size.
@@ -19,14 +19,20 @@
 #include "kernel/options.h"
 #include "model/nurbs.h"
 #include "render/framebuffer.h"
+#include "truth/spans.h"
 
 namespace igacast {
 
 // The truth's revision: raised with every change of what it renders, so that truths
 // cached by it (bench/runner/truth_cache.cpp) are made again. 2: every start of the
-// inversion is tried (locate). 3: spans are bounded by the convex hulls of their
-// control points (rays clipped to them, points outside them are outside the span).
+// inversion is tried (locate). 3: pieces of the knot spans bounded by the convex
+// hulls of their Bezier control points (truth/spans.h: rays clipped to them, points
+// outside them are outside the piece).
 inline constexpr int kTruthRevision = 3;
+
+// About how many pieces the truth cuts the model's knot spans into for its bounds
+// (truth/spans.h): models with few spans get tight hulls, large models one per span.
+inline constexpr int kTruthPieces = 512;
 
 struct TruthSettings {
   int attribute = -1;
@@ -67,18 +73,6 @@ class TruthRenderer {
   double distanceBound(const glm::dvec3& p) const;
 
  private:
-  struct Span {
-    int patch;
-    uint32_t cell;
-    glm::dvec3 plo, phi;  // parameter range of the span
-    glm::dvec3 lo, hi;    // world box of its control points (convex-hull property)
-    // Half-spaces n . x <= w holding its control points (unit n: the facets' normals
-    // of their convex hull, each offset by the points' own support, so that a wrong
-    // facet can only loosen the bound); empty where the hull is flat or degenerate.
-    std::vector<glm::dvec4> planes;
-  };
-  // A lower bound of the distance from p to the span (0: p may be in it).
-  double spanGap(const Span& sp, const glm::dvec3& p) const;
   struct Inside {
     bool inside = false;
     int patch = -1;
@@ -100,7 +94,7 @@ class TruthRenderer {
   const NurbsModel& m_;
   TruthSettings s_;
   double size_ = 1;
-  std::vector<Span> spans_;
+  std::vector<TruthSpan> spans_;
   std::vector<glm::dvec3> patchLo_, patchHi_;  // parameter ranges
   std::vector<uint32_t> patchFirstCell_;
   std::vector<std::array<std::vector<double>, 3>> breaks_;  // non-empty span boundaries
