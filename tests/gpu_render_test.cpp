@@ -136,16 +136,17 @@ class GpuRender : public Gpu {
   // differences from the first two passes' (it is not run where all agree: it would
   // double the test's lavapipe time, about 6 minutes a precision, to find the same). One
   // test per precision, so that the cast pipeline is compiled once (about a minute on
-  // lavapipe: docs/gpu.md). Float renders every view at 128x128 at most (a quarter of
-  // double's pixels: its lavapipe cast took 228 s of the suite's time at 256x256, on 2
-  // cores), double at the view's size.
+  // lavapipe: docs/gpu.md). Both render every view at 128x128 at most: at 256x256 the
+  // lavapipe casts took 228 s (float) and 180 s (double) of the suite's time on 2 cores,
+  // the suite's longest tests; a cast's time grows about with the pixels past 128x128
+  // (data/beam in double: 0.65 s at 128x128, 1.78 s at 256x256).
   void renderAndCompare(Precision precision) {
     Context ctx(options());
     std::size_t pixels = 0, identical = 0, castAlone = 0;
     for (const ViewCase& vc : sceneViews()) {
       const Scene scene = loadScene(test::sourcePath("scenes/" + vc.scene + ".json"));
       Model m = preprocess(loadSceneModel(scene));
-      const int size = precision == Precision::Float ? std::min(vc.size, 128) : vc.size;
+      const int size = std::min(vc.size, 128);
       setup::ResolvedRender view = test::sceneRender(scene, m, vc.view, size, size);
       view.settings.precision = precision;
       const std::string what = vc.scene + "/" + vc.view;

@@ -4,5 +4,5 @@
 # in Testing/Temporary/CTestCostData.txt and uses it after the first run). Seconds on
 # 2 cores, measured with `ctest --preset release -j2`. (A name that is not a test is
 # ignored here, as ctest reads this file.)
-set_tests_properties(GpuRender.EverySceneViewDoubleMatchesTheCpu PROPERTIES COST 400)
-set_tests_properties(GpuRender.EverySceneViewFloatMatchesTheCpu PROPERTIES COST 180)
+set_tests_properties(GpuRender.EverySceneViewDoubleMatchesTheCpu PROPERTIES COST 140)
+set_tests_properties(GpuRender.EverySceneViewFloatMatchesTheCpu PROPERTIES COST 125)
