@@ -1,6 +1,7 @@
 // The brute-force truth against the shared reference render of the quarter ring.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -121,22 +122,38 @@ TEST(Truth, BlossomPiecesAreTheSplinesPieces) {
     }
 }
 
-// The pieces' hull half-spaces, which let the truth skip a point's inversion and clip
-// its rays, are sound: every point of a patch is inside (bound exactly 0; the planes
-// carry a pad of 1e-9 x the model size, far above rounding), a point next to the model
-// is no farther from it by the bound than from the patch point it was moved off, and
-// the bound is not vacuous: of points moved by 5% of the model's size in a random
-// direction from a patch point (half of them into the model), it puts 19% to 44% at a
-// positive distance on these scenes; the test asks 10%.
-TEST(Truth, HullBoundsHoldEveryPointOfThePatches) {
+// The pieces' bounds (truth/spans.h), which let the truth skip a point's inversion and
+// clip its rays, are sound: every point of a piece (random parameters in its range, a
+// quarter of them at its corner) is in its own bound (gap exactly 0; the bounds carry a
+// pad of 1e-9 x the model size, far above rounding); a point moved off a patch point is
+// no farther from the model by the bound than that move. And the hulls' planes are not
+// vacuous: of points moved by 5% of the model's size in a random direction (half of
+// them into the model), the bound puts 20% to 30% outside every piece on these scenes,
+// the boxes alone 8% to 17%, 6 to 13 points fewer; the test asks the planes for 3.
+TEST(Truth, PieceBoundsHoldTheirPiecesAndTheHullsTighten) {
   for (const char* name : {"scenes/twisted.json", "scenes/degenerate.json",
                            "scenes/tricubic.json", "scenes/singular/disc_torus.json"}) {
     SCOPED_TRACE(name);
     const Model m = preprocess(loadSceneModel(loadScene(test::sourcePath(name))));
-    const TruthRenderer truth(m.nurbs, TruthSettings());
+    const TruthSpans ts = buildTruthSpans(m.nurbs, kTruthPieces);
+    std::vector<TruthSpan> boxes = ts.spans;
+    for (TruthSpan& b : boxes) b.planes.clear();
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    int seen = 0, tries = 0;
+    for (const TruthSpan& sp : ts.spans)
+      for (int i = 0; i < 4; ++i) {
+        glm::dvec3 u = sp.plo;
+        if (i > 0)
+          for (int d = 0; d < 3; ++d) u[d] += (sp.phi[d] - sp.plo[d]) * unit(rng);
+        const glm::dvec3 x = evaluatePatchPoint(m.nurbs.patches[sp.patch], u, -1).x;
+        ASSERT_EQ(spanGap(sp, x), 0.0) << "a point of a piece outside its bound";
+      }
+    auto bound = [](const std::vector<TruthSpan>& spans, const glm::dvec3& p) {
+      double g = std::numeric_limits<double>::infinity();
+      for (const TruthSpan& sp : spans) g = std::min(g, spanGap(sp, p));
+      return g;
+    };
+    int full = 0, boxOnly = 0, tries = 0;
     for (const NurbsPatch& P : m.nurbs.patches)
       for (int i = 0; i < 200; ++i) {
         glm::dvec3 u;
@@ -144,17 +161,16 @@ TEST(Truth, HullBoundsHoldEveryPointOfThePatches) {
           const double lo = P.knots[d][P.degree[d]], hi = P.knots[d][P.size[d]];
           u[d] = lo + (hi - lo) * unit(rng);
         }
-        if (i % 4 == 0) u[i / 4 % 3] = P.knots[i / 4 % 3][P.degree[i / 4 % 3]];  // on a face
         const glm::dvec3 x = evaluatePatchPoint(P, u, -1).x;
-        ASSERT_EQ(truth.distanceBound(x), 0.0) << "a patch point outside its span's hull";
         const glm::dvec3 dir = glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)) - 0.5);
         const glm::dvec3 off = x + 0.05 * m.size * dir;
-        const double bound = truth.distanceBound(off);
-        ASSERT_LE(bound, 0.05 * m.size * (1 + 1e-12)) << "the bound exceeds a distance";
-        seen += bound > 0.0;
+        const double g = bound(ts.spans, off);
+        ASSERT_LE(g, 0.05 * m.size * (1 + 1e-12)) << "the bound exceeds a distance";
+        full += g > 0.0;
+        boxOnly += bound(boxes, off) > 0.0;
         ++tries;
       }
-    EXPECT_GT(seen, tries / 10) << "the hull bound excludes almost nothing";
+    EXPECT_GE(full - boxOnly, 0.03 * tries) << "the hulls' planes exclude hardly more than boxes";
   }
 }
 

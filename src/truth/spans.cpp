@@ -99,7 +99,6 @@ TruthSpans buildTruthSpans(const NurbsModel& m, int targetPieces) {
 
   std::vector<Piece> all;
   glm::dvec3 lo(kInf), hi(-kInf);
-  uint32_t cell = 0;
   for (size_t pi = 0; pi < m.patches.size(); ++pi) {
     const NurbsPatch& P = m.patches[pi];
     std::array<std::vector<int>, 3> spanKnot;
@@ -111,7 +110,7 @@ TruthSpans buildTruthSpans(const NurbsModel& m, int targetPieces) {
     std::array<std::vector<double>, 3> M;
     for (size_t k = 0; k < spanKnot[2].size(); ++k)
       for (size_t j = 0; j < spanKnot[1].size(); ++j)
-        for (size_t i = 0; i < spanKnot[0].size(); ++i, ++cell) {
+        for (size_t i = 0; i < spanKnot[0].size(); ++i) {
           const int s[3] = {spanKnot[0][i], spanKnot[1][j], spanKnot[2][k]};
           bool positive = true;
           for (int c = 0; c < o[2]; ++c)
@@ -131,7 +130,6 @@ TruthSpans buildTruthSpans(const NurbsModel& m, int targetPieces) {
                 Piece piece;
                 TruthSpan& sp = piece.span;
                 sp.patch = static_cast<int>(pi);
-                sp.cell = cell;
                 const int pidx[3] = {pa, pb, pc};
                 for (int d = 0; d < 3; ++d) {
                   const double u0 = P.knots[d][s[d]], u1 = P.knots[d][s[d] + 1];

@@ -18,12 +18,12 @@ namespace igacast {
 
 struct TruthSpan {
   int patch = 0;
-  uint32_t cell = 0;       // the knot span's cell id (the EXR's cell channel)
   glm::dvec3 plo, phi;     // parameter range of the piece
   glm::dvec3 lo, hi;       // world box of its control points, padded
   // Half-spaces n . x <= w holding its control points (unit n: the facets' normals of
   // their convex hull, each offset by the points' own support plus the pad, so that a
-  // wrong facet can only loosen the bound); empty where the hull is flat or degenerate.
+  // wrong facet can only loosen the bound); both sides of the plane where the points are
+  // coplanar, none where they are collinear (the box alone bounds the piece then).
   std::vector<glm::dvec4> planes;
 };
 

@@ -56,12 +56,6 @@ TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& setti
   size_ = spans.size;
 }
 
-double TruthRenderer::distanceBound(const glm::dvec3& p) const {
-  double g = kInf;
-  for (const TruthSpan& sp : spans_) g = std::min(g, spanGap(sp, p));
-  return g;
-}
-
 // Bound-constrained Gauss-Newton on |x(u) - p| over the patch's parameter box, from u:
 // a Newton step, and where it leaves the box the coordinates at their bounds are held
 // and the step is solved again for the free ones (so it converges on a face or an edge
@@ -167,7 +161,14 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
     }
     const glm::dvec3 ext = glm::max(sp.hi - sp.lo, glm::dvec3(1e-300));
     const glm::dvec3 depth = glm::min(p - sp.lo, sp.hi - p) / ext;
-    if (nc < 64) order[nc++] = {c, std::min(depth.x, std::min(depth.y, depth.z))};
+    const Cand cand{c, std::min(depth.x, std::min(depth.y, depth.z))};
+    if (nc < 64) {
+      order[nc++] = cand;
+    } else {  // more bounds hold p (a collapsed corner of many pieces): keep the deepest
+      Cand* shallowest = std::min_element(
+          order, order + nc, [](const Cand& a, const Cand& b) { return a.depth < b.depth; });
+      if (shallowest->depth < cand.depth) *shallowest = cand;
+    }
   }
   std::sort(order, order + nc, [](const Cand& a, const Cand& b) { return a.depth > b.depth; });
   int tried[4][2] = {{-1, 0}, {-1, 0}, {-1, 0}, {-1, 0}};  // patch, spans tried (small cache)

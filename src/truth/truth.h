@@ -68,10 +68,6 @@ class TruthRenderer {
 
   Framebuffer render(const Camera& camera) const;
 
-  // A lower bound of the distance from p to the model: the least distance to the
-  // convex hulls of the knot spans' control points (0 where p is in one of them).
-  double distanceBound(const glm::dvec3& p) const;
-
  private:
   struct Inside {
     bool inside = false;
