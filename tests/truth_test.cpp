@@ -9,10 +9,10 @@
 #include "model/deboor.h"
 #include "model/io/model_io.h"
 #include "model/model.h"
+#include "render/camera.h"
 #include "scene.h"
 #include "test_util.h"
 #include "truth/truth.h"
-#include "render/camera.h"
 
 namespace igacast {
 namespace {
@@ -48,8 +48,7 @@ TEST(Truth, MatchesTheSharedQuarterRingReference) {
   double worst = 0.0;
   for (int row = 0; row < cam.height; ++row)
     for (int col = 0; col < cam.width; ++col) {
-      const auto ev =
-          truth.traceRay(k.eye, rayDirection(k, row, col), pixelPerT(k), false);
+      const auto ev = truth.traceRay(k.eye, rayDirection(k, row, col), pixelPerT(k), false);
       double tb = NAN, ti = NAN;
       for (const TruthEvent& e : ev) {
         if (!e.iso && e.entering && std::isnan(tb)) tb = e.t;
@@ -131,8 +130,8 @@ TEST(Truth, BlossomPiecesAreTheSplinesPieces) {
 // them into the model), the bound puts 20% to 30% outside every piece on these scenes,
 // the boxes alone 8% to 17%, 6 to 13 points fewer; the test asks the planes for 3.
 TEST(Truth, PieceBoundsHoldTheirPiecesAndTheHullsTighten) {
-  for (const char* name : {"scenes/twisted.json", "scenes/degenerate.json",
-                           "scenes/tricubic.json", "scenes/singular/disc_torus.json"}) {
+  for (const char* name : {"scenes/twisted.json", "scenes/degenerate.json", "scenes/tricubic.json",
+                           "scenes/singular/disc_torus.json"}) {
     SCOPED_TRACE(name);
     const Model m = preprocess(loadSceneModel(loadScene(test::sourcePath(name))));
     const TruthSpans ts = buildTruthSpans(m.nurbs, kTruthPieces);

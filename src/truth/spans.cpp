@@ -81,33 +81,36 @@ void blossomMatrix(const std::vector<double>& U, int p, int s, double a, double 
     }
 }
 
+std::array<std::vector<int>, 3> nonEmptySpans(const NurbsPatch& P) {
+  std::array<std::vector<int>, 3> spans;
+  for (int d = 0; d < 3; ++d)
+    for (int s = P.degree[d]; s < P.size[d]; ++s)
+      if (P.knots[d][s + 1] > P.knots[d][s]) spans[d].push_back(s);
+  return spans;
+}
+
 TruthSpans buildTruthSpans(const NurbsModel& m, int targetPieces) {
   TruthSpans r;
+  std::vector<std::array<std::vector<int>, 3>> spanKnots;
   size_t spanCount = 0;
   for (const NurbsPatch& P : m.patches) {
-    size_t n = 1;
-    for (int d = 0; d < 3; ++d) {
-      size_t k = 0;
-      for (int s = P.degree[d]; s < P.size[d]; ++s) k += P.knots[d][s + 1] > P.knots[d][s];
-      n *= k;
-    }
-    spanCount += n;
+    spanKnots.push_back(nonEmptySpans(P));
+    const auto& k = spanKnots.back();
+    spanCount += k[0].size() * k[1].size() * k[2].size();
   }
   int pieces = 1;
   while (spanCount > 0 && double(spanCount) * std::pow(pieces + 1, 3) <= targetPieces) ++pieces;
-  r.pieces = pieces;
 
   std::vector<Piece> all;
   glm::dvec3 lo(kInf), hi(-kInf);
   for (size_t pi = 0; pi < m.patches.size(); ++pi) {
     const NurbsPatch& P = m.patches[pi];
-    std::array<std::vector<int>, 3> spanKnot;
-    for (int d = 0; d < 3; ++d)
-      for (int s = P.degree[d]; s < P.size[d]; ++s)
-        if (P.knots[d][s + 1] > P.knots[d][s]) spanKnot[d].push_back(s);
+    const std::array<std::vector<int>, 3>& spanKnot = spanKnots[pi];
     const int o[3] = {P.degree[0] + 1, P.degree[1] + 1, P.degree[2] + 1};
     std::vector<glm::dvec4> H(o[0] * o[1] * o[2]), Q(H.size());
-    std::array<std::vector<double>, 3> M;
+    // Per direction and piece index: the piece's parameter range and blossom matrix.
+    std::array<std::vector<double>, 3> plo, phi;
+    std::array<std::vector<std::vector<double>>, 3> M;
     for (size_t k = 0; k < spanKnot[2].size(); ++k)
       for (size_t j = 0; j < spanKnot[1].size(); ++j)
         for (size_t i = 0; i < spanKnot[0].size(); ++i) {
@@ -116,28 +119,36 @@ TruthSpans buildTruthSpans(const NurbsModel& m, int targetPieces) {
           for (int c = 0; c < o[2]; ++c)
             for (int b = 0; b < o[1]; ++b)
               for (int a = 0; a < o[0]; ++a) {
-                const glm::dvec4 cp = P.control[P.index(s[0] - P.degree[0] + a,
-                                                        s[1] - P.degree[1] + b,
-                                                        s[2] - P.degree[2] + c)];
+                const glm::dvec4 cp = P.control[P.index(
+                    s[0] - P.degree[0] + a, s[1] - P.degree[1] + b, s[2] - P.degree[2] + c)];
                 positive = positive && cp.w > 0.0;
                 lo = glm::min(lo, glm::dvec3(cp));
                 hi = glm::max(hi, glm::dvec3(cp));
                 H[a + o[0] * (b + o[1] * c)] = glm::dvec4(glm::dvec3(cp) * cp.w, cp.w);
               }
+          for (int d = 0; d < 3; ++d) {
+            const double u0 = P.knots[d][s[d]], u1 = P.knots[d][s[d] + 1];
+            plo[d].resize(pieces);
+            phi[d].resize(pieces);
+            M[d].resize(pieces);
+            for (int q = 0; q < pieces; ++q) {
+              plo[d][q] = u0 + (u1 - u0) * q / pieces;
+              phi[d][q] = q + 1 == pieces ? u1 : u0 + (u1 - u0) * (q + 1) / pieces;
+              M[d][q].resize(o[d] * o[d]);
+              blossomMatrix(P.knots[d], P.degree[d], s[d], plo[d][q], phi[d][q], M[d][q].data());
+            }
+          }
           for (int pc = 0; pc < pieces; ++pc)
             for (int pb = 0; pb < pieces; ++pb)
               for (int pa = 0; pa < pieces; ++pa) {
                 Piece piece;
                 TruthSpan& sp = piece.span;
                 sp.patch = static_cast<int>(pi);
-                const int pidx[3] = {pa, pb, pc};
-                for (int d = 0; d < 3; ++d) {
-                  const double u0 = P.knots[d][s[d]], u1 = P.knots[d][s[d] + 1];
-                  sp.plo[d] = u0 + (u1 - u0) * pidx[d] / pieces;
-                  sp.phi[d] = pidx[d] + 1 == pieces ? u1 : u0 + (u1 - u0) * (pidx[d] + 1) / pieces;
-                  M[d].resize(o[d] * o[d]);
-                  blossomMatrix(P.knots[d], P.degree[d], s[d], sp.plo[d], sp.phi[d], M[d].data());
-                }
+                sp.plo = glm::dvec3(plo[0][pa], plo[1][pb], plo[2][pc]);
+                sp.phi = glm::dvec3(phi[0][pa], phi[1][pb], phi[2][pc]);
+                const double* M0 = M[0][pa].data();
+                const double* M1 = M[1][pb].data();
+                const double* M2 = M[2][pc].data();
                 // The piece's homogeneous Bezier control points: M0 x M1 x M2 applied to H.
                 for (int c = 0; c < o[2]; ++c)
                   for (int b = 0; b < o[1]; ++b)
@@ -145,9 +156,9 @@ TruthSpans buildTruthSpans(const NurbsModel& m, int targetPieces) {
                       glm::dvec4 q(0.0);
                       for (int z = 0; z < o[2]; ++z)
                         for (int y = 0; y < o[1]; ++y) {
-                          const double myz = M[1][b * o[1] + y] * M[2][c * o[2] + z];
+                          const double myz = M1[b * o[1] + y] * M2[c * o[2] + z];
                           for (int x = 0; x < o[0]; ++x)
-                            q += (M[0][a * o[0] + x] * myz) * H[x + o[0] * (y + o[1] * z)];
+                            q += (M0[a * o[0] + x] * myz) * H[x + o[0] * (y + o[1] * z)];
                         }
                       Q[a + o[0] * (b + o[1] * c)] = q;
                     }

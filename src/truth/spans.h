@@ -7,7 +7,7 @@
 // in that piece, and a ray's range in the bound holds every point of the piece on it.
 #pragma once
 
-#include <cstdint>
+#include <array>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -18,8 +18,8 @@ namespace igacast {
 
 struct TruthSpan {
   int patch = 0;
-  glm::dvec3 plo, phi;     // parameter range of the piece
-  glm::dvec3 lo, hi;       // world box of its control points, padded
+  glm::dvec3 plo, phi;  // parameter range of the piece
+  glm::dvec3 lo, hi;    // world box of its control points, padded
   // Half-spaces n . x <= w holding its control points (unit n: the facets' normals of
   // their convex hull, each offset by the points' own support plus the pad, so that a
   // wrong facet can only loosen the bound); both sides of the plane where the points are
@@ -27,12 +27,14 @@ struct TruthSpan {
   std::vector<glm::dvec4> planes;
 };
 
+// The knot index s (U[s] < U[s+1]) of each non-empty span of the patch, per direction.
+std::array<std::vector<int>, 3> nonEmptySpans(const NurbsPatch& patch);
+
 // A patch's knot spans cut into pieces per direction (pieces^3 each) such that the
 // model has about targetPieces of them (1 per span where it has as many spans).
 struct TruthSpans {
   std::vector<TruthSpan> spans;
   double size = 1.0;  // the diagonal of the box of the patches' control points
-  int pieces = 1;
 };
 TruthSpans buildTruthSpans(const NurbsModel& model, int targetPieces);
 

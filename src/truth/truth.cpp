@@ -36,11 +36,11 @@ TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& setti
     std::array<std::vector<double>, 3> br;
     glm::dvec3 plo, phi;
     size_t cells = 1;
+    const std::array<std::vector<int>, 3> nonEmpty = nonEmptySpans(P);
     for (int d = 0; d < 3; ++d) {
       const auto& U = P.knots[d];
       br[d].push_back(U[P.degree[d]]);
-      for (int s = P.degree[d]; s < P.size[d]; ++s)
-        if (U[s + 1] > U[s]) br[d].push_back(U[s + 1]);
+      for (int s : nonEmpty[d]) br[d].push_back(U[s + 1]);
       plo[d] = U[P.degree[d]];
       phi[d] = U[P.size[d]];
       cells *= br[d].size() - 1;
@@ -153,7 +153,7 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
   int nc = 0;
   for (int c : cands) {
     const TruthSpan& sp = spans_[c];
-    // Outside the span's hull: a lower bound of the distance to the span.
+    // Outside the piece's bound: a lower bound of the distance to the piece.
     const double gap = spanGap(sp, p);
     if (gap > 0.0) {
       r.distance = std::min(r.distance, gap);
@@ -287,8 +287,7 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
   std::vector<Hit> hits;
   for (size_t i = 0; i < spans_.size(); ++i) {
     double t0, t1;
-    if (clipRayToSpan(spans_[i], o, d, t0, t1))
-      hits.push_back({t0, t1, static_cast<int>(i)});
+    if (clipRayToSpan(spans_[i], o, d, t0, t1)) hits.push_back({t0, t1, static_cast<int>(i)});
   }
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t0 < b.t0; });
   const int attr = s_.attribute;
