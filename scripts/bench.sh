@@ -61,7 +61,8 @@ if [ "$report_only" = 0 ]; then
   scripts/build.sh release
   mkdir -p "$out"
   commit="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  git diff --quiet HEAD 2>/dev/null || commit="$commit-dirty"
+  # Dirty: changes to the sources, not to the results this script writes.
+  git diff --quiet HEAD -- . ":(exclude)$out" 2>/dev/null || commit="$commit-dirty"
   peer_only=0  # --group peer alone: no micro benchmarks, no matrix
   [ ${#groups[@]} = 0 ] && [ "$run_peer" = 1 ] && peer_only=1
   if [ ${#groups[@]} = 0 ] && [ "$peer_only" = 0 ]; then

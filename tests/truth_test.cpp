@@ -10,7 +10,10 @@
 #include "model/io/model_io.h"
 #include "model/model.h"
 #include "render/camera.h"
+#include "render/framebuffer.h"
+#include "render/renderer.h"
 #include "scene.h"
+#include "setup/settings.h"
 #include "test_util.h"
 #include "truth/truth.h"
 
@@ -170,6 +173,42 @@ TEST(Truth, PieceBoundsHoldTheirPiecesAndTheHullsTighten) {
         ++tries;
       }
     EXPECT_GE(full - boxOnly, 0.03 * tries) << "the hulls' planes exclude hardly more than boxes";
+  }
+}
+
+// Edge slivers: rays that cross a corner of the model for a few thousandths of a pixel
+// footprint. The truth's sphere tracing steps at least kSliverStep of its sample
+// spacing (0.0002 footprints at the default 0.2); at 0.01 of it (truth revision 3) it
+// stepped over both slivers below. The render finds them by face roots (residuals of
+// 1e-15), so both must give the same kind, and the same first depth to 1e-3 footprints
+// (the two polish the same face root by Newton; the skipped sliver of the tricubic put
+// the truth's depth 46 footprints behind, on the face behind the edge).
+TEST(Truth, SeesEdgeSliversOfThousandthsOfAPixel) {
+  struct Sliver {
+    const char* scene;
+    const char* view;
+    int size, col, row;
+  };
+  // bridge closeup: the ray crosses cell 3039 by faces 5 and 3 for 2e-4 world units
+  // (0.0016 footprints), 1.8e-4 inside their common edge in parameters.
+  const Sliver cases[] = {{"scenes/bridge.json", "closeup", 128, 18, 52},
+                          {"scenes/tricubic.json", "grazing", 96, 23, 62}};
+  for (const Sliver& c : cases) {
+    SCOPED_TRACE(std::string(c.scene) + " " + c.view);
+    const Scene s = loadScene(test::sourcePath(c.scene));
+    Model m = preprocess(loadSceneModel(s));
+    setup::ResolvedRender r = test::sceneRender(s, m, c.view, c.size, c.size);
+    r.settings.window = PixelWindow::pixel(c.row, c.col);
+    const RenderOutput out = renderFrame(m, r.camera, r.settings);
+    TruthSettings ts = setup::truthSettings(r.settings);
+    ts.window = r.settings.window;
+    const Framebuffer ref = TruthRenderer(m.nurbs, ts).render(r.camera);
+    const size_t i = static_cast<size_t>(c.row) * c.size + c.col;
+    const float kind = out.fb.at(kKind, c.row, c.col);
+    ASSERT_NE(kind, 0.0f) << "the render sees nothing: not a sliver case any more";
+    ASSERT_EQ(ref.at(kKind, c.row, c.col), kind) << "the truth skips the sliver";
+    const double footprint = pixelPerT(cameraFrame(r.camera)) * out.fb.depth[i];
+    EXPECT_NEAR(ref.depth[i], out.fb.depth[i], 1e-3 * footprint);
   }
 }
 

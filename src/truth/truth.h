@@ -27,8 +27,16 @@ namespace igacast {
 // cached by it (bench/runner/truth_cache.cpp) are made again. 2: every start of the
 // inversion is tried (locate). 3: pieces of the knot spans bounded by the convex
 // hulls of their Bezier control points (truth/spans.h: rays clipped to them, points
-// outside them are outside the piece).
-inline constexpr int kTruthRevision = 3;
+// outside them are outside the piece). 4: the sphere tracing's shortest step 0.01 ->
+// 0.001 of a step (kSliverStep): edge slivers of 0.0016 footprints were skipped.
+inline constexpr int kTruthRevision = 4;
+
+// The shortest step of the truth's sphere tracing outside the model, as a fraction of
+// its sample spacing: with the default 0.2 footprints, a sliver of the model longer
+// than 0.0002 footprints along a ray is seen (at 0.01, the bridge's closeup at 128x128
+// lost a silhouette pixel whose ray crosses a cell's edge for 0.0016 footprints, and
+// the tricubic grazing view at 96x96 a depth by 46 footprints). Truth time +0 to 16%.
+inline constexpr double kSliverStep = 0.001;
 
 // About how many pieces the truth cuts the model's knot spans into for its bounds
 // (truth/spans.h): models with few spans get tight hulls, large models one per span.
