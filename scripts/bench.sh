@@ -61,8 +61,13 @@ if [ "$report_only" = 0 ]; then
   scripts/build.sh release
   mkdir -p "$out"
   commit="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  # Dirty: changes to the sources, not to the results this script writes.
-  git diff --quiet HEAD -- . ":(exclude)$out" 2>/dev/null || commit="$commit-dirty"
+  # Dirty: changes to the sources, not to the results this script writes (excluded
+  # where $out is inside the repository; git refuses a pathspec outside it).
+  exclude=()
+  top="$(git rev-parse --show-toplevel 2>/dev/null || true)"
+  outAbs="$(cd "$out" && pwd -P)"
+  [ -n "$top" ] && case "$outAbs" in "$top"/?*) exclude=(":(exclude)${outAbs#"$top"/}") ;; esac
+  git diff --quiet HEAD -- . ${exclude[@]+"${exclude[@]}"} 2>/dev/null || commit="$commit-dirty"
   peer_only=0  # --group peer alone: no micro benchmarks, no matrix
   [ ${#groups[@]} = 0 ] && [ "$run_peer" = 1 ] && peer_only=1
   if [ ${#groups[@]} = 0 ] && [ "$peer_only" = 0 ]; then

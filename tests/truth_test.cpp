@@ -177,22 +177,24 @@ TEST(Truth, PieceBoundsHoldTheirPiecesAndTheHullsTighten) {
 }
 
 // Edge slivers: rays that cross a corner of the model for a few thousandths of a pixel
-// footprint. The truth's sphere tracing steps at least kSliverStep of its sample
-// spacing (0.0002 footprints at the default 0.2); at 0.01 of it (truth revision 3) it
-// stepped over both slivers below. The render finds them by face roots (residuals of
-// 1e-15), so both must give the same kind, and the same first depth to 1e-3 footprints
-// (the two polish the same face root by Newton; the skipped sliver of the tricubic put
-// the truth's depth 46 footprints behind, on the face behind the edge).
+// footprint. The truth's sphere tracing steps at least TruthSettings::sliverStep of its
+// sample spacing (default kSliverStep: 0.0002 footprints at the default 0.2); at 0.01
+// of it (truth revision 3) it stepped over both slivers below, which the test shows
+// too. The render finds them by face roots (residuals of 1e-15), so both must give the
+// same kind, and the same first depth to 1e-3 footprints (the two polish the same face
+// root by Newton; the skipped sliver of the tricubic put the truth's depth 46
+// footprints behind, on the face behind the edge).
 TEST(Truth, SeesEdgeSliversOfThousandthsOfAPixel) {
   struct Sliver {
     const char* scene;
     const char* view;
     int size, col, row;
+    int cell;  // the cell whose edge the ray crosses (the render's EXR channel `cell`)
   };
   // bridge closeup: the ray crosses cell 3039 by faces 5 and 3 for 2e-4 world units
   // (0.0016 footprints), 1.8e-4 inside their common edge in parameters.
-  const Sliver cases[] = {{"scenes/bridge.json", "closeup", 128, 18, 52},
-                          {"scenes/tricubic.json", "grazing", 96, 23, 62}};
+  const Sliver cases[] = {{"scenes/bridge.json", "closeup", 128, 18, 52, 3039},
+                          {"scenes/tricubic.json", "grazing", 96, 23, 62, -1}};
   for (const Sliver& c : cases) {
     SCOPED_TRACE(std::string(c.scene) + " " + c.view);
     const Scene s = loadScene(test::sourcePath(c.scene));
@@ -200,17 +202,23 @@ TEST(Truth, SeesEdgeSliversOfThousandthsOfAPixel) {
     setup::ResolvedRender r = test::sceneRender(s, m, c.view, c.size, c.size);
     r.settings.window = PixelWindow::pixel(c.row, c.col);
     const RenderOutput out = renderFrame(m, r.camera, r.settings);
-    TruthSettings ts = setup::truthSettings(r.settings);
-    ts.window = r.settings.window;
-    const Framebuffer ref = TruthRenderer(m.nurbs, ts).render(r.camera);
-    const size_t i = static_cast<size_t>(c.row) * c.size + c.col;
+    const size_t i = static_cast<size_t>(c.row) * out.fb.width + c.col;
     const float kind = out.fb.at(kKind, c.row, c.col);
     ASSERT_NE(kind, 0.0f) << "the render sees nothing: not a sliver case any more";
-    ASSERT_EQ(ref.at(kKind, c.row, c.col), kind) << "the truth skips the sliver";
+    if (c.cell >= 0) ASSERT_EQ(out.fb.at(kCell, c.row, c.col), static_cast<float>(c.cell));
     const double footprint = pixelPerT(cameraFrame(r.camera)) * out.fb.depth[i];
-    EXPECT_NEAR(ref.depth[i], out.fb.depth[i], 1e-3 * footprint);
+    // The truth as it is, and with revision 3's shortest step, which skips the sliver.
+    for (double sliverStep : {TruthSettings().sliverStep, 0.01}) {
+      TruthSettings ts = setup::truthSettings(r.settings);
+      ts.sliverStep = sliverStep;
+      const Framebuffer ref = TruthRenderer(m.nurbs, ts).render(r.camera);
+      const bool same = ref.at(kKind, c.row, c.col) == kind &&
+                        std::abs(ref.depth[i] - out.fb.depth[i]) <= 1e-3 * footprint;
+      EXPECT_EQ(same, sliverStep == TruthSettings().sliverStep)
+          << "sliver step " << sliverStep << ": truth kind " << ref.at(kKind, c.row, c.col)
+          << " depth " << ref.depth[i] << ", render kind " << kind << " depth " << out.fb.depth[i];
+    }
   }
 }
-
 }  // namespace
 }  // namespace igacast

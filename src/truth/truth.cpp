@@ -387,11 +387,11 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
       havePrev = true;
       if (t >= b) break;
       // Outside, no step may reach further than the distance to the model (sphere
-      // tracing), down to kSliverStep of a step: thin slivers at silhouettes and corners
+      // tracing), down to sliverStep of a step: thin slivers at silhouettes and corners
       // are not skipped where they are longer than that along the ray.
       double step = std::max(s_.stepPx * pixelPerT * t, 1e-9 * size_);
       if (!cur.inside && cur.distance < step)
-        step = std::max(0.9 * cur.distance, kSliverStep * step);
+        step = std::max(0.9 * cur.distance, s_.sliverStep * step);
       t = std::min(b, t + step);
     }
   }
