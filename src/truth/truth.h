@@ -49,7 +49,7 @@ struct TruthSettings {
   double boundaryOpacity = KernelOptions<double>().boundaryOpacity;
   double opacityCutoff = KernelOptions<double>().opacityCutoff;
   double legendLo = 0, legendHi = 1;
-  double stepPx = 0.2;  // sample spacing in pixel footprints
+  double stepPx = 0.2;              // sample spacing in pixel footprints
   double sliverStep = kSliverStep;  // the shortest step outside the model, of stepPx
   std::optional<PixelWindow> window;
   std::function<void(double)> progress;
