@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "generators/generators.h"
 #include "kernel/bernstein.h"
 #include "kernel/evaluate.h"
 #include "kernel/face_hits.h"
@@ -73,6 +74,92 @@ TEST(FaceMiss, InterleavedLanesHalveAsSeparateNets) {
                 << "degrees " << ns << " x " << nt << " quarter " << child << " lane " << j;
         }
       }
+}
+
+// quarterNets gives the four quarters at once: each, lane for lane and bit for bit,
+// what quarterNet gives of it alone (one de Casteljau triangle holds both halves).
+TEST(FaceMiss, QuarteringAllFourIsQuarteringEach) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> sym(-1, 1);
+  constexpr int L = kFaceMissLanes;
+  for (int ns = 0; ns <= kMaxDegree; ++ns)
+    for (int nt = 0; nt <= kMaxDegree; ++nt) {
+      const int count = (ns + 1) * (nt + 1);
+      double net[kMaxOrder * kMaxOrder * L], all[4 * kMaxOrder * kMaxOrder * L];
+      for (int i = 0; i < L * count; ++i) net[i] = sym(rng);
+      quarterNets<L>(net, ns, nt, all);
+      for (int child = 0; child < 4; ++child) {
+        double one[kMaxOrder * kMaxOrder * L];
+        std::copy(net, net + L * count, one);
+        quarterNet<L>(one, ns, nt, child);
+        for (int i = 0; i < L * count; ++i)
+          ASSERT_EQ(all[L * count * child + i], one[i])
+              << "degrees " << ns << " x " << nt << " quarter " << child << " value " << i;
+      }
+    }
+}
+
+// The definition the depth-first walk of rayMissesFace implements, recursively: a
+// piece is shown missed where its net shows it, or, above the finest level, where
+// each of its quarters (quarterNet, one at a time: the GLSL twin's form) is.
+bool missesByDefinition(const FaceMissNet<double>& piece, int ns, int nt, int level, double m) {
+  const int count = (ns + 1) * (nt + 1);
+  if (netMissesRay(piece, count, m)) return true;
+  if (level == kFaceMissLevels) return false;
+  for (int child = 0; child < 4; ++child) {
+    FaceMissNet<double> q = piece;
+    quarterNet<kFaceMissLanes>(q.v, ns, nt, child);
+    if (!missesByDefinition(q, ns, nt, level + 1, m)) return false;
+  }
+  return true;
+}
+
+// Rays near the faces of the tricubic and ring cells, at margins from 1e-9 to 0.1 of
+// the face's box: rayMissesFace answers as the definition does, every time, and both
+// answers occur (a test where one answer never comes would show nothing).
+TEST(FaceMiss, DepthFirstWalkAnswersAsTheDefinition) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1), out(-0.3, 1.3);
+  int shown = 0, notShown = 0;
+  for (const char* name : {"tricubic", "ring"}) {
+    NurbsModel nurbs = generateModel(name, nlohmann::json::object());
+    validateModel(nurbs);
+    const Model model = preprocess(nurbs);
+    for (int k = 0; k < 400; ++k) {
+      const CellView<double> v = model.cells.view(k % model.cells.count());
+      const int f = k % kFacesPerCell;
+      glm::dvec3 lo, hi;
+      faceControlBox(v, f, lo, hi);
+      const double diag = glm::length(hi - lo);
+      if (diag < 1e-9) continue;
+      glm::dvec3 d(sym(rng), sym(rng), sym(rng));
+      if (glm::length(d) < 1e-3) continue;
+      d = glm::normalize(d);
+      // Through a point of the face's polynomial extension past its edges.
+      const glm::dvec3 p = evaluateFace(v, f, glm::dvec2(out(rng), out(rng))).x;
+      const Ray<double> ray = makeRay(p - 2.0 * model.size * d, d, 1e-3, 1e-6);
+      const double m = diag * std::pow(10.0, -9.0 + 8.0 * unit(rng));
+      const int ns = v.degree[faceAxisS(f)], nt = v.degree[faceAxisT(f)];
+      FaceMissNet<double> face{};
+      const double o1 = glm::dot(ray.n1, ray.o), o2 = glm::dot(ray.n2, ray.o);
+      for (int b = 0; b <= nt; ++b)
+        for (int a = 0; a <= ns; ++a) {
+          int ijk[3];
+          faceControlPoint(v.degree, f, a, b, ijk);
+          const double* q = v.ctrl + 4 * controlIndex(v, ijk[0], ijk[1], ijk[2]);
+          double* x = face.v + kFaceMissLanes * (a + b * (ns + 1));
+          x[0] = glm::dot(ray.n1, glm::dvec3(q[0], q[1], q[2])) - o1 * q[3];
+          x[1] = glm::dot(ray.n2, glm::dvec3(q[0], q[1], q[2])) - o2 * q[3];
+          x[2] = q[3];
+        }
+      const bool want = missesByDefinition(face, ns, nt, 0, m);
+      ASSERT_EQ(rayMissesFace(v, f, ray, m), want) << name << " case " << k << " face " << f;
+      (want ? shown : notShown)++;
+    }
+  }
+  std::printf("  %d shown missed, %d not\n", shown, notShown);
+  EXPECT_GT(shown, 50);
+  EXPECT_GT(notShown, 50);
 }
 
 class FaceMissModels : public ::testing::TestWithParam<test::NamedModel> {};

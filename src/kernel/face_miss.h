@@ -75,27 +75,73 @@ inline void quarterNet(T* c, int ns, int nt, int child) {
   for (int a = 0; a <= ns; ++a) halveBernstein<L>(c + a * L, nt, ns + 1, child >> 1);
 }
 
-// Whether the piece's nets lie wholly beyond distance m of the ray on one side of one
-// of the lines tried (above).
+// Split the n+1 Bernstein coefficients c[0], c[stride], ... at 1/2 by de Casteljau's
+// triangle, which holds both halves: the half on [1/2, 1] replaces c, the half on
+// [0, 1/2] goes to left (which must not overlap c). Each value is the same
+// (left + right) / 2 of the same operands as halveBernstein's, so both halves are its
+// sides 0 and 1 bit for bit (FaceMiss.QuarteringAllFourIsQuarteringEach).
+template <int L = 1, class T>
+inline void splitBernstein(T* __restrict c, T* __restrict left, int n, int stride) {
+  for (int j = 0; j < L; ++j) left[j] = c[j];
+  for (int r = 1; r <= n; ++r) {
+    for (int i = 0; i <= n - r; ++i)
+      for (int j = 0; j < L; ++j)
+        c[i * stride * L + j] = (c[i * stride * L + j] + c[(i + 1) * stride * L + j]) * T(0.5);
+    for (int j = 0; j < L; ++j) left[r * stride * L + j] = c[j];
+  }
+}
+
+// All four quarters of a net (of L lanes, count = (ns + 1) (nt + 1) points): quarter
+// `child` (numbered as in quarterNet) at out + child L count, the same bits as
+// quarterNet's. One split of the rows and two of the columns make all four, where
+// quartering each alone halves the rows four times and the columns four times; and
+// a face shown missed has every quarter of every piece it looks at made (tricubic
+// grazing at 512x512: cast 247 -> 224 ms, 2 cores). The CPU's form: the GLSL twin
+// quarters one quarter at a time, to the same bits in a quarter of the private
+// memory.
+template <int L = 1, class T>
+inline void quarterNets(const T* c, int ns, int nt, T* out) {
+  const int count = (ns + 1) * (nt + 1);
+  T* q[4] = {out, out + L * count, out + 2 * L * count, out + 3 * L * count};
+  // Along s: the half on [1/2, 1] (quarter 1's place), [0, 1/2] (quarter 0's).
+  for (int i = 0; i < L * count; ++i) q[1][i] = c[i];
+  for (int b = 0; b <= nt; ++b)
+    splitBernstein<L>(q[1] + b * (ns + 1) * L, q[0] + b * (ns + 1) * L, ns, 1);
+  // Along t, each s-half: its t-half on [1/2, 1] is quarter 2 or 3, on [0, 1/2] 0 or 1.
+  for (int half = 0; half < 2; ++half) {
+    for (int i = 0; i < L * count; ++i) q[2 + half][i] = q[half][i];
+    for (int a = 0; a <= ns; ++a)
+      splitBernstein<L>(q[2 + half] + a * L, q[half] + a * L, nt, ns + 1);
+  }
+}
+
+// Whether the piece's nets (count points of FaceMissNet's layout at v) lie wholly
+// beyond distance m of the ray on one side of one of the lines tried (above).
 template <class T>
-inline bool netMissesRay(const FaceMissNet<T>& net, int count, T m) {
-  T sum1 = net.c1(0), sum2 = net.c2(0);
+inline bool netMissesRay(const T* v, int count, T m) {
+  constexpr int L = kFaceMissLanes;
+  T sum1 = v[0], sum2 = v[1];
   for (int i = 1; i < count; ++i) {
-    sum1 += net.c1(i);
-    sum2 += net.c2(i);
+    sum1 += v[L * i];
+    sum2 += v[L * i + 1];
   }
   const T mMean = m * (std::abs(sum1) + std::abs(sum2));
+  // Without short-circuits: the answer is the same, the loop has no branches.
   bool pos1 = true, neg1 = true, pos2 = true, neg2 = true, mean = true;
   for (int i = 0; i < count; ++i) {
-    const T c1 = net.c1(i), c2 = net.c2(i), w = net.w(i);
+    const T c1 = v[L * i], c2 = v[L * i + 1], w = v[L * i + 2];
     const T mw = m * w;
-    pos1 = pos1 && c1 > mw;
-    neg1 = neg1 && c1 < -mw;
-    pos2 = pos2 && c2 > mw;
-    neg2 = neg2 && c2 < -mw;
-    mean = mean && sum1 * c1 + sum2 * c2 > mMean * w;
+    pos1 &= c1 > mw;
+    neg1 &= c1 < -mw;
+    pos2 &= c2 > mw;
+    neg2 &= c2 < -mw;
+    mean &= sum1 * c1 + sum2 * c2 > mMean * w;
   }
-  return pos1 || neg1 || pos2 || neg2 || mean;
+  return pos1 | neg1 | pos2 | neg2 | mean;
+}
+template <class T>
+inline bool netMissesRay(const FaceMissNet<T>& net, int count, T m) {
+  return netMissesRay(net.v, count, m);
 }
 
 namespace detail {
@@ -109,9 +155,11 @@ inline bool rayMissesFaceN(const CellView<T>& cell, int f, const Ray<T>& ray, T 
   const int ns = NS >= 0 ? NS : cell.degree[faceAxisS(f)];
   const int nt = NT >= 0 ? NT : cell.degree[faceAxisT(f)];
   const int count = (ns + 1) * (nt + 1);
-  // nets[l]: the piece at level l being looked at; child[l]: the quarter of it that
-  // nets[l + 1] holds.
-  FaceMissNet<T> nets[kFaceMissLevels + 1];
+  constexpr int L = kFaceMissLanes;
+  // quarters[l]: the four quarters of the piece at level l being looked at (level 0:
+  // the face), quarter k at L count k; child[l]: the one being looked at.
+  FaceMissNet<T> face;
+  T quarters[kFaceMissLevels][4 * kMaxOrder * kMaxOrder * L];
   int child[kFaceMissLevels];
   const T o1 = glm::dot(ray.n1, ray.o), o2 = glm::dot(ray.n2, ray.o);
   for (int b = 0; b <= nt; ++b)
@@ -119,15 +167,18 @@ inline bool rayMissesFaceN(const CellView<T>& cell, int f, const Ray<T>& ray, T 
       int ijk[3];
       faceControlPoint(cell.degree, f, a, b, ijk);
       const T* q = cell.ctrl + 4 * controlIndex(cell, ijk[0], ijk[1], ijk[2]);
-      T* v = nets[0].v + kFaceMissLanes * (a + b * (ns + 1));
+      T* v = face.v + L * (a + b * (ns + 1));
       const Vec3<T> x(q[0], q[1], q[2]);
       v[0] = glm::dot(ray.n1, x) - o1 * q[3];
       v[1] = glm::dot(ray.n2, x) - o2 * q[3];
       v[2] = q[3];
       v[3] = T(0);
     }
-  if (netMissesRay(nets[0], count, m)) return true;
-  // Depth-first over the quarters: level l's next quarter is child[l].
+  if (netMissesRay(face, count, m)) return true;
+  // Depth-first over the quarters: level l's next quarter is child[l]. The face is
+  // shown missed where every quarter of every piece not shown is, so the order does
+  // not change the answer: quarters are looked at in quarterNet's order, the twin's.
+  quarterNets<L>(face.v, ns, nt, quarters[0]);
   int l = 0;
   child[0] = 0;
   for (;;) {
@@ -137,13 +188,12 @@ inline bool rayMissesFaceN(const CellView<T>& cell, int f, const Ray<T>& ray, T 
       ++child[l];
       continue;
     }
-    FaceMissNet<T>& piece = nets[l + 1];
-    for (int i = 0; i < kFaceMissLanes * count; ++i) piece.v[i] = nets[l].v[i];
-    quarterNet<kFaceMissLanes>(piece.v, ns, nt, child[l]);
+    const T* piece = quarters[l] + L * count * child[l];
     if (netMissesRay(piece, count, m)) {
       ++child[l];
     } else {
       if (l + 1 == kFaceMissLevels) return false;  // not shown at the finest level
+      quarterNets<L>(piece, ns, nt, quarters[l + 1]);
       ++l;
       child[l] = 0;
     }
