@@ -79,6 +79,11 @@ int runDiff(const DiffOptions& o) {
     std::printf("  %s error at col %d row %d: %.4g pixel footprints\n", w.iso ? "Ziso" : "Z", w.col,
                 w.row, w.px);
   }
+  for (size_t i = 0; i < r.isoOnly.size() && static_cast<int>(i) < o.list; ++i) {
+    const auto& q = r.isoOnly[i];
+    std::printf("  Ziso only in %s at col %d row %d: depth %.9g\n", q.inA ? "a" : "b", q.col, q.row,
+                q.ziso);
+  }
   for (size_t i = 0; i < r.colourInterior.size() && static_cast<int>(i) < o.list; ++i) {
     const auto& c = r.colourInterior[i];
     std::printf("  colour differs at col %d row %d by %.3g (away from silhouettes)\n", c.col, c.row,

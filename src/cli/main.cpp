@@ -87,9 +87,11 @@ int main(int argc, char** argv) {
                     "exit 1 if a depth error away from silhouettes exceeds this many footprints");
   cDiff->add_option("--max-depth-p99-px", diff.maxDepthP99Px,
                     "exit 1 if the 99th percentile depth error exceeds this many footprints");
-  cDiff->add_option("--list", diff.list,
-                    "print the first N pixels whose kind differs, largest depth errors and colour "
-                    "mismatches away from silhouettes");
+  cDiff->add_option(
+      "--list", diff.list,
+      "print the first N pixels whose kind differs, largest depth errors, pixels with "
+      "an isosurface hit in one image only, and colour mismatches away from "
+      "silhouettes");
   cDiff->add_flag("--fail-on-nan", diff.failOnNan, "exit 1 if a has NaN anywhere");
   cDiff->add_option("--json", diff.json, "write the report as JSON");
 

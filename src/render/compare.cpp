@@ -159,8 +159,12 @@ DiffReport compareImages(const ExrImage& a, const ExrImage& b, const Camera& cam
             r.maxAbs[n] =
                 std::max(r.maxAbs[n], double(std::abs((*a.channel(n))[p] - (*b.channel(n))[p])));
       }
-      r.isoOnlyA += std::isfinite(ia[p]) && !std::isfinite(ib[p]);
-      r.isoOnlyB += !std::isfinite(ia[p]) && std::isfinite(ib[p]);
+      if (std::isfinite(ia[p]) != std::isfinite(ib[p])) {
+        const bool inA = std::isfinite(ia[p]);
+        (inA ? r.isoOnlyA : r.isoOnlyB) += 1;
+        if (r.isoOnly.size() < 1000)
+          r.isoOnly.push_back({row, col, inA, double(inA ? ia[p] : ib[p])});
+      }
       if (std::isfinite(ia[p]) && std::isfinite(ib[p])) {
         const double e = std::abs(double(ia[p]) - double(ib[p]));
         di.push_back(e);

@@ -62,6 +62,12 @@ struct DiffReport {
   };
   std::vector<ColourError>
       colourInterior;  // the first 1000 colour mismatches away from silhouettes
+  struct IsoOnly {
+    int row, col;
+    bool inA;     // the hit is a's (else b's)
+    double ziso;  // its depth
+  };
+  std::vector<IsoOnly> isoOnly;  // the first 1000 pixels with an isosurface hit in one image
 
   nlohmann::json json() const;
 };
