@@ -205,7 +205,9 @@ TEST(Truth, SeesEdgeSliversOfThousandthsOfAPixel) {
     const size_t i = static_cast<size_t>(c.row) * out.fb.width + c.col;
     const float kind = out.fb.at(kKind, c.row, c.col);
     ASSERT_NE(kind, 0.0f) << "the render sees nothing: not a sliver case any more";
-    if (c.cell >= 0) ASSERT_EQ(out.fb.at(kCell, c.row, c.col), static_cast<float>(c.cell));
+    if (c.cell >= 0) {
+      ASSERT_EQ(out.fb.at(kCell, c.row, c.col), static_cast<float>(c.cell));
+    }
     const double footprint = pixelPerT(cameraFrame(r.camera)) * out.fb.depth[i];
     // The truth as it is, and with revision 3's shortest step, which skips the sliver.
     for (double sliverStep : {TruthSettings().sliverStep, 0.01}) {
@@ -220,5 +222,39 @@ TEST(Truth, SeesEdgeSliversOfThousandthsOfAPixel) {
     }
   }
 }
+
+// The bridge's closeup at 128x128 crosses non-conforming patch interfaces where the
+// attribute jumps: pixel (120, 87) leaves cell 6163 (patch 8's side) with Psi - rho =
+// -2.5e-7 and enters cell 3857 with +3.5e-5, an isovalue jumped over, which neither
+// patch's isosurface crosses; pixel (65, 93) crosses into cell 3044 with Psi - rho
+// -1.0e-7 on cell 5948's side of the interface, after +1.3e-6 at the sample before: a
+// crossing 0.03 footprints before the interface, which the search over both patches at
+// once (revision 4) missed, as the next patch is back above rho. The truth searches
+// each patch up to the interface: the first has no isosurface hit, the second the
+// render's.
+TEST(Truth, SearchesEachPatchUpToAnInterfaceForCrossings) {
+  const Scene s = loadScene(test::sourcePath("scenes/bridge.json"));
+  Model m = preprocess(loadSceneModel(s));
+  struct Case {
+    int col, row;
+    bool iso;  // the render's pixel has an isosurface hit
+  };
+  for (const Case& c : {Case{120, 87, false}, Case{62, 103, false}, Case{65, 93, true}}) {
+    SCOPED_TRACE("pixel " + std::to_string(c.col) + "," + std::to_string(c.row));
+    setup::ResolvedRender r = test::sceneRender(s, m, "closeup", 128, 128);
+    r.settings.window = PixelWindow::pixel(c.row, c.col);
+    const RenderOutput out = renderFrame(m, r.camera, r.settings);
+    const size_t i = static_cast<size_t>(c.row) * out.fb.width + c.col;
+    ASSERT_EQ(std::isfinite(out.fb.depthIso[i]), c.iso) << "render Ziso " << out.fb.depthIso[i];
+    const Framebuffer ref =
+        TruthRenderer(m.nurbs, setup::truthSettings(r.settings)).render(r.camera);
+    ASSERT_EQ(std::isfinite(ref.depthIso[i]), c.iso) << "truth Ziso " << ref.depthIso[i];
+    if (c.iso) {
+      const double footprint = pixelPerT(cameraFrame(r.camera)) * ref.depthIso[i];
+      EXPECT_NEAR(ref.depthIso[i], out.fb.depthIso[i], 1e-3 * footprint);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace igacast

@@ -332,6 +332,29 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
               [](const TruthEvent& x, const TruthEvent& y) { return x.t < y.t; });
     events.insert(events.end(), found.begin(), found.end());
   };
+  // The crossings between two inside points, in each patch on its own: where the
+  // points lie in different patches, the interface between them is found by bisection
+  // and each side is searched up to it with its own patch's attribute there. The
+  // attribute may jump across an interface (a non-conforming one: the bridge's), and a
+  // jump over an isovalue is no crossing of either patch's isosurface (revision 5).
+  auto crossingsSince = [&](double tA, double aA, const Inside& inA, double tB, double aB,
+                            const Inside& inB) {
+    if (inA.patch == inB.patch) return isoCrossings(tA, aA, inA, tB, aB);
+    double lo = tA, hi = tB;
+    Inside inLo = inA, inHi = inB;
+    for (int k = 0; k < 200 && hi - lo > tolT; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      const Inside im = insideAt(mid, inLo);
+      if (!im.inside) break;  // left the model between the points: searched as one
+      if (im.patch == inA.patch)
+        lo = mid, inLo = im;
+      else
+        hi = mid, inHi = im;
+    }
+    if (hi - lo > tolT) return isoCrossings(tA, aA, inA, tB, aB);
+    isoCrossings(tA, aA, inA, lo, attributeAt(inLo));
+    isoCrossings(hi, attributeAt(inHi), inHi, tB, aB);
+  };
   while (next < hits.size() && !stop) {
     // A range of overlapping bounds.
     double a = hits[next].t0, b = hits[next].t1;
@@ -372,14 +395,14 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
         Inside onFace = in;
         onFace.u = u;
         const double aFace = attr >= 0 ? attributeAt(onFace) : 0.0;
-        if (!cur.inside && attr >= 0) isoCrossings(tLast, aLast, inLast, tb, aFace);  // leaving
+        if (!cur.inside && attr >= 0) crossingsSince(tLast, aLast, inLast, tb, aFace, onFace);
         events.push_back({tb, false, -1, cur.inside, in.patch, u, face});
         if (stopAtBoundary && cur.inside) stop = true;
         if (cur.inside) tLast = tb, aLast = aFace, inLast = onFace;  // entering
       }
       // Inside again: crossings since the last inside point (a sample or the entry).
       if (!stop && cur.inside && attr >= 0 && havePrev && (prev.inside || tLast > tPrev))
-        isoCrossings(tLast, aLast, inLast, t, aCur);
+        crossingsSince(tLast, aLast, inLast, t, aCur, cur);
       if (stop) break;
       if (cur.inside) tLast = t, aLast = aCur, inLast = cur;
       prev = cur;

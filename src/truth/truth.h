@@ -29,7 +29,10 @@ namespace igacast {
 // hulls of their Bezier control points (truth/spans.h: rays clipped to them, points
 // outside them are outside the piece). 4: the sphere tracing's shortest step 0.01 ->
 // 0.001 of a step (kSliverStep): edge slivers of 0.0016 footprints were skipped.
-inline constexpr int kTruthRevision = 4;
+// 5: isosurface crossings searched in each patch up to the interface with the next:
+// an attribute's jump over the isovalue at a non-conforming interface read as a
+// crossing (4 pixels of the bridge's closeup at 128x128).
+inline constexpr int kTruthRevision = 5;
 
 // The shortest step of the truth's sphere tracing outside the model, as a fraction of
 // its sample spacing: with the default 0.2 footprints, a sliver of the model longer
