@@ -116,18 +116,21 @@ bool missesByDefinition(const FaceMissNet<double>& piece, int ns, int nt, int le
 
 // Rays near the faces of the tricubic and ring cells, at margins from 1e-9 to 0.1 of
 // the face's box: rayMissesFace answers as the definition does, every time, and both
-// answers occur (a test where one answer never comes would show nothing).
+// answers occur, "missed" also where only quartering shows it (a test where one
+// answer never comes, or the walk is never taken, would show nothing).
 TEST(FaceMiss, DepthFirstWalkAnswersAsTheDefinition) {
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1), out(-0.3, 1.3);
-  int shown = 0, notShown = 0;
+  int shown = 0, shownQuartered = 0, notShown = 0;
+  std::uniform_int_distribution<int> pickFace(0, kFacesPerCell - 1);
   for (const char* name : {"tricubic", "ring"}) {
     NurbsModel nurbs = generateModel(name, nlohmann::json::object());
     validateModel(nurbs);
     const Model model = preprocess(nurbs);
     for (int k = 0; k < 400; ++k) {
-      const CellView<double> v = model.cells.view(k % model.cells.count());
-      const int f = k % kFacesPerCell;
+      const CellView<double> v =
+          model.cells.view(std::uniform_int_distribution<size_t>(0, model.cells.count() - 1)(rng));
+      const int f = pickFace(rng);
       glm::dvec3 lo, hi;
       faceControlBox(v, f, lo, hi);
       const double diag = glm::length(hi - lo);
@@ -155,10 +158,13 @@ TEST(FaceMiss, DepthFirstWalkAnswersAsTheDefinition) {
       const bool want = missesByDefinition(face, ns, nt, 0, m);
       ASSERT_EQ(rayMissesFace(v, f, ray, m), want) << name << " case " << k << " face " << f;
       (want ? shown : notShown)++;
+      // Shown only by quartering: the walk was taken.
+      if (want && !netMissesRay(face, (ns + 1) * (nt + 1), m)) ++shownQuartered;
     }
   }
-  std::printf("  %d shown missed, %d not\n", shown, notShown);
-  EXPECT_GT(shown, 50);
+  std::printf("  %d shown missed (%d of them by quartering), %d not\n", shown, shownQuartered,
+              notShown);
+  EXPECT_GT(shownQuartered, 50);
   EXPECT_GT(notShown, 50);
 }
 

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "generators/builder.h"
 #include "model/deboor.h"
 #include "model/io/model_io.h"
 #include "model/model.h"
@@ -229,9 +230,10 @@ TEST(Truth, SeesEdgeSliversOfThousandthsOfAPixel) {
 // patch's isosurface crosses; pixel (65, 93) crosses into cell 3044 with Psi - rho
 // -1.0e-7 on cell 5948's side of the interface, after +1.3e-6 at the sample before: a
 // crossing 0.03 footprints before the interface, which the search over both patches at
-// once (revision 4) missed, as the next patch is back above rho. The truth searches
-// each patch up to the interface: the first has no isosurface hit, the second the
-// render's.
+// once (revision 4) missed, as the next patch is back above rho; pixel (62, 103) is
+// another jump over the isovalue like the first. The truth searches each patch up to
+// the interface: (120, 87) and (62, 103) have no isosurface hit, (65, 93) the render's.
+// (CrossingsNearAPatchInterfaceAreEachPatchsOwn has the cases on both sides.)
 TEST(Truth, SearchesEachPatchUpToAnInterfaceForCrossings) {
   const Scene s = loadScene(test::sourcePath("scenes/bridge.json"));
   Model m = preprocess(loadSceneModel(s));
@@ -253,6 +255,61 @@ TEST(Truth, SearchesEachPatchUpToAnInterfaceForCrossings) {
       const double footprint = pixelPerT(cameraFrame(r.camera)) * ref.depthIso[i];
       EXPECT_NEAR(ref.depthIso[i], out.fb.depthIso[i], 1e-3 * footprint);
     }
+  }
+}
+
+// Two unit-cube-like trilinear patches side by side, x in [0, 1.5] and [1.5, 3], with
+// the attribute x on the first and x + jump on the second (linear: the control values
+// are the corners'), one ray along +x through both (t = x + 1). The truth's events
+// must be the crossings of each patch's own isosurface: none where the attribute jumps
+// over the isovalue at the interface, one just before and one just after it, one at
+// the interface itself where the attribute is continuous (jump 0, isovalue 1.5) or
+// continuous to rounding (jump 1e-12, the isovalue between the sides: neither side's
+// search has a sign change, the interface has one). The
+// sample spacing (0.2 footprints at pixelPerT 1, 0.5 world units around t = 2.5; at
+// pixelPerT 12, the whole of each patch in one step, so that the exit's call site
+// searches across the interface) puts the interface and each crossing within one step.
+TEST(Truth, CrossingsNearAPatchInterfaceAreEachPatchsOwn) {
+  for (double jump : {0.5, 0.0, 1e-12}) {
+    NurbsModel m;
+    m.name = "two_patches";
+    m.attributeNames = {"f"};
+    for (int q = 0; q < 2; ++q) {
+      const double x0 = 1.5 * q, x1 = 1.5 * (q + 1);
+      NurbsPatch P = gen::patchFromMap({1, 1, 1}, {1, 1, 1}, [&](double u, double v, double w) {
+        return glm::dvec3(x0 + (x1 - x0) * u, v, w);
+      });
+      std::vector<double> f;
+      for (const glm::dvec4& c : P.control) f.push_back(c.x + (q == 1 ? jump : 0.0));
+      P.attributes = {f};
+      m.patches.push_back(P);
+    }
+    validateModel(m);
+    struct Case {
+      double iso;
+      std::vector<double> t;  // the crossings' depths
+    };
+    const std::vector<Case> cases =
+        jump == 0.5   ? std::vector<Case>{{1.75, {}}, {1.45, {2.45}}, {2.1, {2.6}}, {0.5, {1.5}}}
+        : jump == 0.0 ? std::vector<Case>{{1.5, {2.5}}, {1.45, {2.45}}, {1.6, {2.6}}}
+                      : std::vector<Case>{{1.5 + 0.5e-12, {2.5}}};
+    for (const Case& c : cases)
+      for (double pixelPerT : {1.0, 12.0}) {
+        SCOPED_TRACE("jump " + std::to_string(jump) + " iso " + std::to_string(c.iso) +
+                     " pixelPerT " + std::to_string(pixelPerT));
+        TruthSettings ts;
+        ts.attribute = 0;
+        ts.iso = {IsoStyle<double>{c.iso}};
+        ts.boundary = BoundaryMode::Transparent;
+        const std::vector<TruthEvent> ev = TruthRenderer(m, ts).traceRay(
+            glm::dvec3(-1, 0.3, 0.6), glm::dvec3(1, 0, 0), pixelPerT, false);
+        std::vector<double> got;
+        for (const TruthEvent& e : ev)
+          if (e.iso) got.push_back(e.t);
+        ASSERT_EQ(got.size(), c.t.size());
+        // The bisection stops at 1e-12 model sizes; the interface's at 1e-13.
+        for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], c.t[k], 1e-10);
+      }
   }
 }
 

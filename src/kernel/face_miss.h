@@ -97,8 +97,8 @@ inline void splitBernstein(T* __restrict c, T* __restrict left, int n, int strid
 // quartering each alone halves the rows four times and the columns four times; and
 // a face shown missed has every quarter of every piece it looks at made (tricubic
 // grazing at 512x512: cast 247 -> 224 ms, 2 cores). The CPU's form: the GLSL twin
-// quarters one quarter at a time, to the same bits in a quarter of the private
-// memory.
+// quarters one quarter at a time, to the same bits, in kFaceMissLevels + 1 nets of
+// private memory instead of 4 kFaceMissLevels + 1.
 template <int L = 1, class T>
 inline void quarterNets(const T* c, int ns, int nt, T* out) {
   const int count = (ns + 1) * (nt + 1);

@@ -31,6 +31,12 @@ glm::dvec3 newtonStep(const glm::dmat3& J, const glm::dvec3& r) {
 
 TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& settings)
     : m_(model), s_(settings) {
+  if (s_.attribute >= 0) {
+    double lo = kInf, hi = -kInf;
+    for (const NurbsPatch& P : m_.patches)
+      for (double a : P.attributes[s_.attribute]) lo = std::min(lo, a), hi = std::max(hi, a);
+    if (hi >= lo) attributeSpan_ = hi - lo;
+  }
   uint32_t cell = 0;
   for (const NurbsPatch& P : m_.patches) {
     std::array<std::vector<double>, 3> br;
@@ -333,27 +339,54 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
     events.insert(events.end(), found.begin(), found.end());
   };
   // The crossings between two inside points, in each patch on its own: where the
-  // points lie in different patches, the interface between them is found by bisection
-  // and each side is searched up to it with its own patch's attribute there. The
-  // attribute may jump across an interface (a non-conforming one: the bridge's), and a
-  // jump over an isovalue is no crossing of either patch's isosurface (revision 5).
-  auto crossingsSince = [&](double tA, double aA, const Inside& inA, double tB, double aB,
+  // points lie in different patches, the end of the first patch is found by bisection,
+  // then the start of the next (past a gap, if the ray leaves the model between them),
+  // and each is searched up to the interface with its own patch's attribute there, for
+  // up to 4 interfaces between the points. The attribute may jump across an interface
+  // (a non-conforming one: the bridge's), and a jump over an isovalue is no crossing of
+  // either patch's isosurface (revision 5); where the two sides differ by no more than
+  // rounding and the bracket's 1e-13 model sizes can explain (1e-9 of the attribute's
+  // span or value), an isovalue between them is a crossing at the interface. (A ray
+  // that leaves a patch and comes back to it within one step is searched as one.)
+  auto crossingsSince = [&](double tA, double aA, Inside inA, double tB, double aB,
                             const Inside& inB) {
-    if (inA.patch == inB.patch) return isoCrossings(tA, aA, inA, tB, aB);
-    double lo = tA, hi = tB;
-    Inside inLo = inA, inHi = inB;
-    for (int k = 0; k < 200 && hi - lo > tolT; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      const Inside im = insideAt(mid, inLo);
-      if (!im.inside) break;  // left the model between the points: searched as one
-      if (im.patch == inA.patch)
-        lo = mid, inLo = im;
-      else
-        hi = mid, inHi = im;
+    for (int interfaces = 0; inA.patch != inB.patch && interfaces < 4; ++interfaces) {
+      double lo = tA, hi = tB;  // lo in inA's patch, hi not
+      Inside inLo = inA;
+      for (int k = 0; k < 200 && hi - lo > tolT; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        const Inside im = insideAt(mid, inLo);
+        if (im.inside && im.patch == inA.patch)
+          lo = mid, inLo = im;
+        else
+          hi = mid;
+      }
+      double tGap = hi, tNext = tB;  // tGap outside the model, tNext inside it
+      Inside inNext = inB;
+      const Inside atHi = insideAt(hi, inB);
+      if (atHi.inside) {
+        tNext = hi, inNext = atHi;
+      } else {
+        for (int k = 0; k < 200 && tNext - tGap > tolT; ++k) {
+          const double mid = 0.5 * (tGap + tNext);
+          const Inside im = insideAt(mid, inB);
+          if (im.inside)
+            tNext = mid, inNext = im;
+          else
+            tGap = mid;
+        }
+      }
+      const double aLo = attributeAt(inLo), aNext = attributeAt(inNext);
+      isoCrossings(tA, aA, inA, lo, aLo);
+      const double rounding = 1e-9 * std::max({attributeSpan_, std::abs(aLo), std::abs(aNext)});
+      if (atHi.inside && std::abs(aNext - aLo) <= rounding)
+        for (size_t i = 0; i < s_.iso.size(); ++i)
+          if ((aLo < s_.iso[i].value) != (aNext < s_.iso[i].value))
+            events.push_back(
+                {0.5 * (lo + hi), true, static_cast<int>(i), false, inLo.patch, inLo.u, -1});
+      tA = tNext, aA = aNext, inA = inNext;
     }
-    if (hi - lo > tolT) return isoCrossings(tA, aA, inA, tB, aB);
-    isoCrossings(tA, aA, inA, lo, attributeAt(inLo));
-    isoCrossings(hi, attributeAt(inHi), inHi, tB, aB);
+    isoCrossings(tA, aA, inA, tB, aB);
   };
   while (next < hits.size() && !stop) {
     // A range of overlapping bounds.

@@ -102,6 +102,7 @@ class TruthRenderer {
   const NurbsModel& m_;
   TruthSettings s_;
   double size_ = 1;
+  double attributeSpan_ = 0;  // max - min of the attribute's control values
   std::vector<TruthSpan> spans_;
   std::vector<glm::dvec3> patchLo_, patchHi_;  // parameter ranges
   std::vector<uint32_t> patchFirstCell_;

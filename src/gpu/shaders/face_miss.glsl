@@ -2,9 +2,10 @@
 // evaluation, from the face's control net projected on the ray's two planes, halved as
 // in Bezier clipping until every piece lies wholly on one side of a line through the
 // ray. The same steps in the same order as the C++: additions, halvings and products,
-// no division or square root.
+// no division or square root; where the C++ makes a piece's four quarters at once
+// (quarterNets), the same values, this twin makes the one it looks at (quarterNet).
 //
-// The C++'s FaceMissNet nets[kFaceMissLevels + 1] (c1, c2, w of each level's piece) is
+// The nets of each level's piece (c1, c2, w; the C++'s face net and quarters) are
 // the module-scope array gFaceMissNets here, net l's k-th array (c1, c2, w) at
 // faceMissBase(l, k): a GLSL function takes an array by copy, so the functions below
 // work on that one array by offsets. Each halving is faceMissMid, `precise`
