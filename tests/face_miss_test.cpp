@@ -143,18 +143,8 @@ TEST(FaceMiss, DepthFirstWalkAnswersAsTheDefinition) {
       const Ray<double> ray = makeRay(p - 2.0 * model.size * d, d, 1e-3, 1e-6);
       const double m = diag * std::pow(10.0, -9.0 + 8.0 * unit(rng));
       const int ns = v.degree[faceAxisS(f)], nt = v.degree[faceAxisT(f)];
-      FaceMissNet<double> face{};
-      const double o1 = glm::dot(ray.n1, ray.o), o2 = glm::dot(ray.n2, ray.o);
-      for (int b = 0; b <= nt; ++b)
-        for (int a = 0; a <= ns; ++a) {
-          int ijk[3];
-          faceControlPoint(v.degree, f, a, b, ijk);
-          const double* q = v.ctrl + 4 * controlIndex(v, ijk[0], ijk[1], ijk[2]);
-          double* x = face.v + kFaceMissLanes * (a + b * (ns + 1));
-          x[0] = glm::dot(ray.n1, glm::dvec3(q[0], q[1], q[2])) - o1 * q[3];
-          x[1] = glm::dot(ray.n2, glm::dvec3(q[0], q[1], q[2])) - o2 * q[3];
-          x[2] = q[3];
-        }
+      FaceMissNet<double> face;
+      faceMissNet(v, f, ray, ns, nt, face);
       const bool want = missesByDefinition(face, ns, nt, 0, m);
       ASSERT_EQ(rayMissesFace(v, f, ray, m), want) << name << " case " << k << " face " << f;
       (want ? shown : notShown)++;

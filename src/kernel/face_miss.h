@@ -144,6 +144,27 @@ inline bool netMissesRay(const FaceMissNet<T>& net, int count, T m) {
   return netMissesRay(net.v, count, m);
 }
 
+// The nets of face f (degrees ns, nt) projected on the ray's planes (FaceMissNet's
+// layout): c_k = n_k . q.xyz - (n_k . o) w and the weight w of each control point. The
+// GLSL twin does the same at the head of its rayMissesFace.
+template <class T>
+inline void faceMissNet(const CellView<T>& cell, int f, const Ray<T>& ray, int ns, int nt,
+                        FaceMissNet<T>& net) {
+  const T o1 = glm::dot(ray.n1, ray.o), o2 = glm::dot(ray.n2, ray.o);
+  for (int b = 0; b <= nt; ++b)
+    for (int a = 0; a <= ns; ++a) {
+      int ijk[3];
+      faceControlPoint(cell.degree, f, a, b, ijk);
+      const T* q = cell.ctrl + 4 * controlIndex(cell, ijk[0], ijk[1], ijk[2]);
+      T* v = net.v + kFaceMissLanes * (a + b * (ns + 1));
+      const Vec3<T> x(q[0], q[1], q[2]);
+      v[0] = glm::dot(ray.n1, x) - o1 * q[3];
+      v[1] = glm::dot(ray.n2, x) - o2 * q[3];
+      v[2] = q[3];
+      v[3] = T(0);
+    }
+}
+
 namespace detail {
 
 // rayMissesFace with the face's degrees NS, NT fixed at compile time (>= 0), else (-1)
@@ -161,19 +182,7 @@ inline bool rayMissesFaceN(const CellView<T>& cell, int f, const Ray<T>& ray, T 
   FaceMissNet<T> face;
   T quarters[kFaceMissLevels][4 * kMaxOrder * kMaxOrder * L];
   int child[kFaceMissLevels];
-  const T o1 = glm::dot(ray.n1, ray.o), o2 = glm::dot(ray.n2, ray.o);
-  for (int b = 0; b <= nt; ++b)
-    for (int a = 0; a <= ns; ++a) {
-      int ijk[3];
-      faceControlPoint(cell.degree, f, a, b, ijk);
-      const T* q = cell.ctrl + 4 * controlIndex(cell, ijk[0], ijk[1], ijk[2]);
-      T* v = face.v + L * (a + b * (ns + 1));
-      const Vec3<T> x(q[0], q[1], q[2]);
-      v[0] = glm::dot(ray.n1, x) - o1 * q[3];
-      v[1] = glm::dot(ray.n2, x) - o2 * q[3];
-      v[2] = q[3];
-      v[3] = T(0);
-    }
+  faceMissNet(cell, f, ray, ns, nt, face);
   if (netMissesRay(face, count, m)) return true;
   // Depth-first over the quarters: level l's next quarter is child[l]. The face is
   // shown missed where every quarter of every piece not shown is, so the order does
