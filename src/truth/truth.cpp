@@ -27,6 +27,23 @@ glm::dvec3 newtonStep(const glm::dmat3& J, const glm::dvec3& r) {
   return glm::inverse(JtJ + glm::dmat3(lambda)) * (glm::transpose(J) * r);
 }
 
+// Which side of a bisection a midpoint lies on (Side::Stop: the search ends there).
+enum class Side { Lo, Hi, Stop };
+
+// Bisection of [lo, hi] until it is no wider than tol, at most 200 halvings: side(mid)
+// says which end the midpoint replaces (and may keep what the caller needs of it). The
+// truth's four searches (a boundary crossing, an isosurface crossing, the end of a patch
+// and the start of the next) are this loop with their own side.
+template <class SideOf>
+void bisect(double& lo, double& hi, double tol, SideOf side) {
+  for (int k = 0; k < 200 && hi - lo > tol; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const Side s = side(mid);
+    if (s == Side::Stop) break;
+    (s == Side::Lo ? lo : hi) = mid;
+  }
+}
+
 }  // namespace
 
 TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& settings)
@@ -321,17 +338,15 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
       if ((aA < rho) == (aB < rho)) continue;
       double lo = tA, hi = tB, flo = aA - rho;
       Inside in = inA;
-      for (int k = 0; k < 200 && hi - lo > 1e-12 * size_; ++k) {
-        const double mid = 0.5 * (lo + hi);
+      bisect(lo, hi, 1e-12 * size_, [&](double mid) {
         const Inside im = insideAt(mid, in);
-        if (!im.inside) break;  // left the model between the points
+        if (!im.inside) return Side::Stop;  // left the model between the points
         in = im;
         const double fm = attributeAt(im) - rho;
-        if ((fm < 0.0) == (flo < 0.0))
-          lo = mid, flo = fm;
-        else
-          hi = mid;
-      }
+        if ((fm < 0.0) != (flo < 0.0)) return Side::Hi;
+        flo = fm;
+        return Side::Lo;
+      });
       found.push_back({0.5 * (lo + hi), true, static_cast<int>(i), false, in.patch, in.u, -1});
     }
     std::sort(found.begin(), found.end(),
@@ -353,28 +368,24 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
     for (int interfaces = 0; inA.patch != inB.patch && interfaces < 4; ++interfaces) {
       double lo = tA, hi = tB;  // lo in inA's patch, hi not
       Inside inLo = inA;
-      for (int k = 0; k < 200 && hi - lo > tolT; ++k) {
-        const double mid = 0.5 * (lo + hi);
+      bisect(lo, hi, tolT, [&](double mid) {
         const Inside im = insideAt(mid, inLo);
-        if (im.inside && im.patch == inA.patch)
-          lo = mid, inLo = im;
-        else
-          hi = mid;
-      }
+        if (!im.inside || im.patch != inA.patch) return Side::Hi;
+        inLo = im;
+        return Side::Lo;
+      });
       double tGap = hi, tNext = tB;  // tGap outside the model, tNext inside it
       Inside inNext = inB;
       const Inside atHi = insideAt(hi, inB);
       if (atHi.inside) {
         tNext = hi, inNext = atHi;
       } else {
-        for (int k = 0; k < 200 && tNext - tGap > tolT; ++k) {
-          const double mid = 0.5 * (tGap + tNext);
+        bisect(tGap, tNext, tolT, [&](double mid) {
           const Inside im = insideAt(mid, inB);
-          if (im.inside)
-            tNext = mid, inNext = im;
-          else
-            tGap = mid;
-        }
+          if (!im.inside) return Side::Lo;
+          inNext = im;
+          return Side::Hi;
+        });
       }
       const double aLo = attributeAt(inLo), aNext = attributeAt(inNext);
       isoCrossings(tA, aA, inA, lo, aLo);
@@ -408,15 +419,11 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
         // Boundary crossing in (tPrev, t): bisection, then Newton on the patch face.
         double lo = tPrev, hi = t;
         Inside in = prev.inside ? prev : cur;
-        for (int k = 0; k < 200 && hi - lo > tolT; ++k) {
-          const double mid = 0.5 * (lo + hi);
+        bisect(lo, hi, tolT, [&](double mid) {
           const Inside im = insideAt(mid, in);
-          if (im.inside == prev.inside)
-            lo = mid;
-          else
-            hi = mid;
           if (im.inside) in = im;
-        }
+          return im.inside == prev.inside ? Side::Lo : Side::Hi;
+        });
         double tb = 0.5 * (lo + hi);
         const int face = boundaryFace(in.patch, in.u);
         glm::dvec3 u = in.u;
