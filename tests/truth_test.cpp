@@ -313,5 +313,80 @@ TEST(Truth, CrossingsNearAPatchInterfaceAreEachPatchsOwn) {
   }
 }
 
+// One trilinear patch, x in [0, 3], with a knot of full multiplicity (2, its degree
+// + 1) at x = 1.5: two cells whose control points meet there (the geometry is
+// continuous) and whose attributes need not (x, and x + jump on the second cell). The
+// render searches each cell on its own, so a jump over the isovalue is no crossing;
+// the truth must read the patch's two pieces as two patches do
+// (CrossingsNearAPatchInterfaceAreEachPatchsOwn, the same ray and cases): an
+// attribute that is discontinuous inside one patch has interfaces of its own.
+TEST(Truth, AJumpAtAKnotOfFullMultiplicityIsNoCrossing) {
+  for (double jump : {0.5, 0.0}) {
+    NurbsModel m;
+    m.name = "torn_patch";
+    m.attributeNames = {"f"};
+    NurbsPatch P;
+    P.degree = {1, 1, 1};
+    P.knots = {std::vector<double>{0, 0, 0.5, 0.5, 1, 1}, std::vector<double>{0, 0, 1, 1},
+               std::vector<double>{0, 0, 1, 1}};
+    P.size = {4, 2, 2};
+    const double xs[4] = {0.0, 1.5, 1.5, 3.0};
+    std::vector<double> f;
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 4; ++i) {
+          P.control.push_back(glm::dvec4(xs[i], j, k, 1.0));
+          f.push_back(xs[i] + (i >= 2 ? jump : 0.0));
+        }
+    P.attributes = {f};
+    m.patches.push_back(P);
+    validateModel(m);
+    struct Case {
+      double iso;
+      std::vector<double> t;  // the crossings' depths
+    };
+    const std::vector<Case> cases =
+        jump == 0.5 ? std::vector<Case>{{1.75, {}}, {1.45, {2.45}}, {2.1, {2.6}}, {0.5, {1.5}}}
+                    : std::vector<Case>{{1.5, {2.5}}, {1.45, {2.45}}, {1.6, {2.6}}};
+    for (const Case& c : cases)
+      for (double pixelPerT : {1.0, 12.0}) {
+        SCOPED_TRACE("jump " + std::to_string(jump) + " iso " + std::to_string(c.iso) +
+                     " pixelPerT " + std::to_string(pixelPerT));
+        TruthSettings ts;
+        ts.attribute = 0;
+        ts.iso = {IsoStyle<double>{c.iso}};
+        ts.boundary = BoundaryMode::Transparent;
+        const std::vector<TruthEvent> ev = TruthRenderer(m, ts).traceRay(
+            glm::dvec3(-1, 0.3, 0.6), glm::dvec3(1, 0, 0), pixelPerT, false);
+        std::vector<double> got;
+        for (const TruthEvent& e : ev)
+          if (e.iso) got.push_back(e.t);
+        ASSERT_EQ(got.size(), c.t.size());
+        for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], c.t[k], 1e-10);
+      }
+    // The render's first isosurface hit on the same ray (the one pixel of a 1x1 image
+    // looks along the camera's axis): the truth's first crossing, or none.
+    Model model = preprocess(m);
+    Camera cam;
+    cam.eye = glm::dvec3(-1, 0.3, 0.6);
+    cam.target = glm::dvec3(0, 0.3, 0.6);
+    cam.up = glm::dvec3(0, 0, 1);
+    cam.width = cam.height = 1;
+    for (const Case& c : cases) {
+      SCOPED_TRACE("render: jump " + std::to_string(jump) + " iso " + std::to_string(c.iso));
+      RenderSettings rs;
+      rs.attribute = 0;
+      rs.kernel.isoCount = 1;
+      rs.kernel.iso[0] = IsoStyle<double>{c.iso};
+      rs.kernel.boundary = BoundaryMode::Transparent;
+      const RenderOutput out = renderFrame(model, cam, rs);
+      if (c.t.empty())
+        EXPECT_FALSE(std::isfinite(out.fb.depthIso[0])) << "render Ziso " << out.fb.depthIso[0];
+      else  // the render's bisection stops at 1e-4 footprints (1e-3 world units here)
+        EXPECT_NEAR(out.fb.depthIso[0], c.t[0], 1e-6);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace igacast

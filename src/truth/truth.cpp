@@ -68,6 +68,14 @@ TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& setti
       phi[d] = U[P.size[d]];
       cells *= br[d].size() - 1;
     }
+    std::array<std::vector<double>, 3> tears;
+    for (int d = 0; d < 3; ++d) {
+      const auto& U = P.knots[d];
+      const int p = P.degree[d];
+      for (int i = p + 1; i < P.size[d]; ++i)
+        if (U[i] > U[i - 1] && U[i] < U[P.size[d]] && U[i + p] == U[i]) tears[d].push_back(U[i]);
+    }
+    tears_.push_back(tears);
     patchLo_.push_back(plo);
     patchHi_.push_back(phi);
     patchFirstCell_.push_back(cell);
@@ -297,6 +305,17 @@ void TruthRenderer::cellOf(int patch, const glm::dvec3& u, uint32_t& cell,
   cell = patchFirstCell_[patch] + static_cast<uint32_t>(s[0] + n[0] * (s[1] + n[1] * s[2]));
 }
 
+bool TruthRenderer::samePiece(const Inside& a, const Inside& b) const {
+  if (a.patch != b.patch) return false;
+  for (int d = 0; d < 3; ++d) {
+    const std::vector<double>& k = tears_[a.patch][d];
+    if (std::upper_bound(k.begin(), k.end(), a.u[d]) !=
+        std::upper_bound(k.begin(), k.end(), b.u[d]))
+      return false;
+  }
+  return true;
+}
+
 std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::dvec3& d,
                                                 double pixelPerT, bool stopAtBoundary,
                                                 uint64_t* evalCount) const {
@@ -353,24 +372,26 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
               [](const TruthEvent& x, const TruthEvent& y) { return x.t < y.t; });
     events.insert(events.end(), found.begin(), found.end());
   };
-  // The crossings between two inside points, in each patch on its own: where the
-  // points lie in different patches, the end of the first patch is found by bisection,
-  // then the start of the next (past a gap, if the ray leaves the model between them),
-  // and each is searched up to the interface with its own patch's attribute there, for
-  // up to 4 interfaces between the points. The attribute may jump across an interface
-  // (a non-conforming one: the bridge's), and a jump over an isovalue is no crossing of
-  // either patch's isosurface (revision 5); where the two sides differ by no more than
-  // rounding and the bracket's 1e-13 model sizes can explain (1e-9 of the attribute's
-  // span or value), an isovalue between them is a crossing at the interface. (A ray
-  // that leaves a patch and comes back to it within one step is searched as one.)
+  // The crossings between two inside points, in each piece on its own (a patch, or its
+  // part between interior knots of full multiplicity: samePiece): where the points lie
+  // in different pieces, the end of the first is found by bisection, then the start of
+  // the next (past a gap, if the ray leaves the model between them), and each is
+  // searched up to the interface with its own piece's attribute there, for up to 4
+  // interfaces between the points. The attribute may jump across an interface (a
+  // non-conforming one: the bridge's; a knot of full multiplicity), and a jump over an
+  // isovalue is no crossing of either piece's isosurface (revisions 5, 6); where the two
+  // sides differ by no more than rounding and the bracket's 1e-13 model sizes can
+  // explain (1e-9 of the attribute's span or value), an isovalue between them is a
+  // crossing at the interface. (A ray that leaves a piece and comes back to it within
+  // one step is searched as one.)
   auto crossingsSince = [&](double tA, double aA, Inside inA, double tB, double aB,
                             const Inside& inB) {
-    for (int interfaces = 0; inA.patch != inB.patch && interfaces < 4; ++interfaces) {
-      double lo = tA, hi = tB;  // lo in inA's patch, hi not
+    for (int interfaces = 0; !samePiece(inA, inB) && interfaces < 4; ++interfaces) {
+      double lo = tA, hi = tB;  // lo in inA's piece, hi not
       Inside inLo = inA;
       bisect(lo, hi, tolT, [&](double mid) {
         const Inside im = insideAt(mid, inLo);
-        if (!im.inside || im.patch != inA.patch) return Side::Hi;
+        if (!im.inside || !samePiece(im, inA)) return Side::Hi;
         inLo = im;
         return Side::Lo;
       });

@@ -31,8 +31,11 @@ namespace igacast {
 // 0.001 of a step (kSliverStep): edge slivers of 0.0016 footprints were skipped.
 // 5: isosurface crossings searched in each patch up to the interface with the next:
 // an attribute's jump over the isovalue at a non-conforming interface read as a
-// crossing (4 pixels of the bridge's closeup at 128x128).
-inline constexpr int kTruthRevision = 5;
+// crossing (4 pixels of the bridge's closeup at 128x128). 6: and in each piece of a
+// patch between its interior knots of full multiplicity (degree + 1), where the
+// attribute may jump as across an interface (no model of the suite has one: their
+// truths are those of revision 5 to the bit).
+inline constexpr int kTruthRevision = 6;
 
 // The shortest step of the truth's sphere tracing outside the model, as a fraction of
 // its sample spacing: with the default 0.2 footprints, a sliver of the model longer
@@ -98,6 +101,9 @@ class TruthRenderer {
                       double tGuess, uint64_t& evals) const;
   int boundaryFace(int patch, const glm::dvec3& u) const;
   void cellOf(int patch, const glm::dvec3& u, uint32_t& cell, glm::dvec3& local) const;
+  // Whether two inside points lie in one piece: the same patch, and between the same of
+  // its interior knots of full multiplicity in every direction (tears_).
+  bool samePiece(const Inside& a, const Inside& b) const;
 
   const NurbsModel& m_;
   TruthSettings s_;
@@ -107,6 +113,9 @@ class TruthRenderer {
   std::vector<glm::dvec3> patchLo_, patchHi_;  // parameter ranges
   std::vector<uint32_t> patchFirstCell_;
   std::vector<std::array<std::vector<double>, 3>> breaks_;  // non-empty span boundaries
+  // Interior knots of multiplicity degree + 1 (the basis, so the attribute, may jump
+  // there), per patch and direction, ascending.
+  std::vector<std::array<std::vector<double>, 3>> tears_;
 };
 
 }  // namespace igacast
