@@ -315,13 +315,13 @@ TEST(Truth, CrossingsNearAPatchInterfaceAreEachPatchsOwn) {
 
 // One trilinear patch, x in [0, 3], with a knot of full multiplicity (2, its degree
 // + 1) at x = 1.5: two cells whose control points meet there (the geometry is
-// continuous) and whose attributes need not (x, and x + jump on the second cell). The
-// render searches each cell on its own, so a jump over the isovalue is no crossing;
-// the truth must read the patch's two pieces as two patches do
-// (CrossingsNearAPatchInterfaceAreEachPatchsOwn, the same ray and cases): an
+// continuous) and whose attributes need not (x, and x + jump on the second cell, jumps
+// 0.5, 0 and 1e-12). The render searches each cell on its own, so a jump over the
+// isovalue is no crossing; the truth must read the patch's two pieces as two patches
+// do (CrossingsNearAPatchInterfaceAreEachPatchsOwn, the same ray and cases): an
 // attribute that is discontinuous inside one patch has interfaces of its own.
 TEST(Truth, AJumpAtAKnotOfFullMultiplicityIsNoCrossing) {
-  for (double jump : {0.5, 0.0}) {
+  for (double jump : {0.5, 0.0, 1e-12}) {
     NurbsModel m;
     m.name = "torn_patch";
     m.attributeNames = {"f"};
@@ -346,8 +346,9 @@ TEST(Truth, AJumpAtAKnotOfFullMultiplicityIsNoCrossing) {
       std::vector<double> t;  // the crossings' depths
     };
     const std::vector<Case> cases =
-        jump == 0.5 ? std::vector<Case>{{1.75, {}}, {1.45, {2.45}}, {2.1, {2.6}}, {0.5, {1.5}}}
-                    : std::vector<Case>{{1.5, {2.5}}, {1.45, {2.45}}, {1.6, {2.6}}};
+        jump == 0.5   ? std::vector<Case>{{1.75, {}}, {1.45, {2.45}}, {2.1, {2.6}}, {0.5, {1.5}}}
+        : jump == 0.0 ? std::vector<Case>{{1.5, {2.5}}, {1.45, {2.45}}, {1.6, {2.6}}}
+                      : std::vector<Case>{{1.5 + 0.5e-12, {2.5}}};
     for (const Case& c : cases)
       for (double pixelPerT : {1.0, 12.0}) {
         SCOPED_TRACE("jump " + std::to_string(jump) + " iso " + std::to_string(c.iso) +
@@ -365,7 +366,10 @@ TEST(Truth, AJumpAtAKnotOfFullMultiplicityIsNoCrossing) {
         for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], c.t[k], 1e-10);
       }
     // The render's first isosurface hit on the same ray (the one pixel of a 1x1 image
-    // looks along the camera's axis): the truth's first crossing, or none.
+    // looks along the camera's axis): the truth's first crossing, or none. (Not for the
+    // jump of 1e-12: the truth's crossing at an interface continuous to rounding is
+    // its own rule; neither of the render's cells holds the isovalue.)
+    if (jump == 1e-12) continue;
     Model model = preprocess(m);
     Camera cam;
     cam.eye = glm::dvec3(-1, 0.3, 0.6);
@@ -382,10 +386,70 @@ TEST(Truth, AJumpAtAKnotOfFullMultiplicityIsNoCrossing) {
       const RenderOutput out = renderFrame(model, cam, rs);
       if (c.t.empty())
         EXPECT_FALSE(std::isfinite(out.fb.depthIso[0])) << "render Ziso " << out.fb.depthIso[0];
-      else  // the render's bisection stops at 1e-4 footprints (1e-3 world units here)
+      else  // a millionth of the model: the attribute is linear along the ray, and the
+            // render's interpolation and Newton polish of its bracket (kernel/iso.h)
+            // land far closer than that
         EXPECT_NEAR(out.fb.depthIso[0], c.t[0], 1e-6);
     }
   }
+}
+
+// The patch of AJumpAtAKnotOfFullMultiplicityIsNoCrossing torn at its double knot: the
+// first piece ends at x = 1.4, the second starts at 1.6. The render matches the pieces'
+// faces as a patch's own, so the gap's sides are boundary; the truth's boundary events
+// must be on those faces (direction u: face 1 of the first piece, 0 of the second) at
+// the right depths, and its normal there along x as the render's (the nearest of the
+// patch's own faces, v = 0, gave a normal along y).
+TEST(Truth, ATornKnotOfFullMultiplicityHasBoundaryFacesOfItsOwn) {
+  NurbsModel m;
+  m.name = "torn_geometry";
+  NurbsPatch P;
+  P.degree = {1, 1, 1};
+  P.knots = {std::vector<double>{0, 0, 0.5, 0.5, 1, 1}, std::vector<double>{0, 0, 1, 1},
+             std::vector<double>{0, 0, 1, 1}};
+  P.size = {4, 2, 2};
+  const double xs[4] = {0.0, 1.4, 1.6, 3.0};
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 4; ++i) P.control.push_back(glm::dvec4(xs[i], j, k, 1.0));
+  m.patches.push_back(P);
+  validateModel(m);
+  TruthSettings ts;
+  ts.boundary = BoundaryMode::Transparent;
+  const std::vector<TruthEvent> ev =
+      TruthRenderer(m, ts).traceRay(glm::dvec3(-1, 0.3, 0.6), glm::dvec3(1, 0, 0), 1.0, false);
+  struct Expected {
+    double t;
+    bool entering;
+    int face;
+  };
+  const Expected want[4] = {{1.0, true, 0}, {2.4, false, 1}, {2.6, true, 0}, {4.0, false, 1}};
+  ASSERT_EQ(ev.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE("event " + std::to_string(k));
+    EXPECT_FALSE(ev[k].iso);
+    EXPECT_NEAR(ev[k].t, want[k].t, 1e-10);  // polished on the face to 1e-13 model sizes
+    EXPECT_EQ(ev[k].entering, want[k].entering);
+    EXPECT_EQ(ev[k].face, want[k].face);
+  }
+  // From inside the gap, the first hit is the second piece's face at x = 1.6: the
+  // truth's normal and the render's, facing the viewer (-x).
+  Model model = preprocess(m);
+  Camera cam;
+  cam.eye = glm::dvec3(1.5, 0.3, 0.6);
+  cam.target = glm::dvec3(2, 0.3, 0.6);
+  cam.up = glm::dvec3(0, 0, 1);
+  cam.width = cam.height = 1;
+  RenderSettings rs;
+  rs.kernel.boundary = BoundaryMode::Opaque;
+  const RenderOutput out = renderFrame(model, cam, rs);
+  TruthSettings to;
+  to.boundary = BoundaryMode::Opaque;
+  const Framebuffer ref = TruthRenderer(m, to).render(cam);
+  for (Channel c : {kNX, kNY, kNZ}) EXPECT_NEAR(ref.at(c, 0, 0), out.fb.at(c, 0, 0), 1e-6) << c;
+  EXPECT_NEAR(ref.at(kNX, 0, 0), -1.0, 1e-6);
+  EXPECT_NEAR(ref.depth[0], 0.1, 1e-10);
+  EXPECT_NEAR(out.fb.depth[0], 0.1, 1e-9);
 }
 
 }  // namespace

@@ -68,14 +68,37 @@ TruthRenderer::TruthRenderer(const NurbsModel& model, const TruthSettings& setti
       phi[d] = U[P.size[d]];
       cells *= br[d].size() - 1;
     }
-    std::array<std::vector<double>, 3> tears;
+    // Tears: at U[i] = .. = U[i + p] the pieces' control points are rows i - 1 (the
+    // left piece's last) and i (the right's first); the geometry is torn there where
+    // they differ by more than rounding (1e-12 of the patch's control box).
+    std::array<std::vector<double>, 3> tears, torn;
+    glm::dvec3 clo(kInf), chi(-kInf);
+    for (const glm::dvec4& q : P.control) {
+      clo = glm::min(clo, glm::dvec3(q) / q.w);
+      chi = glm::max(chi, glm::dvec3(q) / q.w);
+    }
+    const double same = 1e-12 * glm::length(chi - clo);
     for (int d = 0; d < 3; ++d) {
       const auto& U = P.knots[d];
       const int p = P.degree[d];
-      for (int i = p + 1; i < P.size[d]; ++i)
-        if (U[i] > U[i - 1] && U[i] < U[P.size[d]] && U[i + p] == U[i]) tears[d].push_back(U[i]);
+      for (int i = p + 1; i < P.size[d]; ++i) {
+        if (!(U[i] > U[i - 1] && U[i] < U[P.size[d]] && U[i + p] == U[i])) continue;
+        tears[d].push_back(U[i]);
+        const int e = (d + 1) % 3, f = (d + 2) % 3;
+        bool apart = false;
+        for (int j = 0; j < P.size[e]; ++j)
+          for (int k = 0; k < P.size[f]; ++k) {
+            int l[3], r[3];
+            l[d] = i - 1, r[d] = i, l[e] = r[e] = j, l[f] = r[f] = k;
+            const glm::dvec4 ql = P.control[P.index(l[0], l[1], l[2])];
+            const glm::dvec4 qr = P.control[P.index(r[0], r[1], r[2])];
+            apart |= glm::length(glm::dvec3(ql) / ql.w - glm::dvec3(qr) / qr.w) > same;
+          }
+        if (apart) torn[d].push_back(U[i]);
+      }
     }
     tears_.push_back(tears);
+    torn_.push_back(torn);
     patchLo_.push_back(plo);
     patchHi_.push_back(phi);
     patchFirstCell_.push_back(cell);
@@ -243,27 +266,39 @@ TruthRenderer::Inside TruthRenderer::locate(const glm::dvec3& p, const std::vect
   return r;
 }
 
-int TruthRenderer::boundaryFace(int patch, const glm::dvec3& u) const {
-  int best = 0;
+// The nearest of the faces of u's piece (in parameter units relative to the patch's
+// range): the patch's own, and those at the torn tears on either side of u (where the
+// geometry is continuous the pieces' faces are inside the model). A piece's high
+// face at a tear is evaluated just below it (the knot itself belongs to the next piece,
+// as in de Boor's span search).
+TruthRenderer::BoundaryFace TruthRenderer::boundaryFace(int patch, const glm::dvec3& u) const {
+  BoundaryFace best{0, patchLo_[patch][0]};
   double bestDist = kInf;
   for (int d = 0; d < 3; ++d) {
+    const std::vector<double>& k = torn_[patch][d];
+    const auto next = std::upper_bound(k.begin(), k.end(), u[d]);
+    const double lo = next == k.begin() ? patchLo_[patch][d] : *(next - 1);
+    const double hi = next == k.end()
+                          ? patchHi_[patch][d]
+                          : std::nextafter(*next, -std::numeric_limits<double>::infinity());
     const double range = patchHi_[patch][d] - patchLo_[patch][d];
-    const double a = (u[d] - patchLo_[patch][d]) / range, b = (patchHi_[patch][d] - u[d]) / range;
-    if (a < bestDist) bestDist = a, best = 2 * d;
-    if (b < bestDist) bestDist = b, best = 2 * d + 1;
+    const double a = (u[d] - lo) / range, b = (hi - u[d]) / range;
+    if (a < bestDist) bestDist = a, best = {2 * d, lo};
+    if (b < bestDist) bestDist = b, best = {2 * d + 1, hi};
   }
   return best;
 }
 
-// Newton on the patch face (its parameter d fixed at the range limit) against the two
+// Newton on the face (its parameter d fixed at the face's value) against the two
 // planes that contain the ray; returns the depth, or NaN if it does not converge.
-double TruthRenderer::polishOnFace(int patch, int face, const glm::dvec3& o, const glm::dvec3& d,
-                                   glm::dvec3& u, double tGuess, uint64_t& evals) const {
+double TruthRenderer::polishOnFace(int patch, BoundaryFace face, const glm::dvec3& o,
+                                   const glm::dvec3& d, glm::dvec3& u, double tGuess,
+                                   uint64_t& evals) const {
   const NurbsPatch& P = m_.patches[patch];
-  const int dir = face / 2;
+  const int dir = face.face / 2;
   const int a = dir == 0 ? 1 : 0, b = dir == 2 ? 1 : 2;
   glm::dvec3 x = u;
-  x[dir] = (face & 1) ? patchHi_[patch][dir] : patchLo_[patch][dir];
+  x[dir] = face.value;
   const glm::dvec3 h = std::abs(d.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 n1 = glm::normalize(glm::cross(d, h)), n2 = glm::cross(d, n1);
   for (int it = 0; it < 40; ++it) {
@@ -446,7 +481,7 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
           return im.inside == prev.inside ? Side::Lo : Side::Hi;
         });
         double tb = 0.5 * (lo + hi);
-        const int face = boundaryFace(in.patch, in.u);
+        const BoundaryFace face = boundaryFace(in.patch, in.u);
         glm::dvec3 u = in.u;
         const double tp = polishOnFace(in.patch, face, o, d, u, tb, evals);
         if (std::isfinite(tp))
@@ -457,7 +492,7 @@ std::vector<TruthEvent> TruthRenderer::traceRay(const glm::dvec3& o, const glm::
         onFace.u = u;
         const double aFace = attr >= 0 ? attributeAt(onFace) : 0.0;
         if (!cur.inside && attr >= 0) crossingsSince(tLast, aLast, inLast, tb, aFace, onFace);
-        events.push_back({tb, false, -1, cur.inside, in.patch, u, face});
+        events.push_back({tb, false, -1, cur.inside, in.patch, u, face.face});
         if (stopAtBoundary && cur.inside) stop = true;
         if (cur.inside) tLast = tb, aLast = aFace, inLast = onFace;  // entering
       }

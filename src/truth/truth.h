@@ -33,8 +33,9 @@ namespace igacast {
 // an attribute's jump over the isovalue at a non-conforming interface read as a
 // crossing (4 pixels of the bridge's closeup at 128x128). 6: and in each piece of a
 // patch between its interior knots of full multiplicity (degree + 1), where the
-// attribute may jump as across an interface (no model of the suite has one: their
-// truths are those of revision 5 to the bit).
+// attribute may jump as across an interface; where the geometry is torn there too,
+// the pieces' faces are boundary faces (the render's matcher has them so). No model of
+// the suite has such a knot: their truths are those of revision 5 to the bit.
 inline constexpr int kTruthRevision = 6;
 
 // The shortest step of the truth's sphere tracing outside the model, as a fraction of
@@ -97,9 +98,16 @@ class TruthRenderer {
   enum class Inversion { Inside, Outside, Failed };
   Inversion invertInPatch(int patch, const glm::dvec3& p, glm::dvec3& u, int maxIterations,
                           uint64_t& evals) const;
-  double polishOnFace(int patch, int face, const glm::dvec3& o, const glm::dvec3& d, glm::dvec3& u,
-                      double tGuess, uint64_t& evals) const;
-  int boundaryFace(int patch, const glm::dvec3& u) const;
+  // A boundary point's face: 2 d + side as a cell's, and the value of parameter d on it
+  // (the patch's range limit, or a tear: the render matches the faces of a patch's
+  // pieces at its knots of full multiplicity as it matches the patch's own).
+  struct BoundaryFace {
+    int face;
+    double value;
+  };
+  double polishOnFace(int patch, BoundaryFace face, const glm::dvec3& o, const glm::dvec3& d,
+                      glm::dvec3& u, double tGuess, uint64_t& evals) const;
+  BoundaryFace boundaryFace(int patch, const glm::dvec3& u) const;
   void cellOf(int patch, const glm::dvec3& u, uint32_t& cell, glm::dvec3& local) const;
   // Whether two inside points lie in one piece: the same patch, and between the same of
   // its interior knots of full multiplicity in every direction (tears_).
@@ -116,6 +124,8 @@ class TruthRenderer {
   // Interior knots of multiplicity degree + 1 (the basis, so the attribute, may jump
   // there), per patch and direction, ascending.
   std::vector<std::array<std::vector<double>, 3>> tears_;
+  // The tears where the geometry is torn too (the pieces' faces differ): boundary faces.
+  std::vector<std::array<std::vector<double>, 3>> torn_;
 };
 
 }  // namespace igacast
