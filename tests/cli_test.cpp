@@ -305,6 +305,19 @@ TEST(Cli, RenderWritesTheDesignChannelsPngAndStats) {
   EXPECT_GT(j["counters"]["fragments"].get<double>(), 0.0);
   EXPECT_GT(j["counters"]["point_evaluations"].get<double>(), 0.0);
   EXPECT_TRUE(j["memory_bytes"].contains("list_extent"));
+  // Every pixel is of one kind, and every evaluation spent on one pixel (the evals
+  // channel): the sums are the image's pixels and the counter; the pier view shows the
+  // boundary and misses, each with evaluations.
+  double pixels = 0, evals = 0;
+  for (const char* k : {"miss", "boundary", "iso"}) {
+    pixels += j["pixels_by_kind"][k]["pixels"].get<double>();
+    evals += j["pixels_by_kind"][k]["point_evaluations"].get<double>();
+  }
+  EXPECT_EQ(pixels, 64 * 48);
+  EXPECT_EQ(evals, j["counters"]["point_evaluations"].get<double>());
+  EXPECT_GT(j["pixels_by_kind"]["boundary"]["pixels"].get<double>(), 0.0);
+  EXPECT_GT(j["pixels_by_kind"]["boundary"]["point_evaluations"].get<double>(), 0.0);
+  EXPECT_GT(j["pixels_by_kind"]["miss"]["pixels"].get<double>(), 0.0);
 }
 
 TEST(Cli, ThreadCountDoesNotChangeTheFile) {

@@ -4,6 +4,24 @@
 
 namespace igacast {
 
+nlohmann::json pixelsByKind(const Framebuffer& fb) {
+  // The kernel's pixel kinds (kernel/walk.h PixelKind), in its order.
+  static constexpr const char* kNames[3] = {"miss", "boundary", "iso"};
+  double pixels[3] = {0, 0, 0}, evals[3] = {0, 0, 0};
+  const std::vector<float>& kind = fb.plane[kKind];
+  const std::vector<float>& ev = fb.plane[kEvals];
+  for (size_t i = 0; i < kind.size(); ++i) {
+    const int k = static_cast<int>(kind[i]);
+    if (k < 0 || k > 2) continue;
+    pixels[k] += 1;
+    evals[k] += ev[i];
+  }
+  nlohmann::json j;
+  for (int k = 0; k < 3; ++k)
+    j[kNames[k]] = {{"pixels", pixels[k]}, {"point_evaluations", evals[k]}};
+  return j;
+}
+
 nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera& cam,
                            const RenderSettings& s, const RenderOutput& out) {
   nlohmann::json j;
@@ -50,6 +68,7 @@ nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera
                       {"anomalies", out.counters.anomalies}};
   for (const auto& [k, v] : r.counters) c[k] = v;
   j["counters"] = c;
+  j["pixels_by_kind"] = pixelsByKind(out.fb);
   nlohmann::json mem = {{"model_control_points", m.cells.ctrl.size() * sizeof(double)},
                         {"framebuffer", static_cast<double>(cam.width) * cam.height *
                                             static_cast<double>(kFramebufferBytesPerPixel)}};
