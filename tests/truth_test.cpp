@@ -258,6 +258,42 @@ TEST(Truth, SearchesEachPatchUpToAnInterfaceForCrossings) {
   }
 }
 
+// The isovalues and expected crossing depths of the interface tests below (an
+// attribute x on the first side of x = 1.5 and x + jump on the second, a ray along +x
+// from (-1, 0.3, 0.6): t = x + 1), for jumps 0.5, 0 and 1e-12.
+struct InterfaceCase {
+  double iso;
+  std::vector<double> t;  // the crossings' depths
+};
+std::vector<InterfaceCase> interfaceCases(double jump) {
+  using V = std::vector<InterfaceCase>;
+  return jump == 0.5   ? V{{1.75, {}}, {1.45, {2.45}}, {2.1, {2.6}}, {0.5, {1.5}}}
+         : jump == 0.0 ? V{{1.5, {2.5}}, {1.45, {2.45}}, {1.6, {2.6}}}
+                       : V{{1.5 + 0.5e-12, {2.5}}};
+}
+
+// The truth's isosurface events on that ray, at two sample spacings, are the cases'.
+void expectInterfaceCrossings(const NurbsModel& m, double jump,
+                              const std::vector<InterfaceCase>& cases) {
+  for (const InterfaceCase& c : cases)
+    for (double pixelPerT : {1.0, 12.0}) {
+      SCOPED_TRACE("jump " + std::to_string(jump) + " iso " + std::to_string(c.iso) +
+                   " pixelPerT " + std::to_string(pixelPerT));
+      TruthSettings ts;
+      ts.attribute = 0;
+      ts.iso = {IsoStyle<double>{c.iso}};
+      ts.boundary = BoundaryMode::Transparent;
+      const std::vector<TruthEvent> ev = TruthRenderer(m, ts).traceRay(
+          glm::dvec3(-1, 0.3, 0.6), glm::dvec3(1, 0, 0), pixelPerT, false);
+      std::vector<double> got;
+      for (const TruthEvent& e : ev)
+        if (e.iso) got.push_back(e.t);
+      ASSERT_EQ(got.size(), c.t.size());
+      // The bisection stops at 1e-12 model sizes; the interface's at 1e-13.
+      for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], c.t[k], 1e-10);
+    }
+}
+
 // Two unit-cube-like trilinear patches side by side, x in [0, 1.5] and [1.5, 3], with
 // the attribute x on the first and x + jump on the second (linear: the control values
 // are the corners'), one ray along +x through both (t = x + 1). The truth's events
@@ -285,31 +321,8 @@ TEST(Truth, CrossingsNearAPatchInterfaceAreEachPatchsOwn) {
       m.patches.push_back(P);
     }
     validateModel(m);
-    struct Case {
-      double iso;
-      std::vector<double> t;  // the crossings' depths
-    };
-    const std::vector<Case> cases =
-        jump == 0.5   ? std::vector<Case>{{1.75, {}}, {1.45, {2.45}}, {2.1, {2.6}}, {0.5, {1.5}}}
-        : jump == 0.0 ? std::vector<Case>{{1.5, {2.5}}, {1.45, {2.45}}, {1.6, {2.6}}}
-                      : std::vector<Case>{{1.5 + 0.5e-12, {2.5}}};
-    for (const Case& c : cases)
-      for (double pixelPerT : {1.0, 12.0}) {
-        SCOPED_TRACE("jump " + std::to_string(jump) + " iso " + std::to_string(c.iso) +
-                     " pixelPerT " + std::to_string(pixelPerT));
-        TruthSettings ts;
-        ts.attribute = 0;
-        ts.iso = {IsoStyle<double>{c.iso}};
-        ts.boundary = BoundaryMode::Transparent;
-        const std::vector<TruthEvent> ev = TruthRenderer(m, ts).traceRay(
-            glm::dvec3(-1, 0.3, 0.6), glm::dvec3(1, 0, 0), pixelPerT, false);
-        std::vector<double> got;
-        for (const TruthEvent& e : ev)
-          if (e.iso) got.push_back(e.t);
-        ASSERT_EQ(got.size(), c.t.size());
-        // The bisection stops at 1e-12 model sizes; the interface's at 1e-13.
-        for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], c.t[k], 1e-10);
-      }
+    const std::vector<InterfaceCase> cases = interfaceCases(jump);
+    expectInterfaceCrossings(m, jump, cases);
   }
 }
 
@@ -341,30 +354,8 @@ TEST(Truth, AJumpAtAKnotOfFullMultiplicityIsNoCrossing) {
     P.attributes = {f};
     m.patches.push_back(P);
     validateModel(m);
-    struct Case {
-      double iso;
-      std::vector<double> t;  // the crossings' depths
-    };
-    const std::vector<Case> cases =
-        jump == 0.5   ? std::vector<Case>{{1.75, {}}, {1.45, {2.45}}, {2.1, {2.6}}, {0.5, {1.5}}}
-        : jump == 0.0 ? std::vector<Case>{{1.5, {2.5}}, {1.45, {2.45}}, {1.6, {2.6}}}
-                      : std::vector<Case>{{1.5 + 0.5e-12, {2.5}}};
-    for (const Case& c : cases)
-      for (double pixelPerT : {1.0, 12.0}) {
-        SCOPED_TRACE("jump " + std::to_string(jump) + " iso " + std::to_string(c.iso) +
-                     " pixelPerT " + std::to_string(pixelPerT));
-        TruthSettings ts;
-        ts.attribute = 0;
-        ts.iso = {IsoStyle<double>{c.iso}};
-        ts.boundary = BoundaryMode::Transparent;
-        const std::vector<TruthEvent> ev = TruthRenderer(m, ts).traceRay(
-            glm::dvec3(-1, 0.3, 0.6), glm::dvec3(1, 0, 0), pixelPerT, false);
-        std::vector<double> got;
-        for (const TruthEvent& e : ev)
-          if (e.iso) got.push_back(e.t);
-        ASSERT_EQ(got.size(), c.t.size());
-        for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], c.t[k], 1e-10);
-      }
+    const std::vector<InterfaceCase> cases = interfaceCases(jump);
+    expectInterfaceCrossings(m, jump, cases);
     // The render's first isosurface hit on the same ray (the one pixel of a 1x1 image
     // looks along the camera's axis): the truth's first crossing, or none. (Not for the
     // jump of 1e-12: the truth's crossing at an interface continuous to rounding is
@@ -376,7 +367,7 @@ TEST(Truth, AJumpAtAKnotOfFullMultiplicityIsNoCrossing) {
     cam.target = glm::dvec3(0, 0.3, 0.6);
     cam.up = glm::dvec3(0, 0, 1);
     cam.width = cam.height = 1;
-    for (const Case& c : cases) {
+    for (const InterfaceCase& c : cases) {
       SCOPED_TRACE("render: jump " + std::to_string(jump) + " iso " + std::to_string(c.iso));
       RenderSettings rs;
       rs.attribute = 0;
