@@ -24,6 +24,7 @@ set(igacast_test_sources
   kernel_test.cpp
   face_miss_test.cpp
   face_stop_test.cpp
+  quarter_boxes_test.cpp
   consistency_test.cpp
   frontends_test.cpp
   vtu_test.cpp

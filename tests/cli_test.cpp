@@ -305,6 +305,7 @@ TEST(Cli, RenderWritesTheDesignChannelsPngAndStats) {
   EXPECT_GT(j["counters"]["fragments"].get<double>(), 0.0);
   EXPECT_GT(j["counters"]["point_evaluations"].get<double>(), 0.0);
   EXPECT_TRUE(j["memory_bytes"].contains("list_extent"));
+  EXPECT_TRUE(j["memory_bytes"].contains("kernel_arrays"));
   // Every pixel is of one kind, and every evaluation spent on one pixel (the evals
   // channel): the sums are the image's pixels and the counter; the pier view shows the
   // boundary and misses, each with evaluations.

@@ -34,10 +34,23 @@ struct CellView {
   // vectorised kernel (KernelArrays::faceBoxes); nullptr: rayFaceBounds makes the box
   // (the GLSL twin has no such field, and makes it).
   const T* faceBoxes = nullptr;
+  // The control-point boxes of the four quarters of its curved faces (faceQuarterBoxes,
+  // 24 values each), made with faceBoxes: face f's at faceQuarterBoxes + 24
+  // faceQuarterIndex[f], none where that is < 0; nullptr: findFaceHits clips the
+  // candidate interval by the face's box only (the scalar reference and the GLSL twin).
+  const int32_t* faceQuarterIndex = nullptr;
+  const T* faceQuarterBoxes = nullptr;
 };
 
 // Values of CellView::faceBoxes per cell.
 inline constexpr int kFaceBoxValues = 36;
+// Values of CellView::faceQuarterBoxes per face that has them: 4 boxes (lo, hi).
+inline constexpr int kFaceQuarterBoxValues = 4 * 6;
+// The faces that have them: those whose control net bulges from the bilinear patch of
+// its corners by more than this much of the face's box diagonal (faceBulges). Flatter
+// faces' quarter boxes hardly shorten a ray's interval, and kept for every face they
+// took 813 MB on turbine_full (705,600 cells; its control points 196 MB).
+inline constexpr double kQuarterBoxBulge = 0.05;
 
 // The vectorised twin loads 4 of a row's attrW values from the row's first, so an
 // attrW array holds this many (zero) values past its last control point's.

@@ -6,6 +6,7 @@
 
 #include "kernel/face.h"
 #include "kernel/face_miss.h"
+#include "kernel/face_quarters.h"
 #include "kernel/hermite.h"
 #include "kernel/invert.h"
 #include "kernel/ray.h"
@@ -135,6 +136,20 @@ inline void rayFaceBounds(const CellView<T>& cell, int f, const Ray<T>& ray, T p
 
 namespace detail {
 
+// [tIn, tOut] clipped to [c0, c1] (c0 <= c1), the face-parameter guesses interpolated to
+// the new ends.
+template <class T>
+inline void clipInterval(T& tIn, T& tOut, Vec2<T>& stIn, Vec2<T>& stOut, T c0, T c1) {
+  const T len = tOut - tIn;
+  const Vec2<T> s0 = stIn, s1 = stOut;
+  if (len > T(0)) {
+    stIn = s0 + (s1 - s0) * ((c0 - tIn) / len);
+    stOut = s0 + (s1 - s0) * ((c1 - tIn) / len);
+  }
+  tIn = c0;
+  tOut = c1;
+}
+
 template <class T>
 inline bool acceptFaceHit(const FaceNewtonResult<T>& r, T tIn, T tOut, T slackT,
                           const KernelOptions<T>& opt) {
@@ -258,10 +273,10 @@ inline void refineBracket(const CellView<T>& cell, int f, const Ray<T>& ray, Roo
     const RootSample<T> m =
         rootSample(cell, f, ray, tm, a.u + w * (b.u - a.u), opt, counters, trace, surface);
     if (!m.ok) return;
-    // The crossing of the face's parameter plane lies outside the face: no hit here.
-    const Vec2<T> st = cellToFace(f, m.u);
-    const T out = T(0.25);
-    if (st.x < -out || st.x > T(1) + out || st.y < -out || st.y > T(1) + out) return;
+    // (A split's face parameters say nothing of where the ray crosses the face's plane:
+    // no bracket is given up for them. MFEM's pipe lost a hit at s = 0.72 behind a split
+    // half a cell from the plane at s = -0.35; the refinements' cap bounds the cost, 3%
+    // more evaluations there, none elsewhere in the suite's views.)
     if ((m.g < T(0)) == (a.g < T(0)))
       a = m;
     else
@@ -313,14 +328,27 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
     rayFaceBounds(cell, f, ray, T(1e-6) * std::abs(tOut) + T(0.01) * footprint(ray, tIn), b0, b1);
     const T c0 = std::max(tIn, b0), c1 = std::min(tOut, b1);
     if (c0 > c1) return;
-    const T len = tOut - tIn;
-    const Vec2<T> s0 = stIn, s1 = stOut;
-    if (len > T(0)) {
-      stIn = s0 + (s1 - s0) * ((c0 - tIn) / len);
-      stOut = s0 + (s1 - s0) * ((c1 - tIn) / len);
-    }
-    tIn = c0;
-    tOut = c1;
+    detail::clipInterval(tIn, tOut, stIn, stOut, c0, c1);
+  }
+  // Where the interval is to be sampled (not a flat hull's, below) and the face has its
+  // quarters' boxes (a curved face, in the vectorised kernel's arrays), it is clipped to
+  // them too, with
+  // the same growth: a ray in a curved face's box but beside the face (a grazing view's
+  // silhouettes) often meets none, or a shorter stretch of them, and each root sample
+  // saved is an inversion (tricubic grazing at 512x512: 2.13M -> 1.34M evaluations, the
+  // image the same). The scalar reference and the GLSL twin clip by the face's box only.
+  // A clipped interval is sampled even where it becomes shorter than a footprint: the
+  // flat-hull shortcut below holds for a flat hull, not for a stretch of a curved one.
+  bool sample = false;
+  if (cell.faceQuarterIndex && cell.faceQuarterIndex[f] >= 0 &&
+      opt.faces != FaceMethod::Heuristic && !(tOut - tIn < footprint(ray, tIn))) {
+    sample = true;
+    T q0, q1;
+    rayQuarterBounds(cell.faceQuarterBoxes + kFaceQuarterBoxValues * cell.faceQuarterIndex[f], ray,
+                     T(1e-6) * std::abs(tOut) + T(0.01) * footprint(ray, tIn), q0, q1);
+    const T c0 = std::max(tIn, q0), c1 = std::min(tOut, q1);
+    if (c0 > c1) return;
+    detail::clipInterval(tIn, tOut, stIn, stOut, c0, c1);
   }
   // A face touches its hull at its corner control points, so a hit can sit exactly at
   // the interval's ends (and the front end stores them in float): sample a little
@@ -342,7 +370,7 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   }
   // Flat-hull shortcut (a top view of a flat hull holds at most one hit): no sampling,
   // Newton from the mean of the two fragments' guesses.
-  if (tOut - tIn < fpIn) {
+  if (!sample && tOut - tIn < fpIn) {
     detail::addFaceHit(
         hits, detail::faceNewton(cell, f, ray, T(0.5) * (stIn + stOut), tIn, opt, counters, trace),
         tIn, tOut, slackT, dupT, opt, counters, trace, surface);

@@ -50,10 +50,12 @@ struct KernelScene {
   const uint32_t* surfaceFace;  // primary face of each surface
   const uint8_t* faceKind;      // kKindOuter / kKindInner / kKindDegenerate / kKindPartialContact
   const int32_t* faceTwin;      // the same surface seen from the neighbour, or -1
-  const uint8_t* twinOrientation;  // maps our face parameters to the twin's
-  bool simd = false;               // evaluate with the vectorised twin (CellView::simd)
-  const T* attrW = nullptr;        // w a per control point for it (CellView::attrW)
-  const T* faceBoxes = nullptr;    // kFaceBoxValues per cell (CellView::faceBoxes)
+  const uint8_t* twinOrientation;             // maps our face parameters to the twin's
+  bool simd = false;                          // evaluate with the vectorised twin (CellView::simd)
+  const T* attrW = nullptr;                   // w a per control point for it (CellView::attrW)
+  const T* faceBoxes = nullptr;               // kFaceBoxValues per cell (CellView::faceBoxes)
+  const int32_t* faceQuarterIndex = nullptr;  // 6 per cell (CellView::faceQuarterIndex)
+  const T* faceQuarterBoxes = nullptr;        // kFaceQuarterBoxValues per face listed
 
   CellView<T> cell(uint32_t c) const {
     CellView<T> v;
@@ -66,6 +68,8 @@ struct KernelScene {
     v.simd = simd;
     v.attrW = attrW ? attrW + cellOffset[c] : nullptr;
     v.faceBoxes = faceBoxes ? faceBoxes + size_t(kFaceBoxValues) * c : nullptr;
+    v.faceQuarterIndex = faceQuarterIndex ? faceQuarterIndex + size_t(kFacesPerCell) * c : nullptr;
+    v.faceQuarterBoxes = faceQuarterBoxes;
     return v;
   }
 };

@@ -32,6 +32,22 @@ KernelArraysCache& KernelArraysCache::operator=(const KernelArraysCache&) {
   return *this;
 }
 
+namespace {
+template <class T>
+size_t arrayBytes(const KernelArrays<T>& k) {
+  size_t n = k.ctrl.size() + k.size.size() + k.lo.size() + k.hi.size() + k.faceBoxes.size() +
+             k.faceQuarterBoxes.size() + k.faceQuarterIndex.size() * sizeof(int32_t) / sizeof(T);
+  for (const AttributeArrays<T>& a : k.attributes)
+    n += a.attr.size() + a.bounds.size() + a.attrW.size();
+  return n * sizeof(T);
+}
+}  // namespace
+
+size_t KernelArraysCache::bytes() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return arrayBytes(float_) + arrayBytes(double_);
+}
+
 template <class T>
 const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, bool weighted,
                                               double* ms) {
@@ -65,6 +81,7 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
     else
       ctrl = c.ctrl.data();
     k.faceBoxes.resize(size_t(kFaceBoxValues) * c.count());
+    k.faceQuarterIndex.resize(size_t(kFacesPerCell) * c.count());
     // Per cell on every core (each box its own, so the same bits in any order): with the
     // loops below, turbine_full's kernel_arrays_ms 247-260 -> 183-195 ms on 2 cores.
     parallelFor(c.count(), [&](size_t i) {
@@ -74,6 +91,19 @@ const KernelArrays<T>& KernelArraysCache::get(const CellSet& c, int attribute, b
         faceControlBox(v, f, lo, hi);
         T* b = &k.faceBoxes[size_t(kFaceBoxValues) * i + 6 * f];
         for (int d = 0; d < 3; ++d) b[d] = lo[d], b[3 + d] = hi[d];
+        k.faceQuarterIndex[size_t(kFacesPerCell) * i + f] =
+            faceBulges(v, f, lo, hi, T(kQuarterBoxBulge)) ? 1 : -1;
+      }
+    });
+    // The curved faces' places in order, then their quarters' boxes.
+    int32_t listed = 0;
+    for (int32_t& x : k.faceQuarterIndex) x = x > 0 ? listed++ : -1;
+    k.faceQuarterBoxes.resize(size_t(kFaceQuarterBoxValues) * listed);
+    parallelFor(c.count(), [&](size_t i) {
+      const CellView<T> v = c.viewIn(ctrl, i);
+      for (int f = 0; f < kFacesPerCell; ++f) {
+        const int32_t x = k.faceQuarterIndex[size_t(kFacesPerCell) * i + f];
+        if (x >= 0) faceQuarterBoxes(v, f, &k.faceQuarterBoxes[size_t(kFaceQuarterBoxValues) * x]);
       }
     });
   }

@@ -35,6 +35,11 @@ struct KernelArrays {
   // kFaceBoxValues per cell: its faces' control-point boxes in T (faceControlBox), for
   // the vectorised kernel (CellView::faceBoxes); empty until asked.
   std::vector<T> faceBoxes;
+  // The boxes of the curved faces' quarters (faceQuarterBoxes, kFaceQuarterBoxValues per
+  // face listed), made with faceBoxes; faceQuarterIndex: 6 per cell, the face's place in
+  // them or -1 (CellView::faceQuarterIndex).
+  std::vector<int32_t> faceQuarterIndex;
+  std::vector<T> faceQuarterBoxes;
   bool converted = false;  // ctrl, size, lo, hi filled (float)
 };
 
@@ -51,6 +56,9 @@ class KernelArraysCache {
   template <class T>
   const KernelArrays<T>& get(const CellSet& cells, int attribute, bool weighted,
                              double* ms = nullptr);
+
+  // The bytes of every array made so far, of both precisions (the stats' memory).
+  size_t bytes();
 
  private:
   std::mutex mutex_;

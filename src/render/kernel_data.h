@@ -50,7 +50,8 @@ void makeKernelData(const Model& m, int attribute, KernelData<T>& out) {
 
 // The scene for the vectorised kernel (--kernel simd): its flag, the attribute's
 // control values times their weights, rounded once as the scalar kernel rounds them,
-// and the faces' control-point boxes (the model's, made on first use).
+// and the faces' control-point boxes and their quarters' (the model's, made on first
+// use).
 template <class T>
 void useSimdKernel(const Model& m, int attribute, KernelData<T>& out) {
   KernelScene<T>& s = out.scene;
@@ -58,6 +59,8 @@ void useSimdKernel(const Model& m, int attribute, KernelData<T>& out) {
   double ms = 0.0;
   const KernelArrays<T>& k = m.kernelArrays.get<T>(m.cells, attribute, true, &ms);
   s.faceBoxes = k.faceBoxes.data();
+  s.faceQuarterIndex = k.faceQuarterIndex.data();
+  s.faceQuarterBoxes = k.faceQuarterBoxes.data();
   if (attribute >= 0) s.attrW = k.attributes[attribute].attrW.data();
   out.arraysMs += ms;
 }

@@ -71,7 +71,8 @@ nlohmann::json renderStats(const StatsContext& ctx, const Model& m, const Camera
   j["pixels_by_kind"] = pixelsByKind(out.fb);
   nlohmann::json mem = {{"model_control_points", m.cells.ctrl.size() * sizeof(double)},
                         {"framebuffer", static_cast<double>(cam.width) * cam.height *
-                                            static_cast<double>(kFramebufferBytesPerPixel)}};
+                                            static_cast<double>(kFramebufferBytesPerPixel)},
+                        {"kernel_arrays", m.kernelArrays.bytes()}};
   for (const auto& [k, v] : r.memory) mem[k] = v;
   j["memory_bytes"] = mem;
   return j;

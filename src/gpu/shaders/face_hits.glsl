@@ -459,11 +459,6 @@ void findFaceHits(CellView cell, int f, Ray ray, SCALAR tIn, SCALAR tOut, SCALAR
       const RootSample m = sampled;
       state = afterRefine;
       if (!m.ok) continue;
-      // The crossing of the face's parameter plane lies outside the face: no hit here.
-      const SCALAR2 st = cellToFace(f, m.u);
-      const SCALAR out_ = SCALAR(0.25LF);
-      if (st.x < -out_ || st.x > SCALAR(1) + out_ || st.y < -out_ || st.y > SCALAR(1) + out_)
-        continue;
       if ((m.g < SCALAR(0)) == (a.g < SCALAR(0)))
         a = m;
       else
