@@ -3,9 +3,13 @@
 // the clip; each box holds its quarter of the face and lies in the face's box; the clip
 // finds the hits found without it, and spends no more evaluations, fewer on curved
 // faces. Over every model of the suite.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "kernel/evaluate.h"
 #include "kernel/face_hits.h"
@@ -20,9 +24,11 @@ class QuarterBoxModels : public ::testing::TestWithParam<test::NamedModel> {};
 // Random faces, 40 random points of each quarter k (s in [0, 1/2] or [1/2, 1] by bit 0
 // of k, t by bit 1): every point inside box k, without tolerance (the boxes are grown by
 // 64 ulp of their coordinates, the evaluation is good to a few), and box k inside the
-// face's control-point box grown by 1e-12 model sizes (the quarter's net is a convex
-// combination of the face's: its points lie in the face's hull up to rounding). A box
-// of the wrong quarter, or of the homogeneous points undivided, fails the first.
+// face's control-point box grown by 1e-12 of the model's size plus its coordinates'
+// magnitude (the quarter's net is a convex combination of the face's: its points lie in
+// the face's hull up to rounding, and the boxes' growth is 64 ulp, 1.4e-14 of the
+// coordinates). A box of the wrong quarter, or of the homogeneous points undivided,
+// fails the first.
 TEST_P(QuarterBoxModels, EachBoxHoldsItsQuarterOfTheFace) {
   const Model m = preprocess(GetParam().load());
   std::mt19937_64 rng(20261225);
@@ -35,7 +41,7 @@ TEST_P(QuarterBoxModels, EachBoxHoldsItsQuarterOfTheFace) {
       faceQuarterBoxes(v, f, boxes);
       glm::dvec3 flo, fhi;
       faceControlBox(v, f, flo, fhi);
-      const double grow = 1e-12 * m.size;
+      const double grow = 1e-12 * (m.size + glm::length(glm::abs(flo) + glm::abs(fhi)));
       for (int k = 0; k < 4; ++k) {
         const double* b = boxes + 6 * k;
         for (int d = 0; d < 3; ++d) {
@@ -55,6 +61,50 @@ TEST_P(QuarterBoxModels, EachBoxHoldsItsQuarterOfTheFace) {
       }
     }
   }
+}
+
+// rayQuarterBounds against rayBoxInterval, box by box: four boxes, one of them behind
+// the origin and one holding it, rays along each axis (a zero direction component:
+// the slab test's other branch), along a diagonal and random ones: the union of
+// rayBoxInterval's non-empty intervals, each box grown by the pad, to 1e-14 (products by
+// the inverse against its quotients); empty where every box is missed.
+TEST(QuarterBoxes, RayBoundsAreTheUnionOfTheBoxIntervals) {
+  const double boxes[24] = {0,  0,  0,  1,  1,  1,  2,   0,   0,   3,   1,   1,
+                            -5, -5, -5, -4, -4, -4, 0.4, 0.4, 0.4, 0.6, 0.6, 0.6};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> sym(-1, 1);
+  std::vector<std::pair<glm::dvec3, glm::dvec3>> rays = {
+      {{-1, 0.5, 0.5}, {1, 0, 0}},  {{0.5, -1, 0.5}, {0, 1, 0}}, {{0.5, 0.5, -1}, {0, 0, 1}},
+      {{0.5, 0.5, 0.5}, {1, 0, 0}}, {{-1, 2, 0.5}, {1, 0, 0}},   {{-1, -1, -1}, {1, 1, 1}},
+      {{3.5, 0.5, 0.5}, {-1, 0, 0}}};
+  for (int k = 0; k < 200; ++k)
+    rays.push_back({{sym(rng), sym(rng), sym(rng)}, {sym(rng), sym(rng), sym(rng)}});
+  const double pad = 0.01;
+  int empty = 0, nonEmpty = 0;
+  for (const auto& [o, dir] : rays) {
+    if (glm::length(dir) < 1e-3) continue;
+    const Ray<double> ray = makeRay(o, glm::normalize(dir), 1e-3, 0.0);
+    double w0 = std::numeric_limits<double>::infinity(), w1 = -w0;
+    for (int b = 0; b < 4; ++b) {
+      double lo[3], hi[3], t0, t1;
+      for (int d = 0; d < 3; ++d)
+        lo[d] = boxes[6 * b + d] - pad, hi[d] = boxes[6 * b + 3 + d] + pad;
+      rayBoxInterval(ray.o, ray.d, lo, hi, t0, t1);
+      if (t0 <= t1) w0 = std::min(w0, t0), w1 = std::max(w1, t1);
+    }
+    double q0, q1;
+    rayQuarterBounds(boxes, ray, pad, q0, q1);
+    if (!(w0 <= w1)) {
+      ++empty;
+      EXPECT_GT(q0, q1) << "origin " << o.x << "," << o.y << "," << o.z;
+      continue;
+    }
+    ++nonEmpty;
+    EXPECT_NEAR(q0, w0, 1e-14 * (1 + std::abs(w0))) << "origin " << o.x << "," << o.y << "," << o.z;
+    EXPECT_NEAR(q1, w1, 1e-14 * (1 + std::abs(w1))) << "origin " << o.x << "," << o.y << "," << o.z;
+  }
+  EXPECT_GT(empty, 10);
+  EXPECT_GT(nonEmpty, 10);
 }
 
 struct Query {

@@ -332,20 +332,21 @@ inline void findFaceHits(const CellView<T>& cell, int f, const Ray<T>& ray, T tI
   }
   // Where the interval is to be sampled (not a flat hull's, below) and the face has its
   // quarters' boxes (a curved face, in the vectorised kernel's arrays), it is clipped to
-  // them too, with
-  // the same growth: a ray in a curved face's box but beside the face (a grazing view's
-  // silhouettes) often meets none, or a shorter stretch of them, and each root sample
-  // saved is an inversion (tricubic grazing at 512x512: 2.13M -> 1.34M evaluations, the
-  // image the same). The scalar reference and the GLSL twin clip by the face's box only.
-  // A clipped interval is sampled even where it becomes shorter than a footprint: the
-  // flat-hull shortcut below holds for a flat hull, not for a stretch of a curved one.
+  // them too, with the same growth: a ray in a curved face's box but beside the face (a
+  // grazing view's silhouettes) often meets none, or a shorter stretch of them, and each
+  // root sample saved is an inversion (tricubic grazing at 512x512: 2.13M -> 1.34M
+  // evaluations, the image the same). The scalar reference and the GLSL twin clip by the
+  // face's box only. A clipped interval is sampled even where it becomes shorter than a
+  // footprint: the flat-hull shortcut below holds for a flat hull, not for a stretch of a
+  // curved one.
   bool sample = false;
   if (cell.faceQuarterIndex && cell.faceQuarterIndex[f] >= 0 &&
       opt.faces != FaceMethod::Heuristic && !(tOut - tIn < footprint(ray, tIn))) {
     sample = true;
     T q0, q1;
-    rayQuarterBounds(cell.faceQuarterBoxes + kFaceQuarterBoxValues * cell.faceQuarterIndex[f], ray,
-                     T(1e-6) * std::abs(tOut) + T(0.01) * footprint(ray, tIn), q0, q1);
+    rayQuarterBounds(
+        cell.faceQuarterBoxes + size_t(kFaceQuarterBoxValues) * size_t(cell.faceQuarterIndex[f]),
+        ray, T(1e-6) * std::abs(tOut) + T(0.01) * footprint(ray, tIn), q0, q1);
     const T c0 = std::max(tIn, q0), c1 = std::min(tOut, q1);
     if (c0 > c1) return;
     detail::clipInterval(tIn, tOut, stIn, stOut, c0, c1);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "kernel/cell.h"
 #include "kernel/face.h"
@@ -54,10 +55,11 @@ inline void faceQuarterBoxes(const CellView<T>& cell, int f, T* out) {
 }
 
 // Whether face f's control net bulges from the bilinear patch of its four corner points
-// (cartesian) by at least `bulge` times the diagonal of the face's control-point box
+// (cartesian) by more than `bulge` times the diagonal of the face's control-point box
 // [lo, hi] (faceControlBox): some control point that far from that patch at its
-// Greville parameters (a / ns, b / nt). Planar parallelograms bulge by 0; the tricubic
-// generator's faces by 0.2 to 0.5 diagonals, a quadratic quarter circle's by 0.3.
+// Greville parameters (a / ns, b / nt). Bilinear faces (planar parallelograms, twisted
+// quads) bulge by 0 and get no quarter boxes; the tricubic generator's faces bulge by 0.2
+// to 0.5 diagonals, a quadratic quarter circle's by 0.3.
 template <class T>
 inline Vec3<T> faceCartesianPoint(const CellView<T>& cell, int f, int a, int b) {
   int ijk[3];
@@ -86,7 +88,7 @@ inline bool faceBulges(const CellView<T>& cell, int f, const Vec3<T>& lo, const 
 
 // Where the ray is inside any of face f's quarter boxes (faceQuarterBoxes, at q), grown
 // by pad: [t0, t1] from the first entry to the last exit, empty (t0 > t1) if it meets
-// none. Products by the direction's inverse, made once, and no square root: the test
+// none. Products by the direction's inverse, made once per call, and no square root: the test
 // costs little where rays hit.
 template <class T>
 inline void rayQuarterBounds(const T* q, const Ray<T>& ray, T pad, T& t0, T& t1) {
